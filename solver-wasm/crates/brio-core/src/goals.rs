@@ -1,0 +1,167 @@
+//! Goal values that objectives chase. JSON shape: `{ "type": "Translation", "value": [x, y, z] }`.
+//! Quaternions are `[x, y, z, w]` and are normalised on input; a zero quaternion is an error.
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::error::finite;
+use crate::SolverError;
+
+/// A goal, as sent by callers. Call [`Goal::validated`] before use.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type")]
+pub enum Goal {
+    /// A point in metres, robot base frame.
+    Translation { value: [f64; 3] },
+    /// An orientation `[x, y, z, w]`.
+    Rotation { value: [f64; 4] },
+    /// A number (radians, metres, or a unitless amplitude depending on the objective).
+    Scalar { value: f64 },
+    /// Per-axis extents, each ≥ 0.
+    Size { value: [f64; 3] },
+    /// An ellipsoid region: centre, orientation and per-axis semi-axes (metres, ≥ 0).
+    Ellipse { translation: [f64; 3], rotation: [f64; 4], size: [f64; 3] },
+    /// Orientations within `delta` radians of `rotation`.
+    RotationRange { rotation: [f64; 4], delta: f64 },
+    /// Values within `delta` of `value`.
+    ScalarRange { value: f64, delta: f64 },
+}
+
+/// The closed set of goal kinds, for "expected X, got Y" messages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GoalType {
+    Translation,
+    Rotation,
+    Scalar,
+    Size,
+    Ellipse,
+    RotationRange,
+    ScalarRange,
+}
+
+impl GoalType {
+    pub fn name(self) -> &'static str {
+        match self {
+            GoalType::Translation => "Translation",
+            GoalType::Rotation => "Rotation",
+            GoalType::Scalar => "Scalar",
+            GoalType::Size => "Size",
+            GoalType::Ellipse => "Ellipse",
+            GoalType::RotationRange => "RotationRange",
+            GoalType::ScalarRange => "ScalarRange",
+        }
+    }
+}
+
+/// Normalises an `[x, y, z, w]` quaternion, rejecting zero and non-finite ones.
+pub fn unit_quaternion(field: &str, q: [f64; 4]) -> Result<UnitQuaternion<f64>, SolverError> {
+    for v in q {
+        finite(field, v)?;
+    }
+    let raw = Quaternion::new(q[3], q[0], q[1], q[2]);
+    if raw.norm() < 1e-9 {
+        return Err(SolverError::InvalidNumber { field: field.to_string(), reason: "the quaternion is zero".into() });
+    }
+    Ok(UnitQuaternion::from_quaternion(raw))
+}
+
+/// `[x, y, z, w]` of a unit quaternion.
+pub fn quaternion_xyzw(q: &UnitQuaternion<f64>) -> [f64; 4] {
+    [q.i, q.j, q.k, q.w]
+}
+
+fn finite3(field: &str, v: [f64; 3]) -> Result<Vector3<f64>, SolverError> {
+    for c in v {
+        finite(field, c)?;
+    }
+    Ok(Vector3::from(v))
+}
+
+fn non_negative(field: &str, v: f64) -> Result<f64, SolverError> {
+    finite(field, v)?;
+    if v < 0.0 {
+        return Err(SolverError::InvalidNumber { field: field.to_string(), reason: format!("{v} is negative") });
+    }
+    Ok(v)
+}
+
+impl Goal {
+    pub fn goal_type(&self) -> GoalType {
+        match self {
+            Goal::Translation { .. } => GoalType::Translation,
+            Goal::Rotation { .. } => GoalType::Rotation,
+            Goal::Scalar { .. } => GoalType::Scalar,
+            Goal::Size { .. } => GoalType::Size,
+            Goal::Ellipse { .. } => GoalType::Ellipse,
+            Goal::RotationRange { .. } => GoalType::RotationRange,
+            Goal::ScalarRange { .. } => GoalType::ScalarRange,
+        }
+    }
+
+    /// Checks every number (finite; sizes and deltas ≥ 0) and normalises quaternions.
+    /// `field` names the goal in error messages.
+    pub fn validated(&self, field: &str) -> Result<Goal, SolverError> {
+        Ok(match *self {
+            Goal::Translation { value } => Goal::Translation { value: finite3(field, value)?.into() },
+            Goal::Rotation { value } => Goal::Rotation { value: quaternion_xyzw(&unit_quaternion(field, value)?) },
+            Goal::Scalar { value } => Goal::Scalar { value: finite(field, value)? },
+            Goal::Size { value } => {
+                for v in value {
+                    non_negative(field, v)?;
+                }
+                Goal::Size { value }
+            }
+            Goal::Ellipse { translation, rotation, size } => {
+                for v in size {
+                    non_negative(field, v)?;
+                }
+                Goal::Ellipse {
+                    translation: finite3(field, translation)?.into(),
+                    rotation: quaternion_xyzw(&unit_quaternion(field, rotation)?),
+                    size,
+                }
+            }
+            Goal::RotationRange { rotation, delta } => Goal::RotationRange {
+                rotation: quaternion_xyzw(&unit_quaternion(field, rotation)?),
+                delta: non_negative(field, delta)?,
+            },
+            Goal::ScalarRange { value, delta } => {
+                Goal::ScalarRange { value: finite(field, value)?, delta: non_negative(field, delta)? }
+            }
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotation_goals_are_normalised() {
+        let g = Goal::Rotation { value: [0.0, 0.0, 0.0, 2.0] }.validated("g").unwrap();
+        assert_eq!(g, Goal::Rotation { value: [0.0, 0.0, 0.0, 1.0] });
+    }
+
+    #[test]
+    fn zero_quaternion_is_an_error() {
+        let e = Goal::Rotation { value: [0.0; 4] }.validated("g").unwrap_err();
+        assert_eq!(e.kind(), "invalidNumber");
+        assert!(e.to_string().contains("zero"));
+    }
+
+    #[test]
+    fn nan_translation_is_an_error() {
+        assert!(Goal::Translation { value: [0.0, f64::NAN, 0.0] }.validated("g").is_err());
+    }
+
+    #[test]
+    fn negative_size_is_an_error() {
+        assert!(Goal::Size { value: [0.1, -0.1, 0.0] }.validated("g").is_err());
+    }
+
+    #[test]
+    fn goals_parse_from_tagged_json() {
+        let g: Goal = serde_json::from_str(r#"{"type":"ScalarRange","value":0.5,"delta":0.1}"#).unwrap();
+        assert_eq!(g, Goal::ScalarRange { value: 0.5, delta: 0.1 });
+    }
+}

@@ -1,0 +1,29 @@
+//! # brio-core
+//!
+//! Brio's motion solver in pure Rust (no wasm-bindgen here; see the `brio-wasm` facade).
+//! A [`Solver`] is built from URDF text and a list of named, weighted [`ObjectiveSpec`]s (the
+//! paper's Behavior Properties), then [`Solver::solve`] is called once per frame with the frame's
+//! time and any goal or weight changes. Every objective has an analytic gradient; the optimiser is
+//! a bounded quasi-Newton method warm-started from the previous frame.
+//!
+//! Units: metres, radians, seconds. Quaternions `[x, y, z, w]`. Robot base frame, Z up.
+
+mod error;
+mod goals;
+mod loss;
+mod objectives;
+mod robot;
+mod solve;
+mod solver;
+mod state;
+
+pub use error::SolverError;
+pub use goals::{Goal, GoalType};
+pub use objectives::{EvalContext, Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};
+pub use robot::{
+    add_joint_gradient, add_point_gradient, add_rotation_gradient, CollisionGeometry, Joint, JointDrive, JointKind,
+    JointInfo, Kinematics, Link, LinkCollision, RobotInfo, RobotModel, ROOT_VARS,
+};
+pub use solve::{Lbfgsb, MinimizeReport, RootBound, RootBounds, SolveOptions};
+pub use solver::{SolveInput, Solver, SolverConfig};
+pub use state::{History, LinkFrame, NamedValue, ObjectiveCost, Proximity, State, Transform, NOMINAL_STEP};

@@ -1,0 +1,77 @@
+//! Behavior Properties as objectives.
+//!
+//! Each objective lives in its own file, implements [`Objective`] (a cost **and its analytic
+//! gradient**), and has one variant in [`ObjectiveKind`] (`spec.rs`) that builds it from names.
+//! See ARCHITECTURE.md, "Adding an objective", for the step-by-step recipe.
+
+mod joint_limits;
+mod joint_velocity;
+mod position_match;
+mod spec;
+
+#[cfg(test)]
+pub(crate) mod testing;
+
+pub use spec::{ObjectiveKind, ObjectiveSpec};
+
+use crate::goals::{Goal, GoalType};
+use crate::robot::{Kinematics, RobotModel};
+use crate::state::History;
+use crate::SolverError;
+
+/// Everything an objective may read during one evaluation. Forward kinematics is computed once
+/// per evaluation, before any objective runs.
+#[derive(Debug, Clone, Copy)]
+pub struct EvalContext<'a> {
+    pub model: &'a RobotModel,
+    pub kin: &'a Kinematics,
+    /// The variable vector being evaluated: `[x, y, z, roll, pitch, yaw, joints…]`.
+    pub x: &'a [f64],
+    /// Previously solved frames, newest first, with the real time steps between them.
+    pub history: &'a History,
+    /// Time of the frame being solved, seconds.
+    pub time: f64,
+}
+
+/// One Behavior Property's cost function.
+pub trait Objective: std::fmt::Debug + Send {
+    /// Returns the unweighted cost at `ctx` and adds `scale · ∂cost/∂x` into `grad`.
+    fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64;
+
+    /// The goal type this objective takes, or `None` if it takes no goal.
+    fn goal_type(&self) -> Option<GoalType> {
+        None
+    }
+
+    /// Replaces the goal. Called only with a validated goal of type [`Objective::goal_type`].
+    fn set_goal(&mut self, _goal: &Goal) {}
+
+    /// Called once per solve before optimisation, with the frame's time (for time-driven goals).
+    fn advance(&mut self, _time: f64) {}
+}
+
+/// An objective with its name and weight, as the solver holds it.
+#[derive(Debug)]
+pub struct WeightedObjective {
+    pub name: String,
+    pub weight: f64,
+    pub objective: Box<dyn Objective>,
+}
+
+impl WeightedObjective {
+    /// Validates `goal` for this objective and applies it.
+    pub fn try_set_goal(&mut self, goal: &Goal) -> Result<(), SolverError> {
+        let goal = goal.validated(&format!("goal of '{}'", self.name))?;
+        match self.objective.goal_type() {
+            Some(t) if t == goal.goal_type() => {
+                self.objective.set_goal(&goal);
+                Ok(())
+            }
+            expected => Err(SolverError::WrongGoalType {
+                objective: self.name.clone(),
+                expected: expected.map_or("no", GoalType::name).to_string(),
+                got: goal.goal_type().name().to_string(),
+            }),
+        }
+    }
+}

@@ -1,0 +1,71 @@
+//! A plain description of a parsed robot, for pickers and validation in the UI.
+
+use serde::Serialize;
+
+use super::model::{JointDrive, JointKind, RobotModel};
+
+/// One joint as the UI sees it.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct JointInfo {
+    pub name: String,
+    /// "revolute" | "continuous" | "prismatic" | "fixed"
+    pub kind: &'static str,
+    pub parent: String,
+    pub child: String,
+    /// Limits (±infinity for continuous joints; JSON turns them into null).
+    pub lower: f64,
+    pub upper: f64,
+    pub max_velocity: f64,
+    /// True for joints that are optimisation variables (movable, not mimic).
+    pub actuated: bool,
+    /// For mimic joints: the actuated joint they follow.
+    pub mimics: Option<String>,
+}
+
+/// The robot's name, links and joints.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RobotInfo {
+    pub name: String,
+    pub root_link: String,
+    pub links: Vec<String>,
+    pub joints: Vec<JointInfo>,
+    /// Actuated joints, in the solver's variable order.
+    pub joint_names: Vec<String>,
+}
+
+impl From<&RobotModel> for RobotInfo {
+    fn from(m: &RobotModel) -> Self {
+        let joints = m
+            .joints
+            .iter()
+            .map(|j| JointInfo {
+                name: j.name.clone(),
+                kind: match j.kind {
+                    JointKind::Revolute => "revolute",
+                    JointKind::Continuous => "continuous",
+                    JointKind::Prismatic => "prismatic",
+                    JointKind::Fixed => "fixed",
+                },
+                parent: m.links[j.parent_link].name.clone(),
+                child: m.links[j.child_link].name.clone(),
+                lower: j.lower,
+                upper: j.upper,
+                max_velocity: j.max_velocity,
+                actuated: matches!(j.drive, JointDrive::Variable { .. }),
+                mimics: match j.drive {
+                    JointDrive::Mimic { var, .. } => Some(m.joints[m.actuated[var - super::ROOT_VARS]].name.clone()),
+                    _ => None,
+                },
+            })
+            .collect();
+        RobotInfo {
+            name: m.name.clone(),
+            root_link: m.links[m.root_link].name.clone(),
+            links: m.link_names(),
+            joints,
+            joint_names: m.joint_names(),
+        }
+    }
+}

@@ -1,0 +1,12 @@
+//! The robot: URDF parsing, the flat kinematic model, forward kinematics and its Jacobians.
+
+mod fk;
+mod info;
+mod jacobian;
+mod model;
+mod urdf;
+
+pub use fk::Kinematics;
+pub use info::{JointInfo, RobotInfo};
+pub use jacobian::{add_joint_gradient, add_point_gradient, add_rotation_gradient};
+pub use model::{CollisionGeometry, Joint, JointDrive, JointKind, Link, LinkCollision, RobotModel, ROOT_VARS};

@@ -1,0 +1,218 @@
+//! A bounded quasi-Newton minimiser: projected L-BFGS with a backtracking Armijo line search.
+//!
+//! Variables at a bound whose gradient pushes outward are held fixed for the step; the L-BFGS
+//! direction is computed on the others, projected onto the box, and backtracked until it decreases
+//! the cost enough. Deterministic: no randomness, no allocation after [`Lbfgsb::new`].
+
+/// Curvature pairs kept.
+const MEMORY: usize = 10;
+/// Armijo sufficient-decrease constant.
+const ARMIJO: f64 = 1e-4;
+/// Most halvings of the step in one line search.
+const MAX_BACKTRACKS: usize = 30;
+/// Largest change of any variable in a first (steepest-descent) step, radians or metres.
+const FIRST_STEP: f64 = 0.1;
+
+/// What a minimisation did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MinimizeReport {
+    pub cost: f64,
+    pub iterations: usize,
+    pub converged: bool,
+}
+
+/// Reusable work space for [`Lbfgsb::minimize`].
+#[derive(Debug, Clone)]
+pub struct Lbfgsb {
+    s: Vec<Vec<f64>>,
+    y: Vec<Vec<f64>>,
+    rho: Vec<f64>,
+    alpha: Vec<f64>,
+    g: Vec<f64>,
+    g_new: Vec<f64>,
+    d: Vec<f64>,
+    x_new: Vec<f64>,
+    free: Vec<bool>,
+}
+
+impl Lbfgsb {
+    pub fn new(n: usize) -> Self {
+        Lbfgsb {
+            s: vec![vec![0.0; n]; MEMORY],
+            y: vec![vec![0.0; n]; MEMORY],
+            rho: vec![0.0; MEMORY],
+            alpha: vec![0.0; MEMORY],
+            g: vec![0.0; n],
+            g_new: vec![0.0; n],
+            d: vec![0.0; n],
+            x_new: vec![0.0; n],
+            free: vec![true; n],
+        }
+    }
+
+    /// Minimises `f` over the box `[lo, hi]` starting from `x` (projected first), leaving the result
+    /// in `x`. `f(x, grad)` returns the cost and writes the full gradient (overwriting `grad`).
+    pub fn minimize(
+        &mut self,
+        x: &mut [f64],
+        lo: &[f64],
+        hi: &[f64],
+        max_iterations: usize,
+        tolerance: f64,
+        mut f: impl FnMut(&[f64], &mut [f64]) -> f64,
+    ) -> MinimizeReport {
+        let n = x.len();
+        for i in 0..n {
+            x[i] = x[i].clamp(lo[i], hi[i]);
+        }
+        let mut fx = f(x, &mut self.g);
+        let (mut stored, mut head) = (0usize, 0usize);
+        let mut iterations = 0;
+        let mut converged = false;
+        while iterations < max_iterations {
+            let mut pg = 0.0f64;
+            for i in 0..n {
+                let step = (x[i] - self.g[i]).clamp(lo[i], hi[i]) - x[i];
+                pg = pg.max(step.abs());
+                self.free[i] = hi[i] > lo[i]
+                    && !((x[i] <= lo[i] && self.g[i] > 0.0) || (x[i] >= hi[i] && self.g[i] < 0.0));
+            }
+            if pg < tolerance {
+                converged = true;
+                break;
+            }
+            iterations += 1;
+            self.direction(stored, head);
+            let slope: f64 = (0..n).map(|i| self.g[i] * self.d[i]).sum();
+            if slope >= 0.0 || slope.is_nan() {
+                // Not a descent direction: drop the memory and take steepest descent.
+                stored = 0;
+                self.direction(0, 0);
+            }
+            if stored == 0 {
+                let biggest = self.d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if biggest > FIRST_STEP {
+                    let k = FIRST_STEP / biggest;
+                    self.d.iter_mut().for_each(|v| *v *= k);
+                }
+            }
+            let mut step = 1.0;
+            let mut accepted = None;
+            for _ in 0..MAX_BACKTRACKS {
+                let mut decrease = 0.0;
+                for i in 0..n {
+                    self.x_new[i] = (x[i] + step * self.d[i]).clamp(lo[i], hi[i]);
+                    decrease += self.g[i] * (self.x_new[i] - x[i]);
+                }
+                let f_new = f(&self.x_new, &mut self.g_new);
+                if f_new.is_finite() && f_new <= fx + ARMIJO * decrease && decrease < 0.0 {
+                    accepted = Some(f_new);
+                    break;
+                }
+                step *= 0.5;
+            }
+            let Some(f_new) = accepted else {
+                if stored == 0 {
+                    // Steepest descent cannot decrease the cost: we are at a (numerical) minimum.
+                    converged = true;
+                    break;
+                }
+                stored = 0;
+                continue;
+            };
+            let (s, y) = (&mut self.s[head], &mut self.y[head]);
+            let mut sy = 0.0;
+            for i in 0..n {
+                s[i] = self.x_new[i] - x[i];
+                y[i] = self.g_new[i] - self.g[i];
+                sy += s[i] * y[i];
+            }
+            if sy > 1e-12 {
+                self.rho[head] = 1.0 / sy;
+                head = (head + 1) % MEMORY;
+                stored = (stored + 1).min(MEMORY);
+            }
+            x.copy_from_slice(&self.x_new);
+            std::mem::swap(&mut self.g, &mut self.g_new);
+            let improvement = fx - f_new;
+            fx = f_new;
+            if improvement <= 1e-12 * fx.abs().max(1.0) {
+                converged = true;
+                break;
+            }
+        }
+        MinimizeReport { cost: fx, iterations, converged }
+    }
+
+    /// `d = −H g` on the free variables (two-loop recursion over the newest `stored` pairs).
+    fn direction(&mut self, stored: usize, head: usize) {
+        let n = self.d.len();
+        for i in 0..n {
+            self.d[i] = if self.free[i] { -self.g[i] } else { 0.0 };
+        }
+        let masked_dot = |a: &[f64], b: &[f64], free: &[bool]| -> f64 {
+            (0..n).filter(|&i| free[i]).map(|i| a[i] * b[i]).sum()
+        };
+        for k in 0..stored {
+            let m = (head + MEMORY - 1 - k) % MEMORY;
+            let a = self.rho[m] * masked_dot(&self.s[m], &self.d, &self.free);
+            self.alpha[m] = a;
+            for i in 0..n {
+                if self.free[i] {
+                    self.d[i] -= a * self.y[m][i];
+                }
+            }
+        }
+        if stored > 0 {
+            let m = (head + MEMORY - 1) % MEMORY;
+            let yy = masked_dot(&self.y[m], &self.y[m], &self.free);
+            if yy > 0.0 {
+                let gamma = 1.0 / (self.rho[m] * yy);
+                self.d.iter_mut().for_each(|v| *v *= gamma);
+            }
+        }
+        for k in (0..stored).rev() {
+            let m = (head + MEMORY - 1 - k) % MEMORY;
+            let b = self.rho[m] * masked_dot(&self.y[m], &self.d, &self.free);
+            for i in 0..n {
+                if self.free[i] {
+                    self.d[i] += (self.alpha[m] - b) * self.s[m][i];
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rosenbrock(x: &[f64], g: &mut [f64]) -> f64 {
+        let (a, b) = (x[0], x[1]);
+        g[0] = -2.0 * (1.0 - a) - 400.0 * a * (b - a * a);
+        g[1] = 200.0 * (b - a * a);
+        (1.0 - a).powi(2) + 100.0 * (b - a * a).powi(2)
+    }
+
+    #[test]
+    fn finds_the_rosenbrock_minimum() {
+        let mut x = [-1.2, 1.0];
+        let r = Lbfgsb::new(2).minimize(&mut x, &[-5.0, -5.0], &[5.0, 5.0], 500, 1e-8, rosenbrock);
+        assert!((x[0] - 1.0).abs() < 1e-4 && (x[1] - 1.0).abs() < 1e-4, "{x:?} {r:?}");
+    }
+
+    #[test]
+    fn respects_bounds_and_stops_on_the_active_one() {
+        let mut x = [0.0, 0.0];
+        Lbfgsb::new(2).minimize(&mut x, &[-5.0, -5.0], &[0.5, 5.0], 500, 1e-8, rosenbrock);
+        assert!((x[0] - 0.5).abs() < 1e-9, "{x:?}");
+        assert!((x[1] - 0.25).abs() < 1e-3, "{x:?}");
+    }
+
+    #[test]
+    fn a_fixed_variable_never_moves() {
+        let mut x = [0.3, 0.0];
+        Lbfgsb::new(2).minimize(&mut x, &[0.3, -5.0], &[0.3, 5.0], 100, 1e-8, rosenbrock);
+        assert_eq!(x[0], 0.3);
+    }
+}

@@ -1,0 +1,59 @@
+//! Solver options and root (base) bounds.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::finite;
+use crate::SolverError;
+
+/// Options of the per-frame optimisation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", default)]
+pub struct SolveOptions {
+    /// Most quasi-Newton iterations per solve.
+    pub max_iterations: usize,
+    /// Converged when the projected gradient's largest component is below this.
+    pub tolerance: f64,
+    /// Seed of every random or noise source; same inputs and seed give bit-identical output.
+    pub seed: u64,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        SolveOptions { max_iterations: 100, tolerance: 1e-6, seed: 0 }
+    }
+}
+
+impl SolveOptions {
+    pub(crate) fn validated(&self) -> Result<SolveOptions, SolverError> {
+        let tolerance = finite("options.tolerance", self.tolerance)?;
+        if tolerance <= 0.0 {
+            return Err(SolverError::InvalidNumber { field: "options.tolerance".into(), reason: "must be > 0".into() });
+        }
+        if self.max_iterations == 0 {
+            return Err(SolverError::InvalidNumber { field: "options.maxIterations".into(), reason: "must be ≥ 1".into() });
+        }
+        Ok(self.clone())
+    }
+}
+
+/// One root degree of freedom: it may move within `value ± delta` (metres or radians).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct RootBound {
+    pub value: f64,
+    pub delta: f64,
+}
+
+/// The six root bounds, in order x, y, z, roll, pitch, yaw. All-zero (the default) fixes the base.
+pub type RootBounds = [RootBound; 6];
+
+pub(crate) fn validate_root_bounds(bounds: &RootBounds) -> Result<RootBounds, SolverError> {
+    const AXES: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+    for (b, axis) in bounds.iter().zip(AXES) {
+        finite(&format!("root bound {axis} value"), b.value)?;
+        let d = finite(&format!("root bound {axis} delta"), b.delta)?;
+        if d < 0.0 {
+            return Err(SolverError::InvalidNumber { field: format!("root bound {axis} delta"), reason: "is negative".into() });
+        }
+    }
+    Ok(*bounds)
+}

@@ -1,0 +1,86 @@
+//! The wasm-bindgen facade over `brio-core`: conversion and error mapping only.
+//!
+//! Errors are thrown as JS `Error`s whose `name` is the error kind (`invalidUrdf`, `unknownLink`, …,
+//! see `SolverError::kind`) and whose `message` is the human-readable text. Malformed input that
+//! cannot even be converted is thrown with kind `invalidInput`.
+
+use brio_core::{RobotInfo, RobotModel, SolveInput, SolverConfig, SolverError};
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(start)]
+fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// The crate version, for the worker's `ready` message.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+fn js_error(kind: &str, message: &str) -> JsValue {
+    let e = js_sys::Error::new(message);
+    e.set_name(kind);
+    e.into()
+}
+
+fn solver_error(e: SolverError) -> JsValue {
+    js_error(e.kind(), &e.to_string())
+}
+
+fn from_js<T: serde::de::DeserializeOwned>(what: &str, v: JsValue) -> Result<T, JsValue> {
+    serde_wasm_bindgen::from_value(v).map_err(|e| js_error("invalidInput", &format!("{what}: {e}")))
+}
+
+fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
+    v.serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
+        .map_err(|e| js_error("invalidInput", &format!("could not convert the result: {e}")))
+}
+
+/// Parses URDF text and describes the robot (links, joints, limits), or throws a typed error.
+#[wasm_bindgen(js_name = inspectUrdf)]
+pub fn inspect_urdf(urdf: &str) -> Result<JsValue, JsValue> {
+    let model = RobotModel::from_urdf_str(urdf).map_err(solver_error)?;
+    to_js(&RobotInfo::from(&model))
+}
+
+/// A solver for one robot and one set of objectives (see `brio_core::Solver`).
+#[wasm_bindgen]
+pub struct Solver {
+    inner: brio_core::Solver,
+}
+
+#[wasm_bindgen]
+impl Solver {
+    /// `config`: `{ urdf, objectives, rootBounds?, initialJoints?, options? }`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(config: JsValue) -> Result<Solver, JsValue> {
+        let config: SolverConfig = from_js("solver config", config)?;
+        Ok(Solver { inner: brio_core::Solver::new(&config).map_err(solver_error)? })
+    }
+
+    /// Actuated joint names, in the order of `State.jointValues`.
+    #[wasm_bindgen(js_name = jointNames)]
+    pub fn joint_names(&self) -> Vec<String> {
+        self.inner.joint_names()
+    }
+
+    /// The robot's links and joints.
+    #[wasm_bindgen(js_name = robotInfo)]
+    pub fn robot_info(&self) -> Result<JsValue, JsValue> {
+        to_js(&RobotInfo::from(self.inner.model()))
+    }
+
+    #[wasm_bindgen(js_name = objectiveNames)]
+    pub fn objective_names(&self) -> Vec<String> {
+        self.inner.objective_names()
+    }
+
+    /// `input`: `{ time, goals?, weights? }`. Returns the solved State.
+    pub fn solve(&mut self, input: JsValue) -> Result<JsValue, JsValue> {
+        let input: SolveInput = from_js("solve input", input)?;
+        let state = self.inner.solve(&input).map_err(solver_error)?;
+        to_js(&state)
+    }
+}

@@ -1,0 +1,57 @@
+// The worker's logic as a pure function of (message, wasm API), so tests can drive it in Node with
+// the real wasm build and no Worker.
+import { assertNever, SOLVER_PROTOCOL_VERSION, toSolverError, type FromSolver, type ToSolver } from './protocol';
+import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
+
+/** The part of the generated `brio_wasm.js` module the worker uses. */
+export type WasmApi = {
+  Solver: new (config: SolverConfig) => WasmSolver;
+  inspectUrdf: (urdf: string) => RobotInfo;
+  version: () => string;
+};
+export type WasmSolver = {
+  solve: (input: SolveInput) => SolverState;
+  robotInfo: () => RobotInfo;
+  objectiveNames: () => string[];
+  free: () => void;
+};
+
+export type Post = (msg: FromSolver) => void;
+
+/** Creates the message handler. It owns at most one solver; a new `createSolver` replaces it. */
+export function createHandler(api: WasmApi, now: () => number = () => performance.now()) {
+  let solver: WasmSolver | null = null;
+
+  const handle = (msg: ToSolver, post: Post): void => {
+    try {
+      switch (msg.type) {
+        case 'createSolver': {
+          const next = new api.Solver(msg.config);
+          solver?.free();
+          solver = next;
+          post({ type: 'solverCreated', id: msg.id, robot: next.robotInfo(), objectiveNames: next.objectiveNames() });
+          return;
+        }
+        case 'solve': {
+          if (!solver) {
+            post({ type: 'failed', id: msg.id, error: { kind: 'noSolver', message: 'no solver: create one first' } });
+            return;
+          }
+          const t0 = now();
+          const state = solver.solve(msg.input);
+          post({ type: 'solved', id: msg.id, state, solveMs: now() - t0 });
+          return;
+        }
+        case 'inspectUrdf':
+          post({ type: 'urdfInspected', id: msg.id, robot: api.inspectUrdf(msg.urdf) });
+          return;
+        default:
+          assertNever(msg);
+      }
+    } catch (e) {
+      post({ type: 'failed', id: msg.id, error: toSolverError(e) });
+    }
+  };
+
+  return { handle, ready: (): FromSolver => ({ type: 'ready', protocolVersion: SOLVER_PROTOCOL_VERSION, solverVersion: api.version() }) };
+}
