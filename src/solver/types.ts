@@ -3,6 +3,7 @@
 
 export type Vec3 = [number, number, number];
 export type Quat = [number, number, number, number];
+export type Transform = { translation: Vec3; rotation: Quat };
 
 export type Goal =
   | { type: 'Translation'; value: Vec3 }
@@ -22,10 +23,94 @@ export type ObjectiveSpec = {
   goal?: Goal;
 } & ObjectiveKind;
 
+/**
+ * Which Behavior Property, with its parameters. Goal types: see `OBJECTIVE_GOAL_TYPES`.
+ * Link and joint names are resolved when the solver is built (unknown names are errors).
+ */
 export type ObjectiveKind =
+  // Basic
+  | { kind: 'CollisionAvoidance' }
   | { kind: 'JointLimits' }
   | { kind: 'JointVelocityMinimization' }
-  | { kind: 'PositionMatch'; link: string };
+  | { kind: 'JointAccelerationMinimization' }
+  | { kind: 'JointJerkMinimization' }
+  | { kind: 'OriginVelocityMinimization' }
+  | { kind: 'OriginAccelerationMinimization' }
+  | { kind: 'OriginJerkMinimization' }
+  | { kind: 'SmoothnessMacro'; joints?: boolean; origin?: boolean; links?: boolean }
+  // Bounding
+  | { kind: 'PositionBounding'; link: string }
+  | { kind: 'OrientationBounding'; link: string }
+  | { kind: 'JointBounding'; joint: string }
+  // Matching
+  | { kind: 'PositionMatch'; link: string }
+  | { kind: 'OrientationMatch'; link: string }
+  | { kind: 'JointMatch'; joint: string }
+  | { kind: 'DistanceMatch'; link1: string; link2: string }
+  // Mirroring
+  | { kind: 'PositionMirroring'; link1: string; link2: string }
+  | { kind: 'OrientationMirroring'; link1: string; link2: string }
+  | { kind: 'JointMirroring'; joint1: string; joint2: string }
+  // Liveliness (frequency in cycles per second; the goal is the amplitude)
+  | { kind: 'PositionLiveliness'; link: string; frequency: number }
+  | { kind: 'OrientationLiveliness'; link: string; frequency: number }
+  | { kind: 'JointLiveliness'; joint: string; frequency: number }
+  | { kind: 'RelativeMotionLiveliness'; link1: string; link2: string; frequency: number }
+  // Force
+  | { kind: 'Gravity'; link: string }
+  // Extend-level worked example
+  | { kind: 'CenterOfMass' };
+
+export type ObjectiveKindName = ObjectiveKind['kind'];
+
+/** The goal type each objective takes (null: no goal). */
+export const OBJECTIVE_GOAL_TYPES: Record<ObjectiveKindName, GoalType | null> = {
+  CollisionAvoidance: null,
+  JointLimits: null,
+  JointVelocityMinimization: null,
+  JointAccelerationMinimization: null,
+  JointJerkMinimization: null,
+  OriginVelocityMinimization: null,
+  OriginAccelerationMinimization: null,
+  OriginJerkMinimization: null,
+  SmoothnessMacro: null,
+  PositionBounding: 'Ellipse',
+  OrientationBounding: 'RotationRange',
+  JointBounding: 'ScalarRange',
+  PositionMatch: 'Translation',
+  OrientationMatch: 'Rotation',
+  JointMatch: 'Scalar',
+  DistanceMatch: 'Scalar',
+  PositionMirroring: 'Translation',
+  OrientationMirroring: 'Rotation',
+  JointMirroring: 'Scalar',
+  PositionLiveliness: 'Size',
+  OrientationLiveliness: 'Size',
+  JointLiveliness: 'Scalar',
+  RelativeMotionLiveliness: 'Scalar',
+  Gravity: null,
+  CenterOfMass: 'Translation',
+};
+
+/**
+ * A collision shape given to the solver: attached to the world (`frame: 'world'`) or to a link
+ * (`frame: <link name>`), placed by `pose` relative to that frame. Cylinders and capsules run along
+ * the shape's local Z axis (as in URDF). Box `size` is the full edge lengths; cylinder `length` is
+ * the full height; capsule `length` is the straight part between the two hemispheres.
+ */
+export type ShapeSpec = { name: string; frame: string; pose: Transform } & (
+  | { type: 'Box'; size: Vec3 }
+  | { type: 'Sphere'; radius: number }
+  | { type: 'Cylinder'; radius: number; length: number }
+  | { type: 'Capsule'; radius: number; length: number }
+  | { type: 'ConvexHull'; points: Vec3[] }
+);
+
+/** Changes to the collision world on a solve. A shape added at run time equals one given at construction. */
+export type ShapeUpdate =
+  | { op: 'add'; shape: ShapeSpec }
+  | { op: 'move'; name: string; pose: Transform }
+  | { op: 'delete'; name: string };
 
 export type RootBound = { value: number; delta: number };
 
@@ -37,6 +122,8 @@ export type SolverConfig = {
   /** x, y, z, roll, pitch, yaw; a fixed base when absent. */
   rootBounds?: [RootBound, RootBound, RootBound, RootBound, RootBound, RootBound];
   initialJoints?: Record<string, number>;
+  /** Environment and extra link shapes at construction. */
+  shapes?: ShapeSpec[];
   options?: SolveOptions;
 };
 
@@ -44,9 +131,8 @@ export type SolveInput = {
   time: number;
   goals?: Record<string, Goal>;
   weights?: Record<string, number>;
+  shapeUpdates?: ShapeUpdate[];
 };
-
-export type Transform = { translation: Vec3; rotation: Quat };
 
 export type SolverState = {
   time: number;
