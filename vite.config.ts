@@ -1,6 +1,6 @@
 import react from '@vitejs/plugin-react';
 import { defineConfig } from 'vitest/config';
-import { serveRobots } from './scripts/serveRobots';
+import { serveRobots } from './scripts/serveRobots.ts';
 
 export default defineConfig({
   plugins: [react(), serveRobots('robots')],
