@@ -1,0 +1,209 @@
+// A playback session: the runtime plus the solver it drives, stepped by the caller at a fixed rate.
+// The same class runs in the browser's solver worker and in the headless runner (Node), so a run
+// with the same program, events, step and seed gives the same trajectory.
+// Modes: `preview` solves one chosen state (the designer's selection) without a clock;
+// `playing` advances playback time (× speed) and follows the program; `paused` holds;
+// `ended` is reached SETTLE_SECONDS after Power Off's blend finished (the robot has settled).
+import type { CompiledProgram } from '../program/types';
+import type { RobotInfo, SolveInput, SolverConfig, SolverState } from '../solver/types';
+import type { Targets } from './blend';
+import { PlaybackRuntime, type FireResult, type PlaybackLogEntry, type RuntimeSnapshot } from './runtime';
+import { diffShapes } from './shapeDiff';
+
+export type SessionSolver = {
+  solve: (input: SolveInput) => SolverState;
+  robotInfo: () => RobotInfo;
+  objectiveNames: () => string[];
+  free: () => void;
+};
+export type SolverFactory = (config: SolverConfig) => SessionSolver;
+
+export type SessionMode = 'preview' | 'playing' | 'paused' | 'ended';
+
+/** Seconds the solver keeps running after the blend into Power Off, so the robot comes to rest. */
+export const SETTLE_SECONDS = 1;
+
+export type SessionFrame = {
+  state: SolverState;
+  /** Monotonic solver clock (seconds); restarts at 0 when a run starts. */
+  solverTime: number;
+  mode: SessionMode;
+  previewStateId: string | null;
+  /** Null in preview. */
+  playback: RuntimeSnapshot | null;
+  /** Log entries since the previous frame. */
+  log: PlaybackLogEntry[];
+};
+
+export function solverConfig(urdf: string, program: CompiledProgram, initialJoints?: Record<string, number>): SolverConfig {
+  return {
+    urdf,
+    objectives: program.objectives,
+    rootBounds: program.rootBounds,
+    shapes: program.shapes,
+    options: { seed: program.seed },
+    ...(initialJoints ? { initialJoints } : {}),
+  };
+}
+
+/** What forces a new solver (anything but weights, goals and shapes). */
+const structureKey = (urdf: string, p: CompiledProgram) =>
+  JSON.stringify([urdf.length, p.objectives.map(({ weight: _w, goal: _g, ...rest }) => rest), p.rootBounds, p.seed]) + urdf;
+
+export class PlaybackSession {
+  private solver: SessionSolver;
+  private urdf: string;
+  private program: CompiledProgram;
+  private key: string;
+  private pendingShapes: SolveInput['shapeUpdates'] = [];
+  private runtime: PlaybackRuntime | null = null;
+  private reported = 0;
+  private lastState: SolverState | null = null;
+  private endedAt: number | null = null;
+  mode: SessionMode = 'preview';
+  previewStateId: string | null = null;
+  speed = 1;
+  solverTime = 0;
+
+  constructor(private readonly makeSolver: SolverFactory, urdf: string, program: CompiledProgram) {
+    this.urdf = urdf;
+    this.program = program;
+    this.key = structureKey(urdf, program);
+    this.solver = makeSolver(solverConfig(urdf, program));
+  }
+
+  robot(): { robot: RobotInfo; objectiveNames: string[] } {
+    return { robot: this.solver.robotInfo(), objectiveNames: this.solver.objectiveNames() };
+  }
+
+  /**
+   * Takes an edited program. Goal, weight and shape edits reach the running solver; other edits
+   * rebuild it from the current pose. A failure (bad robot or objective) keeps the old solver and program.
+   */
+  load(urdf: string, program: CompiledProgram): { robot: RobotInfo; objectiveNames: string[] } {
+    const key = structureKey(urdf, program);
+    if (key !== this.key) {
+      const next = this.makeSolver(solverConfig(urdf, program, this.currentJoints()));
+      this.runtime?.setProgram(program);
+      this.solver.free();
+      this.solver = next;
+      this.pendingShapes = [];
+    } else {
+      this.runtime?.setProgram(program);
+      this.pendingShapes = [...(this.pendingShapes ?? []), ...diffShapes(this.program.shapes, program.shapes)];
+    }
+    this.urdf = urdf;
+    this.program = program;
+    this.key = key;
+    return this.robot();
+  }
+
+  preview(stateId: string | null) {
+    if (stateId !== null && !this.program.states[stateId]) throw new Error(`cannot preview "${stateId}": the program has no such state`);
+    this.previewStateId = stateId;
+  }
+
+  /** Starts a run at Power On from a fresh solver (so every run is reproducible), or resumes a paused one. */
+  play() {
+    if (this.mode === 'paused' && this.runtime) {
+      this.mode = 'playing';
+      return;
+    }
+    const fresh = this.makeSolver(solverConfig(this.urdf, this.program));
+    this.solver.free();
+    this.solver = fresh;
+    this.pendingShapes = [];
+    this.lastState = null;
+    this.solverTime = 0;
+    this.runtime = new PlaybackRuntime(this.program, 0);
+    this.reported = 0;
+    this.endedAt = null;
+    this.mode = 'playing';
+  }
+
+  pause() {
+    if (this.mode === 'playing') this.mode = 'paused';
+  }
+
+  /** Ends the run; the session goes back to previewing, from the pose the robot is in. */
+  stop() {
+    this.runtime = null;
+    this.endedAt = null;
+    this.mode = 'preview';
+  }
+
+  setSpeed(speed: number) {
+    if (!(Number.isFinite(speed) && speed > 0 && speed <= 10)) throw new Error(`speed must be a number in (0, 10], got ${speed}`);
+    this.speed = speed;
+  }
+
+  /** A simulated event at playback time `time` (default: now). Only while a run is going. */
+  fire(label: string, time?: number): FireResult {
+    if (!this.runtime) return { ok: false, message: `"${label}" was not sent: nothing is playing` };
+    return this.runtime.fire(label, time);
+  }
+
+  playbackTime(): number | null {
+    return this.runtime?.time ?? null;
+  }
+
+  /**
+   * Advances by `dt` seconds of wall time (× speed while playing) and solves one frame. Returns null
+   * when there is nothing to solve (paused, ended). `force` steps a paused run (the Step button).
+   */
+  step(dt: number, force = false): SessionFrame | null {
+    if (this.mode === 'ended' || (this.mode === 'paused' && !force)) return null;
+    let targets: Targets;
+    if (this.runtime) {
+      const playDt = dt * this.speed;
+      this.runtime.advanceTo(this.runtime.time + playDt);
+      this.solverTime += playDt;
+      targets = this.runtime.targets();
+      this.checkSettled();
+    } else {
+      this.solverTime += dt;
+      targets = this.previewTargets();
+    }
+    const shapeUpdates = this.pendingShapes;
+    const input: SolveInput = { time: this.solverTime, weights: targets.weights, goals: targets.goals };
+    if (shapeUpdates?.length) input.shapeUpdates = shapeUpdates;
+    const state = this.solver.solve(input);
+    this.pendingShapes = [];
+    this.lastState = state;
+    const log = this.runtime ? this.runtime.log.slice(this.reported) : [];
+    this.reported += log.length;
+    return {
+      state,
+      solverTime: this.solverTime,
+      mode: this.mode,
+      previewStateId: this.previewStateId,
+      playback: this.runtime?.snapshot() ?? null,
+      log,
+    };
+  }
+
+  dispose() {
+    this.solver.free();
+  }
+
+  private previewTargets(): Targets {
+    const id = this.previewStateId && this.program.states[this.previewStateId] ? this.previewStateId : this.program.initialStateId;
+    const s = this.program.states[id];
+    return { weights: s.weights, goals: s.goals };
+  }
+
+  private checkSettled() {
+    const r = this.runtime!;
+    if (!r.ended) return;
+    const snap = r.snapshot();
+    const blendEnd = snap.blend ? snap.blend.start + snap.blend.duration : r.enteredAt;
+    this.endedAt ??= blendEnd + SETTLE_SECONDS;
+    if (r.time >= this.endedAt) this.mode = 'ended';
+  }
+
+  private currentJoints(): Record<string, number> | undefined {
+    if (!this.lastState) return undefined;
+    const values = this.lastState.jointValues;
+    return Object.fromEntries(this.solver.robotInfo().jointNames.map((name, i) => [name, values[i]]));
+  }
+}

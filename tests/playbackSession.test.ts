@@ -1,0 +1,95 @@
+// The playback session driving the real wasm solver on the real Panda: timers, blends, live edits.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { PlaybackSession, type SolverFactory } from '../src/playback/session';
+import type { Vec3 } from '../src/solver/types';
+import { pandaKeyframes } from './fixtures/compiledPrograms';
+import { loadWasm, readRobotFile } from './helpers/wasm';
+
+let factory: SolverFactory;
+const urdf = () => readRobotFile('panda/urdf/panda.urdf');
+const DT = 1 / 60;
+const hand = (f: { state: { frames: { link: string; world: { translation: Vec3 } }[] } }) =>
+  f.state.frames.find((x) => x.link === 'panda_hand')!.world.translation;
+const dist = (a: Vec3, b: Vec3) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+
+beforeAll(async () => {
+  const api = await loadWasm();
+  factory = (config) => new api.Solver(config);
+});
+
+describe('playback session with the real solver', () => {
+  it('plays the keyframes: the hand reaches A, then B, and the run ends after Power Off settles', () => {
+    const s = new PlaybackSession(factory, urdf(), pandaKeyframes());
+    s.play();
+    const frames = [];
+    for (let i = 0; i < 60 * 5; i++) {
+      const f = s.step(DT);
+      if (!f) break;
+      frames.push(f);
+    }
+    const at = (t: number) => frames.find((f) => f.playback!.time >= t - 1e-9)!;
+    expect(at(1.1).playback!.activeStateId).toBe('a');
+    expect(dist(hand(at(1.1)), [0.45, 0.15, 0.45])).toBeLessThan(0.01);
+    expect(at(2.1).playback!.activeStateId).toBe('b');
+    expect(dist(hand(at(2.15)), [0.45, -0.15, 0.55])).toBeLessThan(0.01);
+    const log = frames.flatMap((f) => f.log).map((e) => `${e.kind}@${e.time.toFixed(3)}`);
+    expect(log).toEqual(['start@0.000', 'transition@0.200', 'transition@1.200', 'transition@2.200', 'end@2.200']);
+    // Power Off at 2.2 s, its blend 0.5 s, then one second to settle.
+    expect(frames.at(-1)!.mode).toBe('ended');
+    expect(frames.at(-1)!.playback!.time).toBeCloseTo(3.7, 1);
+    expect(s.step(DT)).toBeNull();
+    s.dispose();
+  });
+
+  it('previews a chosen state without a clock, and a goal edit reaches the running solver', () => {
+    const program = pandaKeyframes();
+    const s = new PlaybackSession(factory, urdf(), program);
+    s.preview('a');
+    let f = s.step(DT)!;
+    for (let i = 0; i < 90; i++) f = s.step(DT)!;
+    expect(f.mode).toBe('preview');
+    expect(f.playback).toBeNull();
+    expect(dist(hand(f), [0.45, 0.15, 0.45])).toBeLessThan(0.01);
+    const edited = structuredClone(program);
+    edited.states.a.goals.grip = { type: 'Translation', value: [0.4, 0.2, 0.35] };
+    s.load(urdf(), edited);
+    for (let i = 0; i < 90; i++) f = s.step(DT)!;
+    expect(dist(hand(f), [0.4, 0.2, 0.35])).toBeLessThan(0.01);
+    expect(() => s.preview('nope')).toThrow('no such state');
+    s.dispose();
+  });
+
+  it('a new objective rebuilds the solver from the current pose', () => {
+    const program = pandaKeyframes();
+    const s = new PlaybackSession(factory, urdf(), program);
+    s.preview('a');
+    let f = s.step(DT)!;
+    for (let i = 0; i < 60; i++) f = s.step(DT)!;
+    const before = hand(f);
+    const edited = structuredClone(program);
+    edited.objectives.push({ name: 'wrist', kind: 'PositionMatch', link: 'panda_link7', weight: 0, goal: { type: 'Translation', value: [0.3, 0, 0.5] } });
+    for (const st of Object.values(edited.states)) st.weights.wrist = 0;
+    expect(s.load(urdf(), edited).objectiveNames).toContain('wrist');
+    f = s.step(DT)!;
+    expect(dist(hand(f), before)).toBeLessThan(0.01); // no jump back to the home pose
+    s.dispose();
+  });
+
+  it('pause holds, step advances one frame, stop returns to preview', () => {
+    const s = new PlaybackSession(factory, urdf(), pandaKeyframes());
+    s.play();
+    s.step(DT);
+    s.pause();
+    expect(s.step(DT)).toBeNull();
+    const stepped = s.step(DT, true)!;
+    expect(stepped.playback!.time).toBeCloseTo(2 * DT, 12);
+    s.setSpeed(2);
+    s.play();
+    expect(s.step(DT)!.playback!.time).toBeCloseTo(4 * DT, 12);
+    expect(() => s.setSpeed(0)).toThrow('speed must be');
+    s.stop();
+    expect(s.step(DT)!.mode).toBe('preview');
+    expect(s.fire('x')).toEqual({ ok: false, message: '"x" was not sent: nothing is playing' });
+    s.dispose();
+  });
+});
