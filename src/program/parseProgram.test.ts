@@ -1,0 +1,72 @@
+import { describe, expect, it } from 'vitest';
+import { parseProgram, parseProgramValue } from './parseProgram';
+import { twoStateProgram } from './testPrograms';
+
+const text = (v: unknown) => JSON.stringify(v);
+
+describe('parseProgram (import)', () => {
+  it('accepts a valid program unchanged', () => {
+    const program = twoStateProgram();
+    const result = parseProgram(text(program));
+    expect(result).toEqual({ ok: true, program, migratedFrom: null });
+  });
+
+  it('reports bad JSON, a wrong format and a newer version plainly', () => {
+    const bad = parseProgram('{"format": ');
+    expect(bad.ok).toBe(false);
+    if (!bad.ok) expect(bad.issues[0]).toMatchObject({ path: '$', message: expect.stringContaining('not valid JSON') });
+    expect(parseProgramValue([])).toEqual({ ok: false, issues: [{ path: '$', message: 'a program file holds one JSON object' }] });
+    const wrong = parseProgramValue({ format: 'lively' });
+    expect(!wrong.ok && wrong.issues[0].path).toBe('$.format');
+    const newer = parseProgramValue({ ...twoStateProgram(), version: 9 });
+    expect(!newer.ok && newer.issues[0].message).toContain('newer Brio');
+  });
+
+  it('reports every problem with its JSON path and reason', () => {
+    const p = twoStateProgram() as unknown as { states: any[]; transitions: any[] };
+    p.states[1].items[0].goal.value[1] = 'x';
+    p.states[1].items[1].items[0].goal = { type: 'Scalar', value: 1 };
+    p.transitions[0].trigger.seconds = 0;
+    p.transitions[1].to = 'nowhere';
+    p.states[2].items[0].behavior.joint = '';
+    const result = parseProgram(text(p));
+    expect(result.ok).toBe(false);
+    if (result.ok) return;
+    const byPath = Object.fromEntries(result.issues.map((i) => [i.path, i.message]));
+    expect(byPath['$.states[1].items[0].goal.value[1]']).toMatch(/expected number/);
+    expect(byPath['$.transitions[0].trigger.seconds']).toMatch(/>0/);
+    expect(byPath['$.states[2].items[0].behavior.joint']).toBe('must not be empty');
+    // structural checks run once the shape is right: fix the type errors and look again
+    p.states[1].items[0].goal.value[1] = 0;
+    p.transitions[0].trigger.seconds = 1;
+    p.states[2].items[0].behavior.joint = 'panda_joint4';
+    const second = parseProgram(text(p));
+    expect(!second.ok && second.issues).toEqual([
+      { path: '$.states[1].items[1].items[0].goal.type', message: 'OrientationMatch takes a Rotation goal, not Scalar' },
+      { path: '$.transitions[1].to', message: 'no state with id "nowhere"' },
+    ]);
+  });
+
+  it('refuses duplicate ids, a second Power On, and unknown fields', () => {
+    const p = twoStateProgram() as any;
+    p.states[2].id = 'reach';
+    p.states[3].kind = 'powerOn';
+    const r = parseProgram(text(p));
+    expect(!r.ok && r.issues.map((i) => i.message)).toEqual([
+      'duplicate state id "reach"',
+      'a program needs exactly one Power On state (found 2)',
+      'no state with id "rest"',
+      'no state with id "rest"',
+    ]);
+    const extra = parseProgram(text({ ...twoStateProgram(), colour: 'red' }));
+    expect(!extra.ok && extra.issues[0]).toMatchObject({ path: '$', message: expect.stringContaining('colour') });
+  });
+
+  it('refuses a zero quaternion and a negative size', () => {
+    const p = twoStateProgram() as any;
+    p.states[1].items[1].items[0].goal.value = [0, 0, 0, 0];
+    p.environment = [{ name: 'box', frame: 'world', pose: { translation: [0, 0, 0], rotation: [0, 0, 0, 1] }, type: 'Box', size: [1, -1, 1] }];
+    const r = parseProgram(text(p));
+    expect(!r.ok && r.issues.map((i) => i.path)).toEqual(['$.environment[0].size[1]', '$.states[1].items[1].items[0].goal.value']);
+  });
+});

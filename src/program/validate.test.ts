@@ -1,0 +1,76 @@
+import { describe, expect, it } from 'vitest';
+import type { RobotInfo } from '../solver/types';
+import { twoStateProgram } from './testPrograms';
+import { sameTransition, validateProgram } from './validate';
+
+const panda: RobotInfo = {
+  name: 'panda',
+  rootLink: 'panda_link0',
+  links: ['panda_link0', 'panda_hand'],
+  joints: [
+    { name: 'panda_joint4', kind: 'revolute', parent: 'a', child: 'b', lower: -3, upper: 0, maxVelocity: 2, actuated: true, mimics: null },
+    { name: 'panda_hand_joint', kind: 'fixed', parent: 'b', child: 'panda_hand', lower: null, upper: null, maxVelocity: null, actuated: false, mimics: null },
+  ],
+  jointNames: ['panda_joint4'],
+};
+
+const codes = (issues: ReturnType<typeof validateProgram>) => issues.map((i) => i.code);
+
+describe('validateProgram', () => {
+  it('finds nothing wrong with a sound program', () => {
+    expect(validateProgram(twoStateProgram(), panda)).toEqual([]);
+  });
+
+  it('flags links and joints the robot lacks (fixed joints too), pointing at the property', () => {
+    const p = twoStateProgram();
+    p.states[1].items[0] = { ...p.states[1].items[0], behavior: { kind: 'PositionMatch', link: 'tool0' } } as never;
+    p.states[2].items[0] = { ...p.states[2].items[0], behavior: { kind: 'JointMatch', joint: 'panda_hand_joint' } } as never;
+    const issues = validateProgram(p, panda);
+    expect(issues).toEqual([
+      expect.objectContaining({ code: 'unknownLink', target: { kind: 'item', stateId: 'reach', itemId: 'reach-hand' }, message: expect.stringContaining('no link “tool0”') }),
+      expect.objectContaining({ code: 'unknownJoint', target: { kind: 'item', stateId: 'rest', itemId: 'rest-elbow' } }),
+    ]);
+    expect(validateProgram(p, null)).toEqual([]);
+  });
+
+  it('flags unreachable states, dead ends, empty states and a lost Power Off', () => {
+    const p = twoStateProgram();
+    p.transitions = p.transitions.filter((t) => t.id !== 't4' && t.id !== 't3');
+    p.states.push({ id: 'lonely', name: 'Lonely', kind: 'state', position: { x: 0, y: 0 }, items: [] });
+    const issues = validateProgram(p, panda);
+    expect(issues.map((i) => [i.code, i.target])).toEqual([
+      ['deadEnd', { kind: 'state', stateId: 'rest' }],
+      ['unreachable', { kind: 'state', stateId: 'off' }],
+      ['unreachable', { kind: 'state', stateId: 'lonely' }],
+      ['deadEnd', { kind: 'state', stateId: 'lonely' }],
+      ['emptyState', { kind: 'state', stateId: 'lonely' }],
+      ['noPowerOffPath', { kind: 'state', stateId: 'off' }],
+    ]);
+  });
+
+  it('flags bad numbers at the item or transition that holds them', () => {
+    const p = twoStateProgram();
+    const elbow = p.states[2].items[0];
+    if (elbow.type !== 'property') throw new Error('fixture changed');
+    elbow.goal = { type: 'Scalar', value: Number.NaN };
+    p.transitions[2].trigger = { type: 'timer', seconds: -1 };
+    p.transitions[0].blend = -0.5;
+    const issues = validateProgram(p, panda).filter((i) => i.code === 'invalidValue');
+    expect(issues.map((i) => i.target)).toEqual([
+      { kind: 'item', stateId: 'rest', itemId: 'rest-elbow' },
+      { kind: 'transition', transitionId: 't1' },
+      { kind: 'transition', transitionId: 't3' },
+    ]);
+    expect(issues[1].message).toContain('blend');
+  });
+
+  it('flags duplicate transitions, two transitions on one event, and transitions out of Power Off', () => {
+    const p = twoStateProgram();
+    p.transitions.push({ ...p.transitions[1], id: 't2-again' });
+    p.transitions.push({ id: 't5', from: 'reach', to: 'off', trigger: { type: 'event', label: 'person approaches' }, blend: 0 });
+    p.transitions.push({ id: 't6', from: 'off', to: 'reach', trigger: { type: 'timer', seconds: 1 }, blend: 0 });
+    expect(codes(validateProgram(p, panda))).toEqual(['leavesPowerOff', 'duplicateTransition', 'ambiguousEvent']);
+    expect(sameTransition(p.transitions[1], p.transitions[4])).toBe(true);
+    expect(sameTransition(p.transitions[0], p.transitions[2])).toBe(false);
+  });
+});

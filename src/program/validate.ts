@@ -1,0 +1,123 @@
+// Live validation of a program in the editor: every problem points at its culprit so the panel can
+// select it. Bad numbers come from the schema (one set of rules); the rest are checks of meaning.
+import type { RobotInfo } from '../solver/types';
+import { BEHAVIORS } from './behaviors';
+import { RESERVED_PREFIX } from './compile';
+import { programSchema } from './schema';
+import type { Program, Transition } from './types';
+
+export type IssueTarget =
+  | { kind: 'program' }
+  | { kind: 'state'; stateId: string }
+  | { kind: 'item'; stateId: string; itemId: string }
+  | { kind: 'transition'; transitionId: string }
+  | { kind: 'shape'; name: string };
+
+export type ProgramIssue = {
+  severity: 'error' | 'warning';
+  code: 'invalidValue' | 'unknownLink' | 'unknownJoint' | 'unreachable' | 'deadEnd' | 'noPowerOffPath' | 'emptyState' | 'duplicateTransition' | 'ambiguousEvent' | 'leavesPowerOff' | 'reservedName';
+  message: string;
+  target: IssueTarget;
+};
+
+/** Maps a schema path to the thing it is inside (an item, a state, a transition, a shape). */
+function targetOf(program: Program, path: readonly PropertyKey[]): IssueTarget {
+  const [head, a, b, c, d, e] = path;
+  if (head === 'states' && typeof a === 'number' && program.states[a]) {
+    const state = program.states[a];
+    if (b === 'items' && typeof c === 'number' && state.items[c]) {
+      const item = state.items[c];
+      const child = item.type === 'group' && d === 'items' && typeof e === 'number' ? item.items[e] : undefined;
+      return { kind: 'item', stateId: state.id, itemId: (child ?? item).id };
+    }
+    return { kind: 'state', stateId: state.id };
+  }
+  if (head === 'transitions' && typeof a === 'number' && program.transitions[a]) return { kind: 'transition', transitionId: program.transitions[a].id };
+  if (head === 'environment' && typeof a === 'number' && program.environment[a]) return { kind: 'shape', name: program.environment[a].name };
+  return { kind: 'program' };
+}
+
+function schemaIssues(program: Program): ProgramIssue[] {
+  const parsed = programSchema.safeParse(program);
+  if (parsed.success) return [];
+  return parsed.error.issues.map((i) => ({
+    severity: 'error',
+    code: 'invalidValue',
+    message: `${i.path.filter((k) => typeof k === 'string').slice(-1)[0] ?? 'value'}: ${i.message}`,
+    target: targetOf(program, i.path),
+  }));
+}
+
+function robotIssues(program: Program, robot: RobotInfo): ProgramIssue[] {
+  const links = new Set(robot.links);
+  const joints = new Set(robot.joints.filter((j) => j.kind !== 'fixed').map((j) => j.name));
+  const out: ProgramIssue[] = [];
+  for (const state of program.states)
+    for (const item of state.items)
+      for (const p of item.type === 'property' ? [item] : item.items) {
+        const params = p.behavior as unknown as Record<string, unknown>;
+        if (p.id.startsWith(RESERVED_PREFIX))
+          out.push({ severity: 'error', code: 'reservedName', message: `“${p.name}”: ids starting with ${RESERVED_PREFIX} are reserved`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+        for (const param of BEHAVIORS[p.behavior.kind].params) {
+          const value = params[param.key];
+          if (param.type === 'link' && !links.has(String(value)))
+            out.push({ severity: 'error', code: 'unknownLink', message: `“${p.name}” in ${state.name}: ${robot.name} has no link “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+          if (param.type === 'joint' && !joints.has(String(value)))
+            out.push({ severity: 'error', code: 'unknownJoint', message: `“${p.name}” in ${state.name}: ${robot.name} has no movable joint “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+        }
+      }
+  for (const shape of program.environment)
+    if (shape.frame !== 'world' && !links.has(shape.frame))
+      out.push({ severity: 'error', code: 'unknownLink', message: `shape “${shape.name}” is attached to “${shape.frame}”, which ${robot.name} lacks`, target: { kind: 'shape', name: shape.name } });
+  return out;
+}
+
+function reachable(from: string, transitions: Transition[]): Set<string> {
+  const seen = new Set([from]);
+  const queue = [from];
+  while (queue.length) {
+    const id = queue.shift()!;
+    for (const t of transitions) if (t.from === id && !seen.has(t.to)) seen.add(t.to), queue.push(t.to);
+  }
+  return seen;
+}
+
+const triggerText = (t: Transition) => (t.trigger.type === 'event' ? `event “${t.trigger.label}”` : `after ${t.trigger.seconds} s`);
+
+function graphIssues(program: Program): ProgramIssue[] {
+  const out: ProgramIssue[] = [];
+  const powerOn = program.states.find((s) => s.kind === 'powerOn');
+  const seen = powerOn ? reachable(powerOn.id, program.transitions) : new Set<string>();
+  for (const s of program.states) {
+    const outgoing = program.transitions.filter((t) => t.from === s.id);
+    const target = { kind: 'state', stateId: s.id } as const;
+    if (powerOn && !seen.has(s.id)) out.push({ severity: 'warning', code: 'unreachable', message: `${s.name} cannot be reached from Power On`, target });
+    if (s.kind === 'powerOff' && outgoing.length > 0) out.push({ severity: 'error', code: 'leavesPowerOff', message: `Power Off is final: remove the transitions leaving it`, target });
+    if (s.kind !== 'powerOff' && outgoing.length === 0) out.push({ severity: 'warning', code: 'deadEnd', message: `${s.name} has no way out (no outgoing transition)`, target });
+    if (s.kind === 'state' && s.items.length === 0) out.push({ severity: 'warning', code: 'emptyState', message: `${s.name} has no properties`, target });
+  }
+  const powerOffs = program.states.filter((s) => s.kind === 'powerOff');
+  if (powerOn && powerOffs.length > 0 && !powerOffs.some((s) => seen.has(s.id)))
+    out.push({ severity: 'warning', code: 'noPowerOffPath', message: 'Power Off cannot be reached from Power On', target: { kind: 'state', stateId: powerOffs[0].id } });
+  program.transitions.forEach((t, i) => {
+    const earlier = program.transitions.slice(0, i);
+    if (earlier.some((u) => sameTransition(u, t)))
+      out.push({ severity: 'error', code: 'duplicateTransition', message: `duplicate transition ${nameOf(program, t.from)} → ${nameOf(program, t.to)} (${triggerText(t)})`, target: { kind: 'transition', transitionId: t.id } });
+    else if (t.trigger.type === 'event' && earlier.some((u) => u.from === t.from && u.trigger.type === 'event' && u.trigger.label === (t.trigger as { label: string }).label))
+      out.push({ severity: 'warning', code: 'ambiguousEvent', message: `${nameOf(program, t.from)} has two transitions on ${triggerText(t)}; the first one wins`, target: { kind: 'transition', transitionId: t.id } });
+  });
+  return out;
+}
+
+const nameOf = (program: Program, id: string) => program.states.find((s) => s.id === id)?.name ?? id;
+
+/** Same endpoints and the same trigger: the editor refuses these. */
+export function sameTransition(a: Pick<Transition, 'from' | 'to' | 'trigger'>, b: Pick<Transition, 'from' | 'to' | 'trigger'>): boolean {
+  if (a.from !== b.from || a.to !== b.to || a.trigger.type !== b.trigger.type) return false;
+  return a.trigger.type === 'event' ? a.trigger.label === (b.trigger as { label: string }).label : a.trigger.seconds === (b.trigger as { seconds: number }).seconds;
+}
+
+/** Every problem of `program`; link and joint names are checked when the robot is known. */
+export function validateProgram(program: Program, robot: RobotInfo | null): ProgramIssue[] {
+  return [...schemaIssues(program), ...(robot ? robotIssues(program, robot) : []), ...graphIssues(program)];
+}
