@@ -1,6 +1,6 @@
 // The playback session driving the real wasm solver on the real Panda: timers, blends, live edits.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { PlaybackSession, type SolverFactory } from '../src/playback/session';
+import { PlaybackSession, type SessionFrame, type SolverFactory } from '../src/playback/session';
 import type { Vec3 } from '../src/solver/types';
 import { pandaKeyframes } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
@@ -21,7 +21,7 @@ describe('playback session with the real solver', () => {
   it('plays the keyframes: the hand reaches A, then B, and the run ends after Power Off settles', () => {
     const s = new PlaybackSession(factory, urdf(), pandaKeyframes());
     s.play();
-    const frames = [];
+    const frames: SessionFrame[] = [];
     for (let i = 0; i < 60 * 5; i++) {
       const f = s.step(DT);
       if (!f) break;

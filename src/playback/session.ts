@@ -170,16 +170,25 @@ export class PlaybackSession {
     const state = this.solver.solve(input);
     this.pendingShapes = [];
     this.lastState = state;
-    const log = this.runtime ? this.runtime.log.slice(this.reported) : [];
-    this.reported += log.length;
     return {
       state,
       solverTime: this.solverTime,
       mode: this.mode,
       previewStateId: this.previewStateId,
-      playback: this.runtime?.snapshot() ?? null,
-      log,
+      playback: this.snapshot(),
+      log: this.takeLog(),
     };
+  }
+
+  snapshot(): RuntimeSnapshot | null {
+    return this.runtime?.snapshot() ?? null;
+  }
+
+  /** The run's log entries not taken before. */
+  takeLog(): PlaybackLogEntry[] {
+    const log = this.runtime ? this.runtime.log.slice(this.reported) : [];
+    this.reported += log.length;
+    return log;
   }
 
   dispose() {

@@ -1,12 +1,26 @@
 // The only code that posts to the solver worker. Maps request ids to promises, keeps at most one
-// solve in flight (newer solves replace a waiting one: latest wins, stale frames are dropped), and
-// turns a dead or crashed worker into a clear error, respawning it on the next request.
-import { SolverRequestError, type FromSolver, type SolverErrorData, type ToSolver } from './protocol';
+// request of each latest-wins kind waiting (solves, program loads: stale ones resolve to null), hands
+// the worker loop's frames to `onFrame`, and turns a dead or crashed worker into a clear error,
+// respawning it (and reloading the solver or program) on the next request.
+import type { CompiledProgram } from '../program/types';
+import { LatestOnly } from './latestOnly';
+import {
+  SolverRequestError,
+  type FromSolver,
+  type LoopFrame,
+  type PlaybackCommand,
+  type SessionStatus,
+  type SolverErrorData,
+  type ToSolver,
+} from './protocol';
 import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
+import type { FireResult } from '../playback/runtime';
 
 type Pending = { resolve: (m: FromSolver) => void; reject: (e: SolverRequestError) => void };
 type DistributiveOmit<T, K extends keyof T> = T extends unknown ? Omit<T, K> : never;
 export type Solved = { state: SolverState; solveMs: number };
+export type ProgramLoaded = { robot: RobotInfo; objectiveNames: string[]; status: SessionStatus };
+export type Controlled = { status: SessionStatus; fired?: FireResult };
 
 const defaultWorker = () => new Worker(new URL('./solver.worker.ts', import.meta.url), { type: 'module' });
 
@@ -15,12 +29,18 @@ export class SolverClient {
   private nextId = 1;
   private pending = new Map<number, Pending>();
   private config: SolverConfig | null = null;
+  private program: { urdf: string; program: CompiledProgram } | null = null;
   private needsRecreate = false;
-  private solveInFlight = false;
-  private waitingSolve: { input: SolveInput; resolve: (r: Solved | null) => void; reject: (e: unknown) => void } | null = null;
+  private needsReload = false;
+  private readonly solves = new LatestOnly((input: SolveInput) => this.runSolve(input));
+  private readonly loads = new LatestOnly((p: { urdf: string; program: CompiledProgram }) => this.runLoad(p));
   private readonly makeWorker: () => Worker;
   /** Called with every worker-level failure (load error, crash), for the UI to show. */
   onWorkerError: (e: SolverErrorData) => void = () => {};
+  /** Every frame the worker's fixed-rate loop solves. */
+  onFrame: (frame: LoopFrame) => void = () => {};
+  /** The loop stopped on a solve error (it restarts with the next load or command). */
+  onLoopError: (e: SolverErrorData) => void = () => {};
 
   constructor(makeWorker: () => Worker = defaultWorker) {
     this.makeWorker = makeWorker;
@@ -42,6 +62,7 @@ export class SolverClient {
     this.worker?.terminate();
     this.worker = null;
     this.needsRecreate = this.config !== null;
+    this.needsReload = this.program !== null;
     for (const p of this.pending.values()) p.reject(new SolverRequestError(error));
     this.pending.clear();
     this.onWorkerError(error);
@@ -49,6 +70,11 @@ export class SolverClient {
 
   private receive(msg: FromSolver) {
     if (msg.type === 'ready') return;
+    if (msg.type === 'frame') return this.onFrame(msg.frame);
+    if (msg.type === 'loopFailed') {
+      if (msg.error.kind === 'panic') return this.lose(msg.error);
+      return this.onLoopError(msg.error);
+    }
     const p = this.pending.get(msg.id);
     if (msg.type === 'failed' && msg.error.kind === 'panic') {
       this.pending.delete(msg.id);
@@ -75,10 +101,15 @@ export class SolverClient {
     });
   }
 
-  /** Builds (or replaces) the solver. Rejects with a typed error for a bad URDF or objective. */
+  private async expect<T extends FromSolver['type']>(msg: DistributiveOmit<ToSolver, 'id'>, type: T): Promise<Extract<FromSolver, { type: T }>> {
+    const reply = await this.request(msg);
+    if (reply.type !== type) throw new Error(`unexpected reply ${reply.type} to ${msg.type}`);
+    return reply as Extract<FromSolver, { type: T }>;
+  }
+
+  /** Builds (or replaces) the one-shot solver. Rejects with a typed error for a bad URDF or objective. */
   async createSolver(config: SolverConfig): Promise<{ robot: RobotInfo; objectiveNames: string[] }> {
-    const msg = await this.request({ type: 'createSolver', config });
-    if (msg.type !== 'solverCreated') throw new Error(`unexpected reply ${msg.type}`);
+    const msg = await this.expect({ type: 'createSolver', config }, 'solverCreated');
     this.config = config;
     this.needsRecreate = false;
     return { robot: msg.robot, objectiveNames: msg.objectiveNames };
@@ -86,45 +117,47 @@ export class SolverClient {
 
   /** Describes a URDF using the solver's own parser (for live validation). */
   async inspectUrdf(urdf: string): Promise<RobotInfo> {
-    const msg = await this.request({ type: 'inspectUrdf', urdf });
-    if (msg.type !== 'urdfInspected') throw new Error(`unexpected reply ${msg.type}`);
-    return msg.robot;
+    return (await this.expect({ type: 'inspectUrdf', urdf }, 'urdfInspected')).robot;
+  }
+
+  /** Solves one frame on the one-shot solver; a newer call replaces a waiting one (which resolves to null). */
+  solve(input: SolveInput): Promise<Solved | null> {
+    return this.solves.run(input);
+  }
+
+  private async runSolve(input: SolveInput): Promise<Solved> {
+    if (this.needsRecreate && this.config) await this.createSolver(this.config);
+    const msg = await this.expect({ type: 'solve', input }, 'solved');
+    return { state: msg.state, solveMs: msg.solveMs };
   }
 
   /**
-   * Solves one frame. If a solve is already running, this one waits; a newer call replaces it and
-   * the replaced call resolves to `null` (dropped as stale).
+   * Loads (or, after an edit, updates) the program the worker's loop plays; frames arrive on
+   * `onFrame`. A newer call replaces a waiting one (which resolves to null).
    */
-  solve(input: SolveInput): Promise<Solved | null> {
-    if (this.solveInFlight) {
-      this.waitingSolve?.resolve(null);
-      return new Promise((resolve, reject) => {
-        this.waitingSolve = { input, resolve, reject };
-      });
-    }
-    return this.runSolve(input);
+  loadProgram(urdf: string, program: CompiledProgram): Promise<ProgramLoaded | null> {
+    return this.loads.run({ urdf, program });
   }
 
-  private async runSolve(input: SolveInput): Promise<Solved | null> {
-    this.solveInFlight = true;
-    try {
-      if (this.needsRecreate && this.config) await this.createSolver(this.config);
-      const msg = await this.request({ type: 'solve', input });
-      if (msg.type !== 'solved') throw new Error(`unexpected reply ${msg.type}`);
-      return { state: msg.state, solveMs: msg.solveMs };
-    } finally {
-      this.solveInFlight = false;
-      const next = this.waitingSolve;
-      this.waitingSolve = null;
-      if (next) this.runSolve(next.input).then(next.resolve, next.reject);
-    }
+  private async runLoad(p: { urdf: string; program: CompiledProgram }): Promise<ProgramLoaded> {
+    const msg = await this.expect({ type: 'loadProgram', ...p }, 'programLoaded');
+    this.program = p;
+    this.needsReload = false;
+    return { robot: msg.robot, objectiveNames: msg.objectiveNames, status: msg.status };
+  }
+
+  /** Play, pause, stop, step, speed, rate, preview a state, or fire a simulated event. */
+  async control(command: PlaybackCommand): Promise<Controlled> {
+    if (this.needsReload && this.program) await this.runLoad(this.program);
+    const msg = await this.expect({ type: 'control', command }, 'controlled');
+    return { status: msg.status, ...(msg.fired ? { fired: msg.fired } : {}) };
   }
 
   dispose() {
     this.worker?.terminate();
     this.worker = null;
-    this.waitingSolve?.resolve(null);
-    this.waitingSolve = null;
+    this.solves.drop();
+    this.loads.drop();
     for (const p of this.pending.values()) p.reject(new SolverRequestError({ kind: 'workerLost', message: 'the solver was closed' }));
     this.pending.clear();
   }

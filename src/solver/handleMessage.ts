@@ -1,6 +1,8 @@
 // The worker's logic as a pure function of (message, wasm API), so tests can drive it in Node with
 // the real wasm build and no Worker.
+import type { LoopClock } from './fixedRateLoop';
 import { assertNever, SOLVER_PROTOCOL_VERSION, toSolverError, type FromSolver, type ToSolver } from './protocol';
+import { createSessionHost } from './sessionHost';
 import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
 
 /** The part of the generated `brio_wasm.js` module the worker uses. */
@@ -18,13 +20,22 @@ export type WasmSolver = {
 
 export type Post = (msg: FromSolver) => void;
 
-/** Creates the message handler. It owns at most one solver; a new `createSolver` replaces it. */
-export function createHandler(api: WasmApi, now: () => number = () => performance.now()) {
+/**
+ * Creates the message handler. It owns at most one one-shot solver (`createSolver` / `solve`, the
+ * Develop-level API; a new `createSolver` replaces it) and the playback session with its
+ * fixed-rate loop (`loadProgram` / `control`, see sessionHost.ts).
+ */
+export function createHandler(api: WasmApi, now: () => number = () => performance.now(), clock?: LoopClock) {
   let solver: WasmSolver | null = null;
+  const host = createSessionHost(api, clock);
 
   const handle = (msg: ToSolver, post: Post): void => {
     try {
       switch (msg.type) {
+        case 'loadProgram':
+        case 'control':
+          host.handle(msg, post);
+          return;
         case 'createSolver': {
           const next = new api.Solver(msg.config);
           solver?.free();
@@ -53,5 +64,5 @@ export function createHandler(api: WasmApi, now: () => number = () => performanc
     }
   };
 
-  return { handle, ready: (): FromSolver => ({ type: 'ready', protocolVersion: SOLVER_PROTOCOL_VERSION, solverVersion: api.version() }) };
+  return { handle, dispose: host.dispose, ready: (): FromSolver => ({ type: 'ready', protocolVersion: SOLVER_PROTOCOL_VERSION, solverVersion: api.version() }) };
 }

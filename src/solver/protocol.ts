@@ -2,9 +2,48 @@
 // responses past tense; every request carries an `id` that its response echoes.
 // Conventions: metres, radians, seconds; quaternions [x, y, z, w]; robot base frame, Z up;
 // joint vectors in the order of `RobotInfo.jointNames`. Errors are data: { kind, message }.
+import type { CompiledProgram } from '../program/types';
+import type { FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
+import type { SessionMode } from '../playback/session';
 import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
 
-export const SOLVER_PROTOCOL_VERSION = 1;
+export const SOLVER_PROTOCOL_VERSION = 2;
+
+/** The worker's solve loop runs at this rate unless told otherwise (solves per second). */
+export const DEFAULT_SOLVE_RATE = 60;
+
+/** Commands to the playback session hosted in the worker. */
+export type PlaybackCommand =
+  | { type: 'preview'; stateId: string | null }
+  | { type: 'play' }
+  | { type: 'pause' }
+  | { type: 'stop' }
+  /** One fixed step of playback while paused. */
+  | { type: 'step' }
+  | { type: 'speed'; speed: number }
+  | { type: 'fire'; label: string }
+  | { type: 'rate'; hz: number };
+
+/** Where the session is; sent with every frame and in reply to every command. */
+export type SessionStatus = {
+  mode: SessionMode;
+  previewStateId: string | null;
+  speed: number;
+  rate: number;
+  playback: RuntimeSnapshot | null;
+  /** Log entries not reported before. */
+  log: PlaybackLogEntry[];
+};
+
+/** One solved frame from the worker's fixed-rate loop. */
+export type LoopFrame = {
+  state: SolverState;
+  solveMs: number;
+  solverTime: number;
+  status: SessionStatus;
+  /** Set when this solve took longer than the loop's period or steps had to be skipped to keep time. */
+  overrun: { budgetMs: number; solveMs: number; droppedSteps: number } | null;
+};
 
 /** Mirrors `SolverError::kind` in Rust, plus the failures only the JS side can see. */
 export const SOLVER_ERROR_KINDS = [
@@ -31,14 +70,22 @@ export type SolverErrorData = { kind: SolverErrorKind; message: string };
 export type ToSolver =
   | { type: 'createSolver'; id: number; config: SolverConfig }
   | { type: 'solve'; id: number; input: SolveInput }
-  | { type: 'inspectUrdf'; id: number; urdf: string };
+  | { type: 'inspectUrdf'; id: number; urdf: string }
+  /** Builds the playback session (or updates it after an edit) and starts the solve loop. */
+  | { type: 'loadProgram'; id: number; urdf: string; program: CompiledProgram }
+  | { type: 'control'; id: number; command: PlaybackCommand };
 
 export type FromSolver =
   | { type: 'ready'; protocolVersion: number; solverVersion: string }
   | { type: 'solverCreated'; id: number; robot: RobotInfo; objectiveNames: string[] }
   | { type: 'solved'; id: number; state: SolverState; solveMs: number }
   | { type: 'urdfInspected'; id: number; robot: RobotInfo }
-  | { type: 'failed'; id: number; error: SolverErrorData };
+  | { type: 'failed'; id: number; error: SolverErrorData }
+  | { type: 'programLoaded'; id: number; robot: RobotInfo; objectiveNames: string[]; status: SessionStatus }
+  | { type: 'controlled'; id: number; status: SessionStatus; fired?: FireResult }
+  | { type: 'frame'; frame: LoopFrame }
+  /** The loop stopped on an error; it restarts on the next loadProgram or command. */
+  | { type: 'loopFailed'; error: SolverErrorData };
 
 export function isSolverErrorKind(kind: unknown): kind is SolverErrorKind {
   return typeof kind === 'string' && (SOLVER_ERROR_KINDS as readonly string[]).includes(kind);

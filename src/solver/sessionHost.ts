@@ -1,0 +1,96 @@
+// Hosts the playback session inside the worker: builds it from `loadProgram`, runs the fixed-rate
+// solve loop, applies commands at once (the loop always solves the latest state of things; nothing
+// queues) and posts one `frame` per solve.
+import { PlaybackSession } from '../playback/session';
+import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
+import type { WasmApi } from './handleMessage';
+import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
+
+type Post = (msg: FromSolver) => void;
+
+export function createSessionHost(api: WasmApi, clock: LoopClock = realClock) {
+  let session: PlaybackSession | null = null;
+  let post: Post = () => {};
+  const loop = new FixedRateLoop((dt, dropped) => tick(dt, dropped), DEFAULT_SOLVE_RATE, clock);
+
+  const status = (s: PlaybackSession): SessionStatus => ({
+    mode: s.mode,
+    previewStateId: s.previewStateId,
+    speed: s.speed,
+    rate: loop.rate,
+    playback: s.snapshot(),
+    log: s.takeLog(),
+  });
+
+  function tick(dt: number, dropped: number, force = false) {
+    if (!session) return;
+    const t0 = clock.now();
+    let frame;
+    try {
+      frame = session.step(dt, force);
+    } catch (e) {
+      loop.stop();
+      post({ type: 'loopFailed', error: toSolverError(e) });
+      return;
+    }
+    if (!frame) return;
+    const solveMs = clock.now() - t0;
+    const budgetMs = loop.periodMs;
+    post({
+      type: 'frame',
+      frame: {
+        state: frame.state,
+        solveMs,
+        solverTime: frame.solverTime,
+        status: { mode: frame.mode, previewStateId: frame.previewStateId, speed: session.speed, rate: loop.rate, playback: frame.playback, log: frame.log },
+        overrun: solveMs > budgetMs || dropped > 0 ? { budgetMs, solveMs, droppedSteps: dropped } : null,
+      },
+    });
+  }
+
+  function command(s: PlaybackSession, c: PlaybackCommand) {
+    switch (c.type) {
+      case 'preview': return s.preview(c.stateId);
+      case 'play': return s.play();
+      case 'pause': return s.pause();
+      case 'stop': return s.stop();
+      case 'speed': return s.setSpeed(c.speed);
+      case 'rate': return loop.setRate(c.hz);
+      case 'step':
+        if (s.mode === 'preview') s.play(); // Step from a stop starts a run at Power On, paused
+        s.pause();
+        return tick(1 / loop.rate, 0, true);
+      case 'fire': return s.fire(c.label);
+    }
+  }
+
+  /** Handles the session's messages; returns false for messages that are not its own. */
+  function handle(msg: ToSolver, postTo: Post): boolean {
+    post = postTo;
+    if (msg.type === 'loadProgram') {
+      const loaded = session ? session.load(msg.urdf, msg.program) : (session = new PlaybackSession((config) => new api.Solver(config), msg.urdf, msg.program)).robot();
+      loop.start();
+      post({ type: 'programLoaded', id: msg.id, ...loaded, status: status(session) });
+      return true;
+    }
+    if (msg.type === 'control') {
+      if (!session) {
+        post({ type: 'failed', id: msg.id, error: { kind: 'noSolver', message: 'no program loaded: load one before playing it' } });
+        return true;
+      }
+      const result = command(session, msg.command);
+      if (!loop.running) loop.start();
+      const fired = msg.command.type === 'fire' ? (result as ReturnType<PlaybackSession['fire']>) : undefined;
+      post({ type: 'controlled', id: msg.id, status: status(session), ...(fired ? { fired } : {}) });
+      return true;
+    }
+    return false;
+  }
+
+  const dispose = () => {
+    loop.stop();
+    session?.dispose();
+    session = null;
+  };
+  return { handle, dispose };
+}
