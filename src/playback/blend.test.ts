@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Goal, Quat } from '../solver/types';
-import { blendProgress, mixTargets, type Targets } from './blend';
+import { blendProgress, mixTargets, sharedPairs, type Targets } from './blend';
 import { interpolateGoal, slerp, smoothstep } from './interpolate';
 
 const angle = (a: Quat, b: Quat) => 2 * Math.acos(Math.min(1, Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])));
@@ -56,5 +56,21 @@ describe('blending math', () => {
       goals: { shared: { type: 'Scalar', value: 0.5 }, leaving: { type: 'Scalar', value: 5 }, arriving: { type: 'Scalar', value: 9 } },
     });
     expect(mixTargets(from, to, 1)).toBe(to);
+  });
+});
+
+describe('shared properties across states', () => {
+  const identity = (name: string) => ({ reachA: 'hand', reachB: 'hand', headA: 'head' })[name];
+  it('pairs objectives doing the same thing and slides their goal from one state to the next', () => {
+    const from: Targets = { weights: { reachA: 50, reachB: 0, headA: 10 }, goals: { reachA: { type: 'Scalar', value: 0 }, headA: { type: 'Scalar', value: 3 } } };
+    const to: Targets = { weights: { reachA: 0, reachB: 50, headA: 0 }, goals: { reachB: { type: 'Scalar', value: 1 } } };
+    const pairs = sharedPairs(from, to, identity);
+    expect(pairs).toEqual([['reachB', 'reachA']]);
+    const mid = mixTargets(from, to, 0.5, pairs);
+    expect(mid.goals.reachA).toEqual({ type: 'Scalar', value: 0.5 });
+    expect(mid.goals.reachB).toEqual({ type: 'Scalar', value: 0.5 });
+    expect(mid.weights).toEqual({ reachA: 25, reachB: 25, headA: 5 });
+    expect(mixTargets(from, to, 0, pairs).goals.reachB).toEqual({ type: 'Scalar', value: 0 });
+    expect(mixTargets(from, to, 1, pairs)).toBe(to);
   });
 });

@@ -6,7 +6,7 @@
 // state's event transition with that label — or is reported as rejected, never silently ignored.
 // Entering a Power Off state ends the run: no more transitions, the blend into it still plays out.
 import type { CompiledProgram, CompiledState, Transition, Trigger } from '../program/types';
-import { blendProgress, mixTargets, stateTargets, type Blend, type Targets } from './blend';
+import { blendProgress, mixTargets, sharedPairs, stateTargets, type Blend, type Targets } from './blend';
 
 export type PlaybackLogEntry =
   | { time: number; kind: 'start'; stateId: string }
@@ -52,6 +52,7 @@ export function checkProgram(program: CompiledProgram): void {
 
 export class PlaybackRuntime {
   private program: CompiledProgram;
+  private identities = new Map<string, string>();
   time: number;
   activeStateId: string;
   enteredAt: number;
@@ -62,6 +63,7 @@ export class PlaybackRuntime {
   constructor(program: CompiledProgram, startTime = 0) {
     checkProgram(program);
     this.program = program;
+    this.indexIdentities();
     this.time = startTime;
     this.activeStateId = program.initialStateId;
     this.enteredAt = startTime;
@@ -78,6 +80,12 @@ export class PlaybackRuntime {
     checkProgram(program);
     if (!program.states[this.activeStateId]) throw new PlaybackError(`the active state "${this.activeStateId}" was removed from the program`);
     this.program = program;
+    this.indexIdentities();
+  }
+
+  /** What an objective does, without its name, weight or goal: equal identities are "the same property". */
+  private indexIdentities() {
+    this.identities = new Map(this.program.objectives.map(({ name, weight: _w, goal: _g, ...rest }) => [name, JSON.stringify(rest)]));
   }
 
   /** The active state's timed transitions, soonest first (ties in program order). */
@@ -157,12 +165,13 @@ export class PlaybackRuntime {
 
   private targetsAt(time: number): Targets {
     const to = stateTargets(this.activeState());
-    return this.blend ? mixTargets(this.blend.from, to, blendProgress(this.blend, time)) : to;
+    return this.blend ? mixTargets(this.blend.from, to, blendProgress(this.blend, time), this.blend.pairs) : to;
   }
 
   private enter(transition: Transition, at: number) {
     const from = this.targetsAt(at);
-    this.blend = { from, fromStateId: this.activeStateId, toStateId: transition.to, start: at, duration: transition.blend };
+    const pairs = sharedPairs(from, stateTargets(this.program.states[transition.to]), (n) => this.identities.get(n));
+    this.blend = { from, pairs, fromStateId: this.activeStateId, toStateId: transition.to, start: at, duration: transition.blend };
     this.log.push({ time: at, kind: 'transition', transitionId: transition.id, from: transition.from, to: transition.to, trigger: transition.trigger });
     this.activeStateId = transition.to;
     this.enteredAt = at;
