@@ -1,0 +1,24 @@
+// Never lose work: restore the autosaved program at start-up, then save it on every change.
+import { readAutosave, writeAutosave, type KeyValueStorage } from './programLibrary';
+import { useProgramStore } from './programStore';
+import { useUiStore } from './uiStore';
+
+/** Restores the last session's program (not undoable: it is where this session starts). */
+export function restoreAutosave(storage: KeyValueStorage): void {
+  const { save, issues } = readAutosave(storage);
+  if (save) useProgramStore.setState({ program: save.program, docName: save.docName, past: [], future: [] });
+  if (issues.length > 0)
+    useUiStore.getState().notify(`The autosaved program could not be read (${issues[0].path}: ${issues[0].message}); it is kept aside and a new program was started.`, 'error');
+}
+
+/** Writes the program on every change; returns the unsubscribe function. */
+export function startAutosave(storage: KeyValueStorage): () => void {
+  return useProgramStore.subscribe((state, prev) => {
+    if (state.program === prev.program && state.docName === prev.docName) return;
+    try {
+      writeAutosave(storage, { program: state.program, docName: state.docName });
+    } catch (e) {
+      useUiStore.getState().notify(`Autosave failed: ${(e as Error).message}. Export the program to keep it.`, 'error');
+    }
+  });
+}

@@ -1,0 +1,50 @@
+import { describe, expect, it } from 'vitest';
+import { newProgram } from '../program/newProgram';
+import { AUTOSAVE_KEY, BROKEN_AUTOSAVE_KEY, deleteFromLibrary, listLibrary, readAutosave, saveToLibrary, writeAutosave, type KeyValueStorage } from './programLibrary';
+
+/** A real key-value store with localStorage's contract (Node has no localStorage). */
+class MemoryStorage implements KeyValueStorage {
+  private map = new Map<string, string>();
+  getItem(key: string) {
+    return this.map.get(key) ?? null;
+  }
+  setItem(key: string, value: string) {
+    this.map.set(key, String(value));
+  }
+  removeItem(key: string) {
+    this.map.delete(key);
+  }
+}
+
+describe('program library', () => {
+  it('round-trips the autosave', () => {
+    const storage = new MemoryStorage();
+    expect(readAutosave(storage)).toEqual({ save: null, issues: [] });
+    const program = newProgram({ preset: 'panda' }, 'Mine');
+    writeAutosave(storage, { program, docName: 'Mine' });
+    expect(readAutosave(storage)).toEqual({ save: { program, docName: 'Mine' }, issues: [] });
+  });
+
+  it('moves an unreadable autosave aside and reports why', () => {
+    const storage = new MemoryStorage();
+    storage.setItem(AUTOSAVE_KEY, JSON.stringify({ program: { format: 'brio.program', version: 1 } }));
+    const r = readAutosave(storage);
+    expect(r.save).toBeNull();
+    expect(r.issues.length).toBeGreaterThan(0);
+    expect(storage.getItem(BROKEN_AUTOSAVE_KEY)).toContain('brio.program');
+  });
+
+  it('saves, lists newest first, reports broken entries, and deletes', () => {
+    const storage = new MemoryStorage();
+    saveToLibrary(storage, 'A', newProgram(undefined, 'A'), new Date('2024-01-01'));
+    saveToLibrary(storage, 'B', newProgram(undefined, 'B'), new Date('2024-02-01'));
+    const raw = JSON.parse(storage.getItem('brio.library')!);
+    raw.C = { savedAt: 'x', program: { nope: true } };
+    storage.setItem('brio.library', JSON.stringify(raw));
+    const list = listLibrary(storage);
+    expect(list.entries.map((e) => e.name)).toEqual(['B', 'A']);
+    expect(list.unreadable.map((u) => u.name)).toEqual(['C']);
+    deleteFromLibrary(storage, 'B');
+    expect(listLibrary(storage).entries.map((e) => e.name)).toEqual(['A']);
+  });
+});

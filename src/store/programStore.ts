@@ -1,0 +1,70 @@
+// The program being edited, with undo/redo over every edit. Edits are the pure functions of
+// src/program/*Edits.ts; a refused edit changes nothing and shows its reason as a notice.
+import { create } from 'zustand';
+import { newProgram } from '../program/newProgram';
+import { isRefusal, type EditResult } from '../program/stateEdits';
+import type { Program, ProgramRobot } from '../program/types';
+import { useUiStore } from './uiStore';
+
+export const HISTORY_LIMIT = 200;
+/** Edits with the same key within this many ms merge into one undo step (typing, dragging a slider). */
+export const COALESCE_MS = 1000;
+
+export type ProgramStore = {
+  program: Program;
+  past: Program[];
+  future: Program[];
+  /** The name the program is saved under in the local library (null: never saved). */
+  docName: string | null;
+  lastEdit: { key: string; at: number } | null;
+  /** Applies an edit's result: a new program is committed (undoable), a refusal is shown. */
+  apply: (result: EditResult, key?: string) => boolean;
+  /** Replaces the whole program (New, Open, Import, example); undoable. */
+  replace: (program: Program, docName: string | null) => void;
+  setDocName: (docName: string | null) => void;
+  setRobot: (robot: ProgramRobot) => void;
+  setName: (name: string) => void;
+  undo: () => void;
+  redo: () => void;
+};
+
+export const useProgramStore = create<ProgramStore>()((set, get) => ({
+  program: newProgram(),
+  past: [],
+  future: [],
+  docName: null,
+  lastEdit: null,
+  apply: (result, key) => {
+    if (isRefusal(result)) {
+      useUiStore.getState().notify(result.refused, 'error');
+      return false;
+    }
+    const { program, past, lastEdit } = get();
+    if (result === program) return true;
+    const now = Date.now();
+    const merge = key !== undefined && lastEdit?.key === key && now - lastEdit.at < COALESCE_MS && past.length > 0;
+    set({ program: result, past: merge ? past : [...past, program].slice(-HISTORY_LIMIT), future: [], lastEdit: key ? { key, at: now } : null });
+    return true;
+  },
+  replace: (program, docName) => {
+    get().apply(program);
+    set({ docName });
+  },
+  setDocName: (docName) => set({ docName }),
+  setRobot: (robot) => get().apply({ ...get().program, robot }),
+  setName: (name) => get().apply({ ...get().program, name }, 'program-name'),
+  undo: () => {
+    const { past, program, future } = get();
+    if (past.length === 0) return;
+    set({ program: past[past.length - 1], past: past.slice(0, -1), future: [program, ...future], lastEdit: null });
+  },
+  redo: () => {
+    const { past, program, future } = get();
+    if (future.length === 0) return;
+    set({ program: future[0], past: [...past, program], future: future.slice(1), lastEdit: null });
+  },
+}));
+
+export const selectProgram = (s: ProgramStore) => s.program;
+export const selectCanUndo = (s: ProgramStore) => s.past.length > 0;
+export const selectCanRedo = (s: ProgramStore) => s.future.length > 0;
