@@ -1,6 +1,8 @@
 // URDF text before it reaches a parser: decoding bytes, repairing known exporter quirks, and
 // pointing an error message at the line it is about. Pure functions (browser, Node, set-up).
 
+import { findJointCycle, findUnbalancedTag, type Finding } from './urdfDiagnose';
+
 export type TextPosition = { line: number; column: number };
 
 /** Thrown for bytes that are not a URDF's text. */
@@ -11,21 +13,25 @@ export class UrdfTextError extends Error {
   }
 }
 
+/** Offset of the first byte that breaks UTF-8, or -1 when all of `bytes` is valid UTF-8. */
+export function firstInvalidUtf8(bytes: Uint8Array): number {
+  for (let i = 0; i < bytes.length; ) {
+    const b = bytes[i];
+    const extra = b < 0x80 ? 0 : b >= 0xc2 && b < 0xe0 ? 1 : b >= 0xe0 && b < 0xf0 ? 2 : b >= 0xf0 && b < 0xf5 ? 3 : -1;
+    if (extra < 0 || i + extra >= bytes.length + (extra ? 0 : 1)) return i;
+    for (let k = 1; k <= extra; k++) if ((bytes[i + k] & 0xc0) !== 0x80) return i;
+    i += extra + 1;
+  }
+  return -1;
+}
+
 /** Decodes a URDF file's bytes as UTF-8, refusing (with the byte offset) anything that is not. */
 export function decodeUrdfBytes(bytes: Uint8Array, fileName = 'the file'): string {
-  try {
-    return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
-  } catch {
-    let at = 0;
-    for (; at < bytes.length; at++) {
-      try {
-        new TextDecoder('utf-8', { fatal: true }).decode(bytes.subarray(0, at + 1), { stream: true });
-      } catch {
-        break;
-      }
-    }
-    throw new UrdfTextError(`${fileName} is not UTF-8 text (invalid byte 0x${bytes[at]?.toString(16).padStart(2, '0') ?? '??'} at offset ${at}); save it as UTF-8`);
+  const bad = firstInvalidUtf8(bytes);
+  if (bad >= 0) {
+    throw new UrdfTextError(`${fileName} is not UTF-8 text (invalid byte 0x${bytes[bad].toString(16).padStart(2, '0')} at offset ${bad}); save it as UTF-8`);
   }
+  return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
 }
 
 const PREFIXED_ATTRIBUTE = /\s([A-Za-z_][\w.-]*):([\w.-]+)\s*=\s*("[^"]*"|'[^']*')/g;
@@ -89,9 +95,24 @@ export function locateUrdfError(text: string, message: string): TextPosition | n
   return null;
 }
 
-/** The error message with "(line N)" appended when the text shows where it is and the message does not say. */
-export function withLine(text: string, message: string): { message: string; position: TextPosition | null } {
+/** Writes absurdly long numbers (e.g. 1e300 printed in full) in exponent form. */
+export function shortenNumbers(message: string): string {
+  return message.replace(/-?\d{16,}(\.\d+)?/g, (n) => Number(n).toExponential(3).replace(/\.?0+e/, 'e'));
+}
+
+/**
+ * The parser's message made specific: "line N: …" in front when we can tell where (the parser's own
+ * position, the element it names, the first badly nested tag, the joint closing a cycle), and what
+ * we found appended.
+ */
+export function withLine(text: string, raw: string): { message: string; position: TextPosition | null } {
+  const message = shortenNumbers(raw);
+  if (/line:?\s*\d+/i.test(message)) return { message, position: locateUrdfError(text, message) };
+  let finding: Finding | null = null;
+  if (/nest|mismatch|unclosed|unexpected end|end of (file|stream)|closing tag/i.test(message)) finding = findUnbalancedTag(text);
+  else if (/cycle/i.test(message)) finding = findJointCycle(text);
+  else if (/no links|empty/i.test(message) && /<robot\b/.test(text)) finding = { position: positionOf(text, text.search(/<robot\b/)), detail: 'add a <link> inside <robot>' };
+  if (finding) return { message: `line ${finding.position.line}: ${message} (${finding.detail})`, position: finding.position };
   const position = locateUrdfError(text, message);
-  if (!position || /line:?\s*\d+/i.test(message)) return { message, position };
-  return { message: `line ${position.line}: ${message}`, position };
+  return { message: position ? `line ${position.line}: ${message}` : message, position };
 }

@@ -1,0 +1,97 @@
+// Turns what a program names (a preset id, or an embedded URDF) into a loaded robot: URDF text,
+// the solver's description of it, where its meshes are, and its generated collision shapes. Pure
+// of React and of the worker (both are passed in), so Node tests drive it with the real wasm.
+import type { ProgramRobot } from '../program/types';
+import type { RobotInfo, ShapeSpec } from '../solver/types';
+import { findPreset, presetCollisionUrl, presetResolver, presetUrdfUrl } from './catalog';
+import { linkCollisionShapes } from './collision/linkShapes';
+import { fileSetResolver, servedResolver, type MeshResolver } from './meshUri';
+import { stripUndeclaredPrefixedAttributes, withLine, type TextPosition } from './urdfText';
+
+export type LoadedRobot = {
+  /** What was asked for (stored in the program). */
+  source: ProgramRobot;
+  name: string;
+  presetId: string | null;
+  urdf: string;
+  info: RobotInfo;
+  resolveMesh: MeshResolver;
+  /** 'primitives': draw fitted shapes instead of meshes (not installed). */
+  visuals: 'meshes' | 'primitives';
+  /** Collision shapes beyond the URDF's primitives (hulls of mesh collisions, fitted shapes). */
+  linkShapes: ShapeSpec[];
+  /** Things that loaded but not as written (stripped attributes, unusable collision meshes). */
+  notices: string[];
+};
+
+/** A robot that could not be loaded; `position` points into the URDF text when known. */
+export class RobotLoadError extends Error {
+  readonly kind: 'invalidUrdf' | 'emptyRobot' | 'unsupportedJoint' | 'invalidInput';
+  readonly position: TextPosition | null;
+  constructor(kind: RobotLoadError['kind'], message: string, position: TextPosition | null = null) {
+    super(message);
+    this.name = 'RobotLoadError';
+    this.kind = kind;
+    this.position = position;
+  }
+}
+
+export type RobotLoadDeps = {
+  fetchBytes: (url: string) => Promise<ArrayBuffer>;
+  /** The solver's own parser (the worker's `inspectUrdf`); throws `{ kind, message }`-like errors. */
+  inspect: (urdf: string) => Promise<RobotInfo>;
+  /** Mesh files the user loaded with the URDF (path → URL), if any. */
+  userFiles?: Map<string, string>;
+};
+
+const KINDS = ['invalidUrdf', 'emptyRobot', 'unsupportedJoint'] as const;
+
+/** Runs the solver's parser on `urdf`, turning its error into a RobotLoadError with a line number. */
+export async function inspectWithLines(urdf: string, inspect: RobotLoadDeps['inspect']): Promise<RobotInfo> {
+  try {
+    return await inspect(urdf);
+  } catch (e) {
+    const raw = e instanceof Error ? e.message : String(e);
+    const kindOf = (e as { kind?: string; name?: string }).kind ?? (e as { name?: string }).name;
+    const kind = (KINDS as readonly string[]).includes(kindOf ?? '') ? (kindOf as RobotLoadError['kind']) : 'invalidUrdf';
+    const { message, position } = withLine(urdf, raw);
+    throw new RobotLoadError(kind, message, position);
+  }
+}
+
+async function fetchText(url: string, deps: RobotLoadDeps): Promise<string> {
+  try {
+    return new TextDecoder().decode(await deps.fetchBytes(url));
+  } catch (e) {
+    throw new RobotLoadError('invalidInput', `could not load ${url}: ${e instanceof Error ? e.message : String(e)}`);
+  }
+}
+
+/** A stable key for a program's robot choice (to tell whether it changed). */
+export function robotKey(robot: ProgramRobot): string {
+  return 'preset' in robot ? `preset:${robot.preset}` : `urdf:${robot.name}:${robot.urdf.length}:${robot.urdf.slice(0, 64)}:${robot.urdf.slice(-64)}`;
+}
+
+export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Promise<LoadedRobot> {
+  if ('preset' in source) {
+    const preset = findPreset(source.preset);
+    if (!preset) throw new RobotLoadError('invalidInput', `there is no robot preset '${source.preset}'`);
+    const urdf = await fetchText(presetUrdfUrl(preset), deps);
+    const info = await inspectWithLines(urdf, deps.inspect);
+    const stored = JSON.parse(await fetchText(presetCollisionUrl(preset), deps)) as { shapes: ShapeSpec[]; warnings: string[] };
+    return {
+      source, name: preset.name, presetId: preset.id, urdf, info, resolveMesh: presetResolver(preset),
+      visuals: preset.visuals ?? 'meshes', linkShapes: stored.shapes, notices: stored.warnings,
+    };
+  }
+  const repaired = stripUndeclaredPrefixedAttributes(source.urdf);
+  const notices = repaired.removed.length ? [`removed attributes with an undeclared namespace: ${repaired.removed.join(', ')}`] : [];
+  const urdf = repaired.text;
+  const info = await inspectWithLines(urdf, deps.inspect);
+  const resolveMesh = deps.userFiles?.size ? fileSetResolver(deps.userFiles) : servedResolver('/', {});
+  const { shapes, warnings } = await linkCollisionShapes(urdf, { loadMesh: (uri) => deps.fetchBytes(resolveMesh(uri)) });
+  return {
+    source: { urdf, name: source.name }, name: source.name || info.name, presetId: null, urdf, info, resolveMesh,
+    visuals: 'meshes', linkShapes: shapes, notices: [...notices, ...warnings],
+  };
+}

@@ -1,0 +1,14 @@
+// Loads whatever robot the current program names into robotStore, again whenever it changes.
+import { useEffect } from 'react';
+import type { ProgramRobot } from '../program/types';
+import { applyRobot } from './applyRobot';
+import { fetchBytes, inspectUrdf } from './inspector';
+import { robotKey } from './loadRobot';
+
+export function useRobotLoader(robot: ProgramRobot) {
+  const key = robotKey(robot);
+  useEffect(() => {
+    void applyRobot(robot, { fetchBytes, inspect: inspectUrdf });
+    // eslint-disable-next-line react-hooks/exhaustive-deps -- the key says when the robot changed
+  }, [key]);
+}
