@@ -1,0 +1,97 @@
+// `npm run play -- <program.brio.json> --events <events.json> --duration <s> --out <file.csv|json>`
+// Runs a program headless with the real wasm solver, as the studio plays it. Loaded by play.mjs.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { extname, resolve } from 'node:path';
+import { compileForRobot } from '../../src/playback/compileForRobot';
+import { parseEvents, runHeadless } from '../../src/playback/runHeadless';
+import { trajectoryToCsv, trajectoryToJson, type Trajectory } from '../../src/playback/trajectory';
+import { parseProgram } from '../../src/program/parseProgram';
+import { loadRobot } from '../../src/robots/loadRobot';
+import { loadSolverApi, readServedFile } from './nodeSolver';
+
+export type PlayArgs = { program: string; events: string | null; duration: number; out: string | null; rate: number };
+
+export class UsageError extends Error {}
+
+const USAGE = 'usage: npm run play -- <program.brio.json> [--events <events.json>] --duration <seconds> [--out <file.csv|json>] [--rate <hz>]';
+
+export function parseArgs(argv: string[]): PlayArgs {
+  const args: Partial<PlayArgs> & { events: string | null; out: string | null; rate: number } = { events: null, out: null, rate: 60 };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i];
+    const value = () => {
+      const v = argv[++i];
+      if (v === undefined) throw new UsageError(`${a} needs a value\n${USAGE}`);
+      return v;
+    };
+    if (a === '--events') args.events = value();
+    else if (a === '--out') args.out = value();
+    else if (a === '--duration' || a === '--rate') {
+      const raw = value();
+      const n = Number(raw);
+      if (!Number.isFinite(n) || n <= 0) throw new UsageError(`${a} must be a positive number, got "${raw}"`);
+      if (a === '--duration') args.duration = n;
+      else args.rate = n;
+    } else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}\n${USAGE}`);
+    else if (args.program) throw new UsageError(`only one program file, got "${args.program}" and "${a}"\n${USAGE}`);
+    else args.program = a;
+  }
+  if (!args.program) throw new UsageError(`no program file given\n${USAGE}`);
+  if (args.duration === undefined) throw new UsageError(`--duration is required\n${USAGE}`);
+  if (args.out && !['.csv', '.json'].includes(extname(args.out))) throw new UsageError(`--out must end in .csv or .json, got "${args.out}"`);
+  return args as PlayArgs;
+}
+
+function readJson(path: string, what: string): unknown {
+  let text: string;
+  try {
+    text = readFileSync(path, 'utf8');
+  } catch (e) {
+    throw new UsageError(`cannot read the ${what} ${path}: ${(e as Error).message}`);
+  }
+  try {
+    return JSON.parse(text);
+  } catch (e) {
+    throw new UsageError(`the ${what} ${path} is not valid JSON: ${(e as Error).message}`);
+  }
+}
+
+/** Runs one program file and returns the trajectory (used by the CLI and the tests). */
+export async function playFile(args: PlayArgs): Promise<Trajectory> {
+  const parsed = parseProgram(readFileSync(resolve(args.program), 'utf8'));
+  if (!parsed.ok) throw new UsageError(`${args.program} is not a valid program:\n${parsed.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}`);
+  const events = args.events ? parseEvents(readJson(resolve(args.events), 'events file')) : [];
+  const api = await loadSolverApi();
+  const robot = await loadRobot(parsed.program.robot, {
+    fetchBytes: async (url) => readServedFile(url),
+    inspect: async (urdf) => api.inspectUrdf(urdf),
+  });
+  return runHeadless({
+    makeSolver: (config) => new api.Solver(config),
+    urdf: robot.urdf,
+    program: compileForRobot(parsed.program, robot),
+    programName: parsed.program.name,
+    robotName: robot.name,
+    events,
+    duration: args.duration,
+    rate: args.rate,
+  });
+}
+
+export async function main(argv: string[]): Promise<number> {
+  try {
+    const args = parseArgs(argv);
+    const trajectory = await playFile(args);
+    for (const e of trajectory.log) if (e.kind === 'rejected') console.warn(`warning: at ${e.time.toFixed(3)} s ${e.message}`);
+    const text = args.out && extname(args.out) === '.json' ? trajectoryToJson(trajectory) : trajectoryToCsv(trajectory);
+    if (args.out) {
+      writeFileSync(args.out, text);
+      const last = trajectory.frames.at(-1);
+      console.log(`wrote ${trajectory.frames.length} frames (${last ? last.t.toFixed(2) : 0} s, ended in ${last?.state ?? '—'}) to ${args.out}`);
+    } else process.stdout.write(text);
+    return 0;
+  } catch (e) {
+    console.error(`play: ${e instanceof Error ? e.message : String(e)}`);
+    return e instanceof UsageError ? 2 : 1;
+  }
+}

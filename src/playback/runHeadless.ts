@@ -1,0 +1,63 @@
+// Headless playback: the same session and solver as the studio, stepped at a fixed rate with
+// events from a list, recording the trajectory. Deterministic: same inputs and seed, same output.
+import type { CompiledProgram } from '../program/types';
+import { PlaybackSession, type SolverFactory } from './session';
+import { TrajectoryRecorder, type Trajectory } from './trajectory';
+
+export type ScheduledEvent = { t: number; event: string };
+
+/** Checks an events file's content: a list of `{ "t": seconds ≥ 0, "event": label }`. */
+export function parseEvents(raw: unknown): ScheduledEvent[] {
+  if (!Array.isArray(raw)) throw new Error('the events file must hold a JSON list of { "t": seconds, "event": label }');
+  return raw.map((e, i) => {
+    const where = `event [${i}]`;
+    if (typeof e !== 'object' || e === null) throw new Error(`${where} must be an object { "t": seconds, "event": label }`);
+    const { t, event } = e as Record<string, unknown>;
+    if (typeof t !== 'number' || !Number.isFinite(t) || t < 0) throw new Error(`${where}: "t" must be a number of seconds ≥ 0, got ${JSON.stringify(t)}`);
+    if (typeof event !== 'string' || !event) throw new Error(`${where}: "event" must be a non-empty label, got ${JSON.stringify(event)}`);
+    return { t, event };
+  });
+}
+
+export type HeadlessRun = {
+  makeSolver: SolverFactory;
+  urdf: string;
+  program: CompiledProgram;
+  programName: string;
+  robotName: string;
+  events: ScheduledEvent[];
+  /** Seconds of playback; the run also stops once Power Off has settled. */
+  duration: number;
+  /** Solves per second (60 by default). */
+  rate?: number;
+};
+
+export function runHeadless(run: HeadlessRun): Trajectory {
+  if (!(Number.isFinite(run.duration) && run.duration > 0)) throw new Error(`the duration must be a number of seconds > 0, got ${run.duration}`);
+  const rate = run.rate ?? 60;
+  const session = new PlaybackSession(run.makeSolver, run.urdf, run.program);
+  try {
+    const { robot } = session.robot();
+    const names = (id: string) => run.program.states[id]?.name ?? id;
+    const recorder = new TrajectoryRecorder({ program: run.programName, robot: run.robotName, seed: run.program.seed, jointNames: robot.jointNames }, names);
+    const events = [...run.events].sort((a, b) => a.t - b.t); // stable: same-time events keep file order
+    session.play();
+    let next = 0;
+    const frames = Math.floor(run.duration * rate + 1e-9);
+    for (let k = 0; k <= frames; k++) {
+      const t = k / rate;
+      const now = session.playbackTime()!;
+      while (next < events.length && events[next].t <= t) {
+        session.fire(events[next].event, Math.max(events[next].t, now));
+        next++;
+      }
+      const frame = session.step(t - session.playbackTime()!);
+      if (!frame) break;
+      recorder.add(frame.playback!.time, frame.playback!.activeStateId, frame.log, frame.state);
+      if (frame.mode === 'ended') break;
+    }
+    return recorder.result();
+  } finally {
+    session.dispose();
+  }
+}

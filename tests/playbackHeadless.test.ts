@@ -1,0 +1,50 @@
+// The headless runner: same program + events + seed → identical trajectories, with the real solver.
+import { beforeAll, describe, expect, it } from 'vitest';
+import { runHeadless, type HeadlessRun } from '../src/playback/runHeadless';
+import type { SolverFactory } from '../src/playback/session';
+import { parseArgs } from '../scripts/play/main';
+import { greeterProgram, pandaKeyframes } from './fixtures/compiledPrograms';
+import { loadWasm, readRobotFile } from './helpers/wasm';
+
+let makeSolver: SolverFactory;
+beforeAll(async () => {
+  const api = await loadWasm();
+  makeSolver = (config) => new api.Solver(config);
+});
+const base = (): Omit<HeadlessRun, 'program' | 'events' | 'duration'> => ({
+  makeSolver, urdf: readRobotFile('panda/urdf/panda.urdf'), programName: 'test', robotName: 'Franka Panda',
+});
+
+describe('headless playback', () => {
+  it('is identical run to run and stops once Power Off has settled', () => {
+    const run = () => runHeadless({ ...base(), program: pandaKeyframes(), events: [], duration: 10 });
+    const a = run();
+    const b = run();
+    expect(a).toEqual(b);
+    expect(a.frames.at(-1)!.state).toBe('Power Off');
+    expect(a.frames.at(-1)!.t).toBeCloseTo(3.7, 1); // 2.2 s Power Off + 0.5 s blend + 1 s settle, well before 10 s
+    expect(a.frames[0]).toMatchObject({ t: 0, state: 'Power On', events: ['start at Power On'] });
+  });
+
+  it('fires scheduled events at their times and reports the ones no transition takes', () => {
+    const t = runHeadless({ ...base(), program: greeterProgram(), events: [{ t: 0.2, event: 'person approaches' }, { t: 1, event: 'person approaches' }, { t: 1.5, event: 'wave' }], duration: 2 });
+    const described = t.frames.flatMap((f) => f.events.map((e) => `${f.t.toFixed(3)} ${e}`));
+    expect(described).toEqual([
+      '0.000 start at Power On',
+      '0.200 rejected "person approaches": no transition "person approaches" leaves Power On (it listens for no events)',
+      '0.500 timer 0.5 s: Power On → Idle',
+      '1.000 "person approaches": Idle → Greet',
+      '1.500 rejected "wave": no transition "wave" leaves Greet (it listens for no events)',
+    ]);
+    expect(t.frames).toHaveLength(121);
+    expect(t.frames.at(-1)!.state).toBe('Greet');
+  });
+
+  it('checks its command line', () => {
+    expect(parseArgs(['p.brio.json', '--duration', '3', '--out', 'x.csv'])).toEqual({ program: 'p.brio.json', events: null, duration: 3, out: 'x.csv', rate: 60 });
+    expect(() => parseArgs(['p.brio.json'])).toThrow('--duration is required');
+    expect(() => parseArgs(['p.brio.json', '--duration', 'soon'])).toThrow('--duration must be a positive number, got "soon"');
+    expect(() => parseArgs(['p.brio.json', '--duration', '1', '--out', 'x.txt'])).toThrow('must end in .csv or .json');
+    expect(() => parseArgs(['--duration', '1'])).toThrow('no program file');
+  });
+});
