@@ -5,7 +5,7 @@ import type { ProgramRobot } from '../program/types';
 import type { RobotInfo, ShapeSpec } from '../solver/types';
 import { findPreset, presetCollisionUrl, presetResolver, presetUrdfUrl } from './catalog';
 import { linkCollisionShapes } from './collision/linkShapes';
-import { fileSetResolver, servedResolver, type MeshResolver } from './meshUri';
+import { fileSetResolver, type MeshResolver } from './meshUri';
 import { stripUndeclaredPrefixedAttributes, withLine, type TextPosition } from './urdfText';
 
 export type LoadedRobot = {
@@ -15,6 +15,8 @@ export type LoadedRobot = {
   presetId: string | null;
   urdf: string;
   info: RobotInfo;
+  /** The link a reach demo or a new Position Match starts with. */
+  endEffector: string;
   resolveMesh: MeshResolver;
   /** 'primitives': draw fitted shapes instead of meshes (not installed). */
   visuals: 'meshes' | 'primitives';
@@ -67,6 +69,19 @@ async function fetchText(url: string, deps: RobotLoadDeps): Promise<string> {
   }
 }
 
+/** The link with the longest chain of joints from the root (a user URDF's likely tool). */
+export function deepestLink(info: RobotInfo): string {
+  const parentOf = new Map(info.joints.map((j) => [j.child, j.parent]));
+  let best = info.rootLink;
+  let bestDepth = -1;
+  for (const link of info.links) {
+    let depth = 0;
+    for (let l = link; parentOf.has(l) && depth <= info.links.length; l = parentOf.get(l)!) depth++;
+    if (depth > bestDepth) [best, bestDepth] = [link, depth];
+  }
+  return best;
+}
+
 /** A stable key for a program's robot choice (to tell whether it changed). */
 export function robotKey(robot: ProgramRobot): string {
   return 'preset' in robot ? `preset:${robot.preset}` : `urdf:${robot.name}:${robot.urdf.length}:${robot.urdf.slice(0, 64)}:${robot.urdf.slice(-64)}`;
@@ -80,7 +95,7 @@ export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Prom
     const info = await inspectWithLines(urdf, deps.inspect);
     const stored = JSON.parse(await fetchText(presetCollisionUrl(preset), deps)) as { shapes: ShapeSpec[]; warnings: string[] };
     return {
-      source, name: preset.name, presetId: preset.id, urdf, info, resolveMesh: presetResolver(preset),
+      source, name: preset.name, presetId: preset.id, urdf, info, endEffector: preset.endEffector, resolveMesh: presetResolver(preset),
       visuals: preset.visuals ?? 'meshes', linkShapes: stored.shapes, notices: stored.warnings,
     };
   }
@@ -88,10 +103,10 @@ export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Prom
   const notices = repaired.removed.length ? [`removed attributes with an undeclared namespace: ${repaired.removed.join(', ')}`] : [];
   const urdf = repaired.text;
   const info = await inspectWithLines(urdf, deps.inspect);
-  const resolveMesh = deps.userFiles?.size ? fileSetResolver(deps.userFiles) : servedResolver('/', {});
+  const resolveMesh = fileSetResolver(deps.userFiles ?? new Map());
   const { shapes, warnings } = await linkCollisionShapes(urdf, { loadMesh: (uri) => deps.fetchBytes(resolveMesh(uri)) });
   return {
-    source: { urdf, name: source.name }, name: source.name || info.name, presetId: null, urdf, info, resolveMesh,
+    source: { urdf, name: source.name }, name: source.name || info.name, presetId: null, urdf, info, endEffector: deepestLink(info), resolveMesh,
     visuals: 'meshes', linkShapes: shapes, notices: [...notices, ...warnings],
   };
 }

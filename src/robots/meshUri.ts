@@ -39,6 +39,7 @@ function segments(path: string): string[] {
 export function fileSetResolver(files: Map<string, string>): MeshResolver {
   const entries = [...files].map(([path, url]) => ({ parts: segments(path).map((s) => s.toLowerCase()), url }));
   return (uri) => {
+    if (/^(https?|blob|data):/i.test(uri)) return uri;
     const want = segments(uri).map((s) => s.toLowerCase());
     let best: { url: string; score: number } | null = null;
     for (const e of entries) {

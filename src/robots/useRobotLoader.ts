@@ -1,11 +1,12 @@
 // Loads whatever robot the current program names into robotStore, again whenever it changes.
 import { useEffect } from 'react';
-import type { ProgramRobot } from '../program/types';
+import { useProgramStore } from '../store/programStore';
 import { applyRobot } from './applyRobot';
 import { fetchBytes, inspectUrdf } from './inspector';
 import { robotKey } from './loadRobot';
 
-export function useRobotLoader(robot: ProgramRobot) {
+export function useRobotLoader() {
+  const robot = useProgramStore((s) => s.program.robot);
   const key = robotKey(robot);
   useEffect(() => {
     void applyRobot(robot, { fetchBytes, inspect: inspectUrdf });

@@ -1,25 +1,28 @@
 // The robot in the scene: built from the loaded URDF, posed every frame from the live store.
 import { useFrame } from '@react-three/fiber';
 import { useEffect, useMemo, useRef } from 'react';
-import { findPreset, resolvePresetUri } from '../robots/catalog';
 import { liveStore } from '../store/liveStore';
 import { useRobotStore } from '../store/robotStore';
 import { buildRobot } from './buildRobot';
+import { CollisionModel } from './CollisionModel';
+import { FitCameraToRobot } from './FitCameraToRobot';
 
 export function RobotView() {
   const urdf = useRobotStore((s) => s.urdf);
-  const presetId = useRobotStore((s) => s.presetId);
+  const resolveMesh = useRobotStore((s) => s.resolveMesh);
+  const visuals = useRobotStore((s) => s.visuals);
+  const linkShapes = useRobotStore((s) => s.linkShapes);
+  const showCollision = useRobotStore((s) => s.showCollision);
   const setMeshes = useRobotStore((s) => s.setMeshes);
   const built = useMemo(() => {
-    if (!urdf) return null;
-    const preset = findPreset(presetId);
+    if (!urdf || !resolveMesh) return null;
     try {
-      return buildRobot(urdf, (uri) => (preset ? resolvePresetUri(preset, uri) : uri), setMeshes);
+      return buildRobot(urdf, resolveMesh, setMeshes, visuals === 'primitives' ? { primitiveVisuals: linkShapes } : {});
     } catch (e) {
       console.warn('the viewer could not parse the URDF', e);
       return null;
     }
-  }, [urdf, presetId, setMeshes]);
+  }, [urdf, resolveMesh, visuals, linkShapes, setMeshes]);
   useEffect(() => () => built?.dispose(), [built]);
 
   const shownFrame = useRef(-1);
@@ -31,5 +34,12 @@ export function RobotView() {
     live.jointNames.forEach((name, i) => built.robot.setJointValue(name, live.jointValues[i]));
   });
 
-  return built ? <primitive object={built.robot} /> : null;
+  if (!built) return null;
+  return (
+    <>
+      <primitive object={built.robot} />
+      {showCollision && <CollisionModel robot={built.robot} />}
+      <FitCameraToRobot robot={built.robot} />
+    </>
+  );
 }

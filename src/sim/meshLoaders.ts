@@ -3,6 +3,7 @@
 import * as THREE from 'three';
 import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { MTLLoader } from 'three/examples/jsm/loaders/MTLLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
 
@@ -27,6 +28,24 @@ export function cleanLoadedScene(scene: THREE.Object3D) {
   for (const o of strays) o.removeFromParent();
 }
 
+/**
+ * COLLADA colours are linear values, but three's ColladaLoader reads them as sRGB, which darkens
+ * greys (the UR arms render nearly black). Undo that conversion on every material of `scene`.
+ */
+export function treatColladaColoursAsLinear(scene: THREE.Object3D) {
+  const done = new Set<THREE.Material>();
+  scene.traverse((o) => {
+    const mesh = o as THREE.Mesh;
+    if (!mesh.isMesh) return;
+    for (const m of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) {
+      if (done.has(m)) continue;
+      done.add(m);
+      const colours = m as unknown as { color?: THREE.Color; specular?: THREE.Color; emissive?: THREE.Color };
+      for (const c of [colours.color, colours.specular, colours.emissive]) if (c) THREE.ColorManagement.workingToColorSpace(c, THREE.SRGBColorSpace);
+    }
+  });
+}
+
 /** A wireframe box standing in for a mesh that failed to load. */
 export function placeholderMesh(): THREE.Object3D {
   const mesh = new THREE.Mesh(
@@ -37,10 +56,45 @@ export function placeholderMesh(): THREE.Object3D {
   return mesh;
 }
 
+/** An OBJ file with its `mtllib` materials when they load (else the URDF's material, with a warning). */
+function loadObj(url: string, manager: THREE.LoadingManager, material: THREE.Material | null, done: Done, fail: (why: unknown) => void) {
+  new THREE.FileLoader(manager).load(
+    url,
+    (data) => {
+      const text = String(data);
+      const finish = (materials?: MTLLoader.MaterialCreator) => {
+        const loader = new OBJLoader();
+        if (materials) loader.setMaterials(materials);
+        const obj = loader.parse(text);
+        if (!materials && material) obj.traverse((o) => ((o as THREE.Mesh).isMesh ? ((o as THREE.Mesh).material = material) : null));
+        done(obj);
+      };
+      const lib = /^mtllib\s+(.+)$/m.exec(text)?.[1].trim();
+      if (!lib) return finish();
+      const dir = url.slice(0, url.lastIndexOf('/') + 1);
+      new MTLLoader(manager).setResourcePath(dir).load(
+        dir + lib,
+        (m) => {
+          m.preload();
+          finish(m);
+        },
+        undefined,
+        () => {
+          console.warn(`mesh material not found: ${dir + lib} (used by ${url}); drawn with the URDF's colour`);
+          finish();
+        },
+      );
+    },
+    undefined,
+    fail,
+  );
+}
+
 /** Loads one mesh file into an Object3D, choosing the loader by extension. */
 export function loadMesh(url: string, manager: THREE.LoadingManager, material: THREE.Material | null, done: Done) {
   const fail = (why: unknown) => done(placeholderMesh(), why instanceof Error ? why : new Error(String(why)));
   const ext = url.split('?')[0].split('.').pop()?.toLowerCase();
+  if (url.startsWith('missing:')) return fail(new Error('not among the loaded files'));
   switch (ext) {
     case 'stl':
       new STLLoader(manager).load(url, (g) => done(new THREE.Mesh(g, material ?? new THREE.MeshStandardMaterial({ color: 0xb8bec8 }))), undefined, fail);
@@ -51,6 +105,7 @@ export function loadMesh(url: string, manager: THREE.LoadingManager, material: T
         (dae) => {
           if (!dae) return fail(new Error('not a COLLADA file'));
           cleanLoadedScene(dae.scene);
+          treatColladaColoursAsLinear(dae.scene);
           done(dae.scene);
         },
         undefined,
@@ -58,21 +113,13 @@ export function loadMesh(url: string, manager: THREE.LoadingManager, material: T
       );
       return;
     case 'obj':
-      new OBJLoader(manager).load(
-        url,
-        (obj) => {
-          if (material) obj.traverse((o) => ((o as THREE.Mesh).isMesh ? ((o as THREE.Mesh).material = material) : null));
-          done(obj);
-        },
-        undefined,
-        fail,
-      );
+      loadObj(url, manager, material, done, fail);
       return;
     case 'glb':
     case 'gltf':
       new GLTFLoader(manager).load(url, (gltf) => { cleanLoadedScene(gltf.scene); done(gltf.scene); }, undefined, fail);
       return;
     default:
-      fail(new Error(`no loader for .${ext ?? '?'} files`));
+      fail(new Error(url.startsWith('missing:') ? `no such file among the loaded files` : `no loader for .${ext ?? '?'} files`));
   }
 }

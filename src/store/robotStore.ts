@@ -18,6 +18,7 @@ export type RobotStoreState = {
   name: string;
   urdf: string | null;
   info: RobotInfo | null;
+  endEffector: string;
   resolveMesh: MeshResolver | null;
   visuals: 'meshes' | 'primitives';
   /** Collision shapes beyond the URDF's own primitives, for `SolverConfig.shapes`. */
@@ -53,6 +54,7 @@ export const useRobotStore = create<RobotStoreState>()((set) => ({
   name: '',
   urdf: null,
   info: null,
+  endEffector: '',
   resolveMesh: null,
   visuals: 'meshes',
   linkShapes: [],
@@ -70,7 +72,7 @@ export const useRobotStore = create<RobotStoreState>()((set) => ({
   setLoading: (loading) => set({ loading }),
   setLoaded: (r) =>
     set({
-      presetId: r.presetId ?? '', source: r.source, name: r.name, urdf: r.urdf, info: r.info, resolveMesh: r.resolveMesh,
+      presetId: r.presetId ?? '', source: r.source, name: r.name, urdf: r.urdf, info: r.info, endEffector: r.endEffector, resolveMesh: r.resolveMesh,
       visuals: r.visuals, linkShapes: r.linkShapes, notices: r.notices, loading: false, error: null, errorPosition: null,
       meshes: NO_MESHES,
     }),

@@ -1,0 +1,20 @@
+// The top bar's robot control: shows the robot in use and opens the robot dialog.
+import { useState } from 'react';
+import { useRobotStore } from '../../store/robotStore';
+import { RobotDialog } from './RobotDialog';
+import './robots.css';
+
+export function RobotButton() {
+  const [open, setOpen] = useState(false);
+  const name = useRobotStore((s) => s.name);
+  const loading = useRobotStore((s) => s.loading);
+  return (
+    <>
+      <button type="button" className="robot-button" aria-haspopup="dialog" onClick={() => setOpen(true)}>
+        Robot: {name || '…'}
+        {loading ? ' (loading)' : ''}
+      </button>
+      {open && <RobotDialog onClose={() => setOpen(false)} />}
+    </>
+  );
+}

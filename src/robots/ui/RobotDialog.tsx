@@ -1,0 +1,99 @@
+// Robot settings: pick a preset, bring your own URDF (file, folder or zip, or edit the text with
+// live validation), and set the root bounds. Every choice goes into the program.
+import { useEffect, useRef, useState } from 'react';
+import { useProgramStore } from '../../store/programStore';
+import { useRobotStore } from '../../store/robotStore';
+import { openRobotFiles } from '../openRobotFiles';
+import { PresetPicker } from './PresetPicker';
+import { RootBoundsEditor } from './RootBoundsEditor';
+import { UrdfEditor } from './UrdfEditor';
+import { useUrdfValidation } from './useUrdfValidation';
+import './robots.css';
+
+export function RobotDialog({ onClose }: { onClose: () => void }) {
+  const program = useProgramStore((s) => s.program);
+  const setRobot = useProgramStore((s) => s.setRobot);
+  const apply = useProgramStore((s) => s.apply);
+  const loadedUrdf = useRobotStore((s) => s.urdf);
+  const loadedName = useRobotStore((s) => s.name);
+  const [text, setText] = useState(loadedUrdf ?? '');
+  const [name, setName] = useState(loadedName);
+  const [openError, setOpenError] = useState<string | null>(null);
+  const verdict = useUrdfValidation(text);
+  const fileInput = useRef<HTMLInputElement>(null);
+  const folderInput = useRef<HTMLInputElement>(null);
+  const current = 'preset' in program.robot ? program.robot.preset : null;
+
+  useEffect(() => {
+    const onKey = (e: KeyboardEvent) => e.key === 'Escape' && onClose();
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, [onClose]);
+  useEffect(() => folderInput.current?.setAttribute('webkitdirectory', ''), []);
+
+  const pickPreset = (id: string) => {
+    setRobot({ preset: id });
+    onClose();
+  };
+
+  const openFiles = async (list: FileList | null) => {
+    if (!list?.length) return;
+    setOpenError(null);
+    try {
+      const opened = await openRobotFiles([...list], (bytes) => URL.createObjectURL(new Blob([bytes as BlobPart])));
+      const store = useRobotStore.getState();
+      for (const url of store.userFiles.values()) URL.revokeObjectURL(url);
+      store.setUserFiles(opened.files);
+      setText(opened.urdf);
+      setName(opened.name);
+    } catch (e) {
+      setOpenError(e instanceof Error ? e.message : String(e));
+    }
+  };
+
+  const useText = () => {
+    setRobot({ urdf: text, name: name.trim() || (verdict.state === 'valid' ? verdict.info.name : 'my robot') });
+    onClose();
+  };
+
+  return (
+    <div className="robot-dialog-backdrop" onMouseDown={(e) => e.target === e.currentTarget && onClose()}>
+      <div className="robot-dialog" role="dialog" aria-modal="true" aria-labelledby="robot-dialog-title">
+        <header>
+          <h2 id="robot-dialog-title">Robot</h2>
+          <span className="spacer" />
+          <button type="button" className="secondary" onClick={onClose}>Close</button>
+        </header>
+        <div className="robot-dialog-body">
+          <div className="robot-dialog-side">
+            <div>
+              <p className="robot-section-title">Presets</p>
+              <PresetPicker current={current} onPick={pickPreset} />
+            </div>
+            <div>
+              <p className="robot-section-title">Your own robot</p>
+              <div className="robot-actions">
+                <button type="button" onClick={() => fileInput.current?.click()}>Open URDF or zip…</button>
+                <button type="button" onClick={() => folderInput.current?.click()}>Open folder…</button>
+              </div>
+              <input ref={fileInput} type="file" accept=".urdf,.xml,.zip" multiple hidden aria-label="URDF or zip file" onChange={(e) => void openFiles(e.target.files)} />
+              <input ref={folderInput} type="file" hidden aria-label="Robot folder" onChange={(e) => void openFiles(e.target.files)} />
+              {openError && <div className="root-bounds-error" role="alert">{openError}</div>}
+            </div>
+            <RootBoundsEditor bounds={program.rootBounds} onChange={(rootBounds) => apply({ ...program, rootBounds }, 'root-bounds')} />
+          </div>
+          <div className="robot-dialog-main">
+            <p className="robot-section-title">URDF</p>
+            <UrdfEditor text={text} onChange={setText} verdict={verdict} />
+            <div className="urdf-footer">
+              <label htmlFor="robot-name">Name</label>
+              <input id="robot-name" className="robot-name" value={name} onChange={(e) => setName(e.target.value)} />
+              <span className="spacer" />
+              <button type="button" className="primary" disabled={verdict.state !== 'valid'} onClick={useText}>Use this URDF</button>
+            </div>
+          </div>
+        </div>
+      </div>
+    </div>
+  );
+}

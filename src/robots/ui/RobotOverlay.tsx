@@ -1,0 +1,45 @@
+// Over the simulator: a progress bar while a robot loads, the files that failed (by name), what
+// was changed on load, and the collision-view toggle.
+import { useRobotStore } from '../../store/robotStore';
+import './robots.css';
+
+export function RobotOverlay() {
+  const loading = useRobotStore((s) => s.loading);
+  const meshes = useRobotStore((s) => s.meshes);
+  const notices = useRobotStore((s) => s.notices);
+  const name = useRobotStore((s) => s.name);
+  const showCollision = useRobotStore((s) => s.showCollision);
+  const setShowCollision = useRobotStore((s) => s.setShowCollision);
+  const busy = loading || (meshes.total > 0 && !meshes.done);
+  const fraction = meshes.total ? (meshes.loaded + meshes.failed.length) / meshes.total : 0;
+  return (
+    <>
+      <button type="button" className="collision-toggle" aria-pressed={showCollision} onClick={() => setShowCollision(!showCollision)}>
+        Collision view
+      </button>
+      <div className="robot-overlay">
+        {busy && (
+          <div className="robot-progress">
+            <span>{loading ? 'Loading robot…' : `Loading ${name} meshes ${meshes.loaded + meshes.failed.length}/${meshes.total}`}</span>
+            <div className="bar" role="progressbar" aria-label="Loading robot" aria-valuemin={0} aria-valuemax={100}
+              aria-valuenow={Math.round(fraction * 100)}>
+              <div style={{ width: `${Math.round((loading ? 0.05 : fraction) * 100)}%` }} />
+            </div>
+          </div>
+        )}
+        {meshes.failed.length > 0 && (
+          <div className="robot-warnings" role="status" aria-label="Mesh warnings">
+            {meshes.failed.length} mesh{meshes.failed.length === 1 ? '' : 'es'} could not be loaded (shown as red boxes):
+            <ul>{meshes.failed.map((f) => <li key={f}>{f}</li>)}</ul>
+          </div>
+        )}
+        {notices.length > 0 && (
+          <div className="robot-warnings notice" role="status" aria-label="Robot notices">
+            Loaded with changes:
+            <ul>{notices.map((n) => <li key={n}>{n}</li>)}</ul>
+          </div>
+        )}
+      </div>
+    </>
+  );
+}

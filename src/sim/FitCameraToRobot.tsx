@@ -1,0 +1,31 @@
+// Frames a newly loaded robot: once its meshes are in, the camera backs off along its current
+// direction until the robot's bounding sphere fits the view, and orbits around the robot's centre.
+import { useThree } from '@react-three/fiber';
+import { useEffect } from 'react';
+import * as THREE from 'three';
+import { useRobotStore } from '../store/robotStore';
+
+type Controls = { target: THREE.Vector3; update: () => void };
+
+export function FitCameraToRobot({ robot }: { robot: THREE.Object3D }) {
+  const done = useRobotStore((s) => s.meshes.done);
+  const camera = useThree((s) => s.camera) as THREE.PerspectiveCamera;
+  const controls = useThree((s) => s.controls) as unknown as Controls | null;
+  useEffect(() => {
+    if (!done || !controls) return;
+    robot.updateMatrixWorld(true);
+    const box = new THREE.Box3().setFromObject(robot);
+    if (box.isEmpty()) return;
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    const radius = Math.max(sphere.radius, 0.2);
+    const direction = camera.position.clone().sub(controls.target).normalize();
+    const distance = radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.05;
+    controls.target.copy(sphere.center);
+    camera.position.copy(sphere.center).addScaledVector(direction, distance);
+    camera.near = distance / 100;
+    camera.far = distance * 20;
+    camera.updateProjectionMatrix();
+    controls.update();
+  }, [done, robot, camera, controls]);
+  return null;
+}
