@@ -114,7 +114,21 @@ export type ShapeUpdate =
 
 export type RootBound = { value: number; delta: number };
 
-export type SolveOptions = { maxIterations?: number; tolerance?: number; seed?: number };
+/** Collision distances in metres (defaults: margin 0.05, selfMargin 0.01, reportDistance 0.1). */
+export type CollisionSettings = {
+  /** Link–environment pairs closer than this are pushed apart by CollisionAvoidance. */
+  margin?: number;
+  /** Link–link pairs closer than this are pushed apart. */
+  selfMargin?: number;
+  /** Pairs closer than this are listed in `SolverState.proximity`. */
+  reportDistance?: number;
+};
+
+/**
+ * Defaults: maxIterations 100, tolerance 1e-6, seed 0. The seed drives every noise and sampling
+ * source: the same inputs with the same seed give bit-identical states.
+ */
+export type SolveOptions = { maxIterations?: number; tolerance?: number; seed?: number; collision?: CollisionSettings };
 
 export type SolverConfig = {
   urdf: string;
@@ -141,6 +155,10 @@ export type SolverState = {
   joints: { name: string; value: number }[];
   origin: Transform;
   frames: { link: string; world: Transform; local: Transform }[];
+  /**
+   * Checked pairs closer than `reportDistance`, one per pair of names (a link with all its shapes,
+   * or a world shape): signed distance (negative = penetrating) and the closest points (world).
+   */
   proximity: { shape1: string; shape2: string; distance: number; points: [Vec3, Vec3] }[];
   centerOfMass: Vec3;
   costs: { name: string; cost: number; weight: number }[];

@@ -65,6 +65,11 @@ pub fn unit_quaternion(field: &str, q: [f64; 4]) -> Result<UnitQuaternion<f64>, 
     Ok(UnitQuaternion::from_quaternion(raw))
 }
 
+/// The unit quaternion of an already validated `[x, y, z, w]` goal value.
+pub(crate) fn unit_quaternion_unchecked(q: [f64; 4]) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_quaternion(Quaternion::new(q[3], q[0], q[1], q[2]))
+}
+
 /// `[x, y, z, w]` of a unit quaternion.
 pub fn quaternion_xyzw(q: &UnitQuaternion<f64>) -> [f64; 4] {
     [q.i, q.j, q.k, q.w]

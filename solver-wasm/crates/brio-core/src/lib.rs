@@ -8,15 +8,21 @@
 //!
 //! Units: metres, radians, seconds. Quaternions `[x, y, z, w]`. Robot base frame, Z up.
 
+mod capture;
+mod collision;
 mod error;
 mod goals;
+mod history;
 mod loss;
+mod noise;
 mod objectives;
+mod random;
 mod robot;
 mod solve;
 mod solver;
 mod state;
 
+pub use collision::{barrier, CollisionSettings, CollisionWorld, ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 pub use error::SolverError;
 pub use goals::{Goal, GoalType};
 pub use objectives::{EvalContext, Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};
@@ -25,5 +31,7 @@ pub use robot::{
     JointInfo, Kinematics, Link, LinkCollision, RobotInfo, RobotModel, ROOT_VARS,
 };
 pub use solve::{Lbfgsb, MinimizeReport, RootBound, RootBounds, SolveOptions};
+pub use noise::{gradient_noise, TimeNoise};
+pub use random::SplitMix64;
 pub use solver::{SolveInput, Solver, SolverConfig};
 pub use state::{History, LinkFrame, NamedValue, ObjectiveCost, Proximity, State, Transform, NOMINAL_STEP};

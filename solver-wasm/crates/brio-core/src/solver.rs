@@ -1,15 +1,17 @@
-//! The solver: a robot model, named weighted objectives, and the per-frame solve.
+//! The solver: a robot model, named weighted objectives, a collision world, and the per-frame solve.
 
 use std::collections::HashMap;
 
 use serde::Deserialize;
 
+use crate::capture::capture_state;
+use crate::collision::{CollisionWorld, ShapeSpec, ShapeUpdate};
 use crate::error::finite;
 use crate::goals::Goal;
 use crate::objectives::{EvalContext, ObjectiveSpec, WeightedObjective};
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::solve::{frame_bounds, validate_root_bounds, Lbfgsb, RootBounds, SolveOptions};
-use crate::state::{History, LinkFrame, NamedValue, ObjectiveCost, State, Transform, NOMINAL_STEP};
+use crate::state::{History, State, NOMINAL_STEP};
 use crate::SolverError;
 
 /// Everything needed to build a [`Solver`].
@@ -26,11 +28,15 @@ pub struct SolverConfig {
     /// Initial joint values by joint name (actuated joints only); 0 (clamped into limits) otherwise.
     #[serde(default)]
     pub initial_joints: HashMap<String, f64>,
+    /// Environment shapes and extra link shapes.
+    #[serde(default)]
+    pub shapes: Vec<ShapeSpec>,
     #[serde(default)]
     pub options: SolveOptions,
 }
 
-/// One frame's request: its time and any goal or weight changes (partial; they persist).
+/// One frame's request: its time, goal and weight changes (partial; they persist) and changes to
+/// the collision shapes.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct SolveInput {
@@ -40,6 +46,8 @@ pub struct SolveInput {
     pub goals: HashMap<String, Goal>,
     #[serde(default)]
     pub weights: HashMap<String, f64>,
+    #[serde(default)]
+    pub shape_updates: Vec<ShapeUpdate>,
 }
 
 /// Solves a robot pose per frame from weighted objectives. Build with [`Solver::new`].
@@ -50,6 +58,7 @@ pub struct Solver {
     by_name: HashMap<String, usize>,
     root_bounds: RootBounds,
     options: SolveOptions,
+    collision: CollisionWorld,
     kin: Kinematics,
     x: Vec<f64>,
     history: History,
@@ -59,8 +68,16 @@ pub struct Solver {
     hi: Vec<f64>,
 }
 
+fn check_weight(name: &str, w: f64) -> Result<f64, SolverError> {
+    let w = finite(&format!("weight of '{name}'"), w)?;
+    if w < 0.0 {
+        return Err(SolverError::InvalidNumber { field: format!("weight of '{name}'"), reason: format!("{w} is negative") });
+    }
+    Ok(w)
+}
+
 impl Solver {
-    /// Parses the URDF, resolves every objective's names and validates every number.
+    /// Parses the URDF, resolves every objective's and shape's names and validates every number.
     pub fn new(config: &SolverConfig) -> Result<Solver, SolverError> {
         let model = RobotModel::from_urdf_str(&config.urdf)?;
         let options = config.options.validated()?;
@@ -71,14 +88,17 @@ impl Solver {
             if by_name.insert(spec.name.clone(), objectives.len()).is_some() {
                 return Err(SolverError::DuplicateObjective { name: spec.name.clone() });
             }
-            objectives.push(spec.build(&model)?);
+            objectives.push(spec.build(&model, options.seed)?);
         }
+        let collision = CollisionWorld::new(&model, &config.shapes, options.collision, options.seed)?;
         let n = model.variable_count();
         let mut x = vec![0.0; n];
         for (v, b) in root_bounds.iter().enumerate() {
             x[v] = b.value;
         }
-        for (name, &value) in &config.initial_joints {
+        let mut initial: Vec<(&String, &f64)> = config.initial_joints.iter().collect();
+        initial.sort_by(|a, b| a.0.cmp(b.0));
+        for (name, &value) in initial {
             let j = model.movable_joint_index(name)?;
             let value = finite(&format!("initial value of joint '{name}'"), value)?;
             let pos = model.actuated.iter().position(|&a| a == j).ok_or_else(|| {
@@ -90,9 +110,10 @@ impl Solver {
             let (lo, hi) = model.variable_limits(v);
             x[v] = x[v].clamp(lo, hi);
         }
-        let kin = Kinematics::new(&model);
+        let mut kin = Kinematics::new(&model);
+        kin.update(&model, &x);
         let mut history = History::default();
-        history.push_newest(x.clone());
+        history.push_newest(&x, &kin.link_world);
         Ok(Solver {
             kin,
             x,
@@ -106,11 +127,16 @@ impl Solver {
             by_name,
             root_bounds,
             options,
+            collision,
         })
     }
 
     pub fn model(&self) -> &RobotModel {
         &self.model
+    }
+
+    pub fn collision(&self) -> &CollisionWorld {
+        &self.collision
     }
 
     /// Actuated joint names, in the order of `State::joint_values`.
@@ -129,8 +155,8 @@ impl Solver {
         })
     }
 
-    /// Applies the input's goal and weight changes, then solves the frame at `input.time`.
-    /// On any error nothing changes: goals, weights and the last solved state stay as they were.
+    /// Applies the input's goal, weight and shape changes, then solves the frame at `input.time`.
+    /// On any error nothing changes: goals, weights, shapes and the last solved state stay as they were.
     pub fn solve(&mut self, input: &SolveInput) -> Result<State, SolverError> {
         let time = finite("time", input.time)?;
         if let Some(last) = self.last_time {
@@ -144,24 +170,17 @@ impl Solver {
         let mut goal_updates = Vec::with_capacity(input.goals.len());
         for (name, goal) in &input.goals {
             let i = self.objective_index(name)?;
-            goal_updates.push((i, goal.validated(&format!("goal of '{name}'"))?));
-            let o = &self.objectives[i];
-            if o.objective.goal_type() != Some(goal.goal_type()) {
-                return Err(SolverError::WrongGoalType {
-                    objective: name.clone(),
-                    expected: o.objective.goal_type().map_or("no", |t| t.name()).to_string(),
-                    got: goal.goal_type().name().to_string(),
-                });
-            }
+            goal_updates.push((i, self.objectives[i].check_goal(goal)?));
         }
         let mut weight_updates = Vec::with_capacity(input.weights.len());
         for (name, &w) in &input.weights {
-            let i = self.objective_index(name)?;
-            let w = finite(&format!("weight of '{name}'"), w)?;
-            if w < 0.0 {
-                return Err(SolverError::InvalidNumber { field: format!("weight of '{name}'"), reason: "is negative".into() });
-            }
-            weight_updates.push((i, w));
+            weight_updates.push((self.objective_index(name)?, check_weight(name, w)?));
+        }
+        let mut collision = None;
+        if !input.shape_updates.is_empty() {
+            let mut next = self.collision.clone();
+            next.apply(&self.model, &input.shape_updates)?;
+            collision = Some(next);
         }
         // Everything is valid: apply.
         for (i, goal) in goal_updates {
@@ -170,6 +189,9 @@ impl Solver {
         for (i, w) in weight_updates {
             self.objectives[i].weight = w;
         }
+        if let Some(next) = collision {
+            self.collision = next;
+        }
         let dt = self.last_time.map_or(NOMINAL_STEP, |last| time - last);
         self.history.set_current_step(dt);
         for o in &mut self.objectives {
@@ -177,67 +199,26 @@ impl Solver {
         }
         frame_bounds(&self.model, &self.root_bounds, self.history.previous(0), self.history.step(0), &mut self.lo, &mut self.hi);
 
-        let (model, objectives, history, kin) = (&self.model, &self.objectives, &self.history, &mut self.kin);
+        let (model, objectives, history, kin, collision) = (&self.model, &self.objectives, &self.history, &mut self.kin, &self.collision);
         let report = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, self.options.max_iterations, self.options.tolerance, |x, grad| {
-            total_cost(model, objectives, history, kin, time, x, grad)
+            total_cost(model, objectives, history, collision, kin, time, x, grad)
         });
         self.kin.update(&self.model, &self.x);
-        let state = self.state(time, report.iterations, report.converged);
-        self.history.push_newest(self.x.clone());
+        let ctx = EvalContext { model: &self.model, kin: &self.kin, x: &self.x, history: &self.history, time, collision: &self.collision };
+        let state = capture_state(&ctx, &self.objectives, report.iterations, report.converged);
+        self.history.push_newest(&self.x, &self.kin.link_world);
         self.last_time = Some(time);
         Ok(state)
-    }
-
-    fn state(&self, time: f64, iterations: usize, converged: bool) -> State {
-        let (model, kin) = (&self.model, &self.kin);
-        let mut scratch = vec![0.0; self.x.len()];
-        let ctx = EvalContext { model, kin, x: &self.x, history: &self.history, time };
-        let costs: Vec<ObjectiveCost> = self
-            .objectives
-            .iter()
-            .map(|o| ObjectiveCost { name: o.name.clone(), cost: o.objective.evaluate(&ctx, 0.0, &mut scratch), weight: o.weight })
-            .collect();
-        let frames = model
-            .links
-            .iter()
-            .enumerate()
-            .map(|(i, l)| {
-                let world = kin.link_world[i];
-                let local = match l.parent_joint {
-                    Some(j) => kin.link_world[model.joints[j].parent_link].inverse() * world,
-                    None => world,
-                };
-                LinkFrame { link: l.name.clone(), world: (&world).into(), local: (&local).into() }
-            })
-            .collect();
-        let joints = model
-            .joints
-            .iter()
-            .enumerate()
-            .filter(|(_, j)| j.kind.is_movable())
-            .map(|(i, j)| NamedValue { name: j.name.clone(), value: kin.joint_values[i] })
-            .collect();
-        State {
-            time,
-            joint_values: self.x[ROOT_VARS..].to_vec(),
-            joints,
-            origin: Transform::from(&kin.root),
-            frames,
-            proximity: Vec::new(),
-            center_of_mass: center_of_mass(model, kin),
-            total_cost: costs.iter().map(|c| c.cost * c.weight).sum(),
-            costs,
-            iterations,
-            converged,
-        }
     }
 }
 
 /// `Σ wᵢ · costᵢ(x)` and its gradient, with forward kinematics computed once for all objectives.
+#[allow(clippy::too_many_arguments)]
 fn total_cost(
     model: &RobotModel,
     objectives: &[WeightedObjective],
     history: &History,
+    collision: &CollisionWorld,
     kin: &mut Kinematics,
     time: f64,
     x: &[f64],
@@ -245,22 +226,6 @@ fn total_cost(
 ) -> f64 {
     kin.update(model, x);
     grad.iter_mut().for_each(|g| *g = 0.0);
-    let ctx = EvalContext { model, kin, x, history, time };
+    let ctx = EvalContext { model, kin, x, history, time, collision };
     objectives.iter().filter(|o| o.weight > 0.0).map(|o| o.weight * o.objective.evaluate(&ctx, o.weight, grad)).sum()
-}
-
-/// Mass-weighted centre of the links' inertial origins; the plain mean of link origins when the
-/// URDF has no masses.
-pub(crate) fn center_of_mass(model: &RobotModel, kin: &Kinematics) -> [f64; 3] {
-    let total: f64 = model.links.iter().map(|l| l.mass).sum();
-    if total <= 0.0 {
-        let sum = kin.link_world.iter().fold(nalgebra::Vector3::zeros(), |acc, t| acc + t.translation.vector);
-        return (sum / model.links.len() as f64).into();
-    }
-    let sum = model
-        .links
-        .iter()
-        .zip(&kin.link_world)
-        .fold(nalgebra::Vector3::zeros(), |acc, (l, t)| acc + (t * l.center_of_mass).coords * l.mass);
-    (sum / total).into()
 }

@@ -4,16 +4,29 @@
 //! gradient**), and has one variant in [`ObjectiveKind`] (`spec.rs`) that builds it from names.
 //! See ARCHITECTURE.md, "Adding an objective", for the step-by-step recipe.
 
+mod bounding;
+pub(crate) mod center_of_mass;
+mod collision_avoidance;
+mod gravity;
 mod joint_limits;
-mod joint_velocity;
+mod liveliness;
+mod matching;
+mod mirroring;
+mod motion_minimization;
 mod position_match;
+mod rotation;
+mod smoothness_macro;
 mod spec;
+mod stencil;
 
+#[cfg(test)]
+mod test_arm_urdf;
 #[cfg(test)]
 pub(crate) mod testing;
 
 pub use spec::{ObjectiveKind, ObjectiveSpec};
 
+use crate::collision::CollisionWorld;
 use crate::goals::{Goal, GoalType};
 use crate::robot::{Kinematics, RobotModel};
 use crate::state::History;
@@ -31,6 +44,8 @@ pub struct EvalContext<'a> {
     pub history: &'a History,
     /// Time of the frame being solved, seconds.
     pub time: f64,
+    /// Collision bodies and checked pairs (read by Collision Avoidance).
+    pub collision: &'a CollisionWorld,
 }
 
 /// One Behavior Property's cost function.
@@ -59,19 +74,24 @@ pub struct WeightedObjective {
 }
 
 impl WeightedObjective {
-    /// Validates `goal` for this objective and applies it.
-    pub fn try_set_goal(&mut self, goal: &Goal) -> Result<(), SolverError> {
+    /// Validates `goal` (numbers, quaternion normalisation) and checks its type for this objective,
+    /// without applying it.
+    pub fn check_goal(&self, goal: &Goal) -> Result<Goal, SolverError> {
         let goal = goal.validated(&format!("goal of '{}'", self.name))?;
         match self.objective.goal_type() {
-            Some(t) if t == goal.goal_type() => {
-                self.objective.set_goal(&goal);
-                Ok(())
-            }
+            Some(t) if t == goal.goal_type() => Ok(goal),
             expected => Err(SolverError::WrongGoalType {
                 objective: self.name.clone(),
                 expected: expected.map_or("no", GoalType::name).to_string(),
                 got: goal.goal_type().name().to_string(),
             }),
         }
+    }
+
+    /// Validates `goal` for this objective and applies it.
+    pub fn try_set_goal(&mut self, goal: &Goal) -> Result<(), SolverError> {
+        let goal = self.check_goal(goal)?;
+        self.objective.set_goal(&goal);
+        Ok(())
     }
 }

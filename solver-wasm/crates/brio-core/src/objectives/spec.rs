@@ -3,12 +3,16 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::center_of_mass::CenterOfMass;
+use super::collision_avoidance::CollisionAvoidance;
+use super::gravity::Gravity;
 use super::joint_limits::JointLimits;
-use super::joint_velocity::JointVelocityMinimization;
 use super::position_match::PositionMatch;
+use super::smoothness_macro::{SmoothnessMacro, SmoothnessParts};
 use super::{Objective, WeightedObjective};
 use crate::error::finite;
 use crate::goals::Goal;
+use crate::random::{hash_str, mix};
 use crate::robot::RobotModel;
 use crate::SolverError;
 
@@ -32,31 +36,134 @@ pub struct ObjectiveSpec {
     pub goal: Option<Goal>,
 }
 
-/// Which objective, with its link and joint parameters.
+fn yes() -> bool {
+    true
+}
+
+/// Which objective, with its link and joint parameters (JSON: `"kind": "<variant>"` plus the fields).
+/// The goal type of each is in its doc and in `OBJECTIVE_GOAL_TYPES` of `src/solver/types.ts`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(tag = "kind")]
 pub enum ObjectiveKind {
-    /// Keeps actuated joints away from their position limits.
+    /// Basic. Keeps links apart from each other and from environment shapes. No goal.
+    CollisionAvoidance,
+    /// Basic. Keeps actuated joints away from their position limits. No goal.
     JointLimits,
-    /// Penalises joint velocity between frames.
+    /// Basic. Penalises joint velocity between frames. No goal.
     JointVelocityMinimization,
-    /// Moves a link's origin onto a Translation goal.
+    /// Basic. Penalises joint acceleration. No goal.
+    JointAccelerationMinimization,
+    /// Basic. Penalises joint jerk. No goal.
+    JointJerkMinimization,
+    /// Basic. Penalises root (origin) velocity. No goal.
+    OriginVelocityMinimization,
+    /// Basic. Penalises root acceleration. No goal.
+    OriginAccelerationMinimization,
+    /// Basic. Penalises root jerk. No goal.
+    OriginJerkMinimization,
+    /// Basic. Velocity + acceleration + jerk of the chosen parts (all by default). No goal.
+    SmoothnessMacro {
+        #[serde(default = "yes")]
+        joints: bool,
+        #[serde(default = "yes")]
+        origin: bool,
+        #[serde(default = "yes")]
+        links: bool,
+    },
+    /// Bounding. Ellipse goal.
+    PositionBounding { link: String },
+    /// Bounding. RotationRange goal.
+    OrientationBounding { link: String },
+    /// Bounding. ScalarRange goal.
+    JointBounding { joint: String },
+    /// Matching. Translation goal.
     PositionMatch { link: String },
+    /// Matching. Rotation goal.
+    OrientationMatch { link: String },
+    /// Matching. Scalar goal (radians or metres).
+    JointMatch { joint: String },
+    /// Matching. Scalar goal (metres between the two link origins).
+    DistanceMatch { link1: String, link2: String },
+    /// Mirroring. Translation goal (offset).
+    PositionMirroring { link1: String, link2: String },
+    /// Mirroring. Rotation goal (offset in link2's frame).
+    OrientationMirroring { link1: String, link2: String },
+    /// Mirroring. Scalar goal (offset).
+    JointMirroring { joint1: String, joint2: String },
+    /// Liveliness. Size goal (per-axis amplitude, m); `frequency` in cycles per second.
+    PositionLiveliness { link: String, frequency: f64 },
+    /// Liveliness. Size goal (per-axis amplitude, rad).
+    OrientationLiveliness { link: String, frequency: f64 },
+    /// Liveliness. Scalar goal (amplitude).
+    JointLiveliness { joint: String, frequency: f64 },
+    /// Liveliness. Scalar goal (amplitude of the distance change, m).
+    RelativeMotionLiveliness { link1: String, link2: String, frequency: f64 },
+    /// Force. The link sags under gravity. No goal.
+    Gravity { link: String },
+    /// Extend-level example. Translation goal for the robot's centre of mass.
+    CenterOfMass,
+}
+
+fn frequency(name: &str, f: f64) -> Result<f64, SolverError> {
+    let field = format!("frequency of '{name}'");
+    let f = finite(&field, f)?;
+    if f <= 0.0 {
+        return Err(SolverError::InvalidNumber { field, reason: format!("{f} must be > 0 (cycles per second)") });
+    }
+    Ok(f)
 }
 
 impl ObjectiveKind {
-    fn build(&self, model: &RobotModel) -> Result<Box<dyn Objective>, SolverError> {
+    /// Builds the objective; `name` names it in errors, `seed` seeds its noise (if any).
+    fn build(&self, model: &RobotModel, name: &str, seed: u64) -> Result<Box<dyn Objective>, SolverError> {
+        use super::bounding::*;
+        use super::liveliness::*;
+        use super::matching::*;
+        use super::mirroring::*;
+        use super::motion_minimization::{MotionMinimization as Motion, Order};
+        use ObjectiveKind as K;
+        let link = |n: &str| model.link_index(n);
+        let joint = |n: &str| model.movable_joint_index(n);
         Ok(match self {
-            ObjectiveKind::JointLimits => Box::new(JointLimits::new(model)),
-            ObjectiveKind::JointVelocityMinimization => Box::new(JointVelocityMinimization::new(model)),
-            ObjectiveKind::PositionMatch { link } => Box::new(PositionMatch::new(model.link_index(link)?)),
+            K::CollisionAvoidance => Box::new(CollisionAvoidance),
+            K::JointLimits => Box::new(JointLimits::new(model)),
+            K::JointVelocityMinimization => Box::new(Motion::joints(model, Order::Velocity)),
+            K::JointAccelerationMinimization => Box::new(Motion::joints(model, Order::Acceleration)),
+            K::JointJerkMinimization => Box::new(Motion::joints(model, Order::Jerk)),
+            K::OriginVelocityMinimization => Box::new(Motion::origin(Order::Velocity)),
+            K::OriginAccelerationMinimization => Box::new(Motion::origin(Order::Acceleration)),
+            K::OriginJerkMinimization => Box::new(Motion::origin(Order::Jerk)),
+            K::SmoothnessMacro { joints, origin, links } => {
+                Box::new(SmoothnessMacro::new(model, SmoothnessParts { joints: *joints, origin: *origin, links: *links }))
+            }
+            K::PositionBounding { link: l } => Box::new(PositionBounding::new(link(l)?)),
+            K::OrientationBounding { link: l } => Box::new(OrientationBounding::new(link(l)?)),
+            K::JointBounding { joint: j } => Box::new(JointBounding::new(joint(j)?)),
+            K::PositionMatch { link: l } => Box::new(PositionMatch::new(link(l)?)),
+            K::OrientationMatch { link: l } => Box::new(OrientationMatch::new(link(l)?)),
+            K::JointMatch { joint: j } => Box::new(JointMatch::new(joint(j)?)),
+            K::DistanceMatch { link1, link2 } => Box::new(DistanceMatch::new(link(link1)?, link(link2)?)),
+            K::PositionMirroring { link1, link2 } => Box::new(PositionMirroring::new(link(link1)?, link(link2)?)),
+            K::OrientationMirroring { link1, link2 } => Box::new(OrientationMirroring::new(link(link1)?, link(link2)?)),
+            K::JointMirroring { joint1, joint2 } => Box::new(JointMirroring::new(joint(joint1)?, joint(joint2)?)),
+            K::PositionLiveliness { link: l, frequency: f } => Box::new(PositionLiveliness::new(link(l)?, frequency(name, *f)?, seed)),
+            K::OrientationLiveliness { link: l, frequency: f } => {
+                Box::new(OrientationLiveliness::new(link(l)?, frequency(name, *f)?, seed))
+            }
+            K::JointLiveliness { joint: j, frequency: f } => Box::new(JointLiveliness::new(joint(j)?, frequency(name, *f)?, seed)),
+            K::RelativeMotionLiveliness { link1, link2, frequency: f } => {
+                Box::new(RelativeMotionLiveliness::new(link(link1)?, link(link2)?, frequency(name, *f)?, seed))
+            }
+            K::Gravity { link: l } => Box::new(Gravity::new(link(l)?)),
+            K::CenterOfMass => Box::new(CenterOfMass::new(model)),
         })
     }
 }
 
 impl ObjectiveSpec {
-    /// Resolves names against `model`, checks the weight and applies the initial goal.
-    pub fn build(&self, model: &RobotModel) -> Result<WeightedObjective, SolverError> {
+    /// Resolves names against `model`, checks the weight and applies the initial goal. `seed` is
+    /// the solver seed; each objective's noise seed mixes it with the objective's name.
+    pub fn build(&self, model: &RobotModel, seed: u64) -> Result<WeightedObjective, SolverError> {
         if self.name.trim().is_empty() {
             return Err(SolverError::invalid_input("an objective has an empty name"));
         }
@@ -67,7 +174,7 @@ impl ObjectiveSpec {
                 reason: format!("{weight} is negative"),
             });
         }
-        let mut built = WeightedObjective { name: self.name.clone(), weight, objective: self.kind.build(model)? };
+        let mut built = WeightedObjective { name: self.name.clone(), weight, objective: self.kind.build(model, &self.name, mix(seed ^ hash_str(&self.name)))? };
         if let Some(goal) = &self.goal {
             built.try_set_goal(goal)?;
         }

@@ -2,7 +2,7 @@
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
-use super::model::{JointDrive, JointKind, RobotModel, ROOT_VARS};
+use super::model::{JointKind, RobotModel, ROOT_VARS};
 
 /// The pose of every link for one variable vector, plus what gradients need: each movable joint's
 /// world axis and origin, and the world axes of the root's roll, pitch and yaw variables.
@@ -49,11 +49,7 @@ impl Kinematics {
         self.root_rotation_axes = [(rz * ry) * Vector3::x(), rz * Vector3::y(), Vector3::z()];
         self.link_world[model.root_link] = self.root;
         for (i, j) in model.joints.iter().enumerate() {
-            let q = match j.drive {
-                JointDrive::None => 0.0,
-                JointDrive::Variable { var } => x[var],
-                JointDrive::Mimic { var, multiplier, offset } => multiplier * x[var] + offset,
-            };
+            let q = model.joint_value(i, x);
             self.joint_values[i] = q;
             let frame = self.link_world[j.parent_link] * j.origin;
             self.joint_frame_world[i] = frame;

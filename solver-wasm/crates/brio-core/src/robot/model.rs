@@ -161,6 +161,16 @@ impl RobotModel {
         }
     }
 
+    /// The value of joint `joint` (mimics and fixed joints included) for variable vector `x`.
+    #[inline]
+    pub fn joint_value(&self, joint: usize, x: &[f64]) -> f64 {
+        match self.joints[joint].drive {
+            JointDrive::None => 0.0,
+            JointDrive::Variable { var } => x[var],
+            JointDrive::Mimic { var, multiplier, offset } => multiplier * x[var] + offset,
+        }
+    }
+
     /// True if the link's pose depends on joint `joint`.
     pub fn link_depends_on(&self, link: usize, joint: usize) -> bool {
         self.links[link].chain.contains(&joint)

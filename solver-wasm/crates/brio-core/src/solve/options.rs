@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::collision::CollisionSettings;
 use crate::error::finite;
 use crate::SolverError;
 
@@ -15,11 +16,13 @@ pub struct SolveOptions {
     pub tolerance: f64,
     /// Seed of every random or noise source; same inputs and seed give bit-identical output.
     pub seed: u64,
+    /// Collision margins and the proximity report distance.
+    pub collision: CollisionSettings,
 }
 
 impl Default for SolveOptions {
     fn default() -> Self {
-        SolveOptions { max_iterations: 100, tolerance: 1e-6, seed: 0 }
+        SolveOptions { max_iterations: 100, tolerance: 1e-6, seed: 0, collision: CollisionSettings::default() }
     }
 }
 
@@ -32,7 +35,7 @@ impl SolveOptions {
         if self.max_iterations == 0 {
             return Err(SolverError::InvalidNumber { field: "options.maxIterations".into(), reason: "must be ≥ 1".into() });
         }
-        Ok(self.clone())
+        Ok(SolveOptions { collision: self.collision.validated()?, ..self.clone() })
     }
 }
 

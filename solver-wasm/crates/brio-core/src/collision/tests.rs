@@ -1,0 +1,171 @@
+//! Collision world tests on the test arm: gradients, monotonicity, pairs, updates and errors.
+
+use super::*;
+use crate::objectives::testing::{check_in, eval_in, random_x, test_arm};
+use crate::objectives::Objective;
+use crate::random::SplitMix64;
+use crate::robot::{Kinematics, RobotModel};
+use crate::state::{History, Transform};
+
+fn at(x: f64, y: f64, z: f64) -> Transform {
+    Transform { translation: [x, y, z], rotation: [0.0, 0.0, 0.0, 1.0] }
+}
+
+fn world_shape(name: &str, pose: Transform, geometry: ShapeGeometry) -> ShapeSpec {
+    ShapeSpec { name: name.into(), frame: WORLD_FRAME.into(), pose, geometry }
+}
+
+fn avoidance() -> Box<dyn Objective> {
+    let spec: crate::ObjectiveSpec = serde_json::from_str(r#"{"name":"c","kind":"CollisionAvoidance"}"#).unwrap();
+    spec.build(&test_arm(), 0).unwrap().objective
+}
+
+/// The hand's world position at the zero pose.
+fn hand_position(model: &RobotModel) -> nalgebra::Point3<f64> {
+    Kinematics::new(model).link_position(model.link_index("hand").unwrap())
+}
+
+#[test]
+fn the_cost_is_zero_far_away_and_rises_monotonically_toward_contact() {
+    let model = test_arm();
+    let p = hand_position(&model);
+    let x = vec![0.0; model.variable_count()];
+    let obj = avoidance();
+    let mut last = -1.0;
+    // A ball approaching the hand (radius 0.03) from +z: clearance from 0.2 m down to penetration.
+    for gap in [0.2, 0.08, 0.04, 0.02, 0.01, 0.0, -0.01] {
+        let ball = world_shape("ball", at(p.x, p.y, p.z + 0.03 + 0.05 + gap), ShapeGeometry::Sphere { radius: 0.05 });
+        let world = CollisionWorld::new(&model, &[ball], CollisionSettings::default(), 0).unwrap();
+        let base = CollisionWorld::new(&model, &[], CollisionSettings::default(), 0).unwrap();
+        let c = eval_in(&model, &world, obj.as_ref(), &x, &History::default(), 0.0, &mut vec![0.0; x.len()])
+            - eval_in(&model, &base, obj.as_ref(), &x, &History::default(), 0.0, &mut vec![0.0; x.len()]);
+        if gap >= 0.05 {
+            assert!(c.abs() < 1e-12, "gap {gap}: {c}");
+        } else {
+            assert!(c > last, "gap {gap}: {c} after {last}");
+        }
+        last = c;
+    }
+}
+
+/// The test arm with only spheres, whose parry distances to spheres and capsules are closed-form
+/// (other pairs go through GJK/EPA, accurate to ~1e-6 m, too coarse for a 1e-5 finite-difference
+/// check; they get the looser check below).
+fn smooth_arm() -> RobotModel {
+    let urdf = crate::objectives::testing::TEST_ARM_URDF
+        .replace(r#"<cylinder radius="0.08" length="0.1"/>"#, r#"<sphere radius="0.08"/>"#)
+        .replace(r#"<box size="0.2 0.05 0.05"/>"#, r#"<sphere radius="0.04"/>"#)
+        .replace(r#"<capsule radius="0.04" length="0.2"/>"#, r#"<sphere radius="0.06"/>"#);
+    RobotModel::from_urdf_str(&urdf).unwrap()
+}
+
+#[test]
+fn analytic_gradient_matches_finite_differences_near_obstacles() {
+    gradient_check(&smooth_arm());
+}
+
+/// Boxes and cylinders too, with a tolerance that allows for GJK's own accuracy.
+#[test]
+fn gradient_is_right_for_boxes_and_cylinders_too() {
+    let model = test_arm();
+    let p = hand_position(&model);
+    let shapes = vec![
+        world_shape("crate", at(p.x + 0.06, p.y, p.z), ShapeGeometry::Box { size: [0.04, 0.2, 0.2] }),
+        world_shape("post", at(p.x - 0.03, p.y + 0.09, p.z), ShapeGeometry::Capsule { radius: 0.04, length: 0.3 }),
+        world_shape("drum", at(p.x, p.y - 0.2, p.z + 0.1), ShapeGeometry::Cylinder { radius: 0.1, length: 0.3 }),
+    ];
+    let world = CollisionWorld::new(&model, &shapes, CollisionSettings { margin: 0.1, self_margin: 1e-6, ..Default::default() }, 0).unwrap();
+    let obj = avoidance();
+    let x = vec![0.0; model.variable_count()];
+    let mut g = vec![0.0; x.len()];
+    assert!(eval_in(&model, &world, obj.as_ref(), &x, &History::default(), 0.0, &mut g) > 0.0);
+    for i in 0..x.len() {
+        let (mut hi, mut lo) = (x.clone(), x.clone());
+        hi[i] += 1e-6;
+        lo[i] -= 1e-6;
+        let s = &mut vec![0.0; x.len()];
+        let fd = (eval_in(&model, &world, obj.as_ref(), &hi, &History::default(), 0.0, s)
+            - eval_in(&model, &world, obj.as_ref(), &lo, &History::default(), 0.0, s))
+            / 2e-6;
+        assert!((fd - g[i]).abs() < 1e-3 * (1.0 + fd.abs()), "variable {i}: {} vs {fd}", g[i]);
+    }
+}
+
+fn gradient_check(model: &RobotModel) {
+    let model = model.clone();
+    let p = hand_position(&model);
+    let shapes = vec![
+        world_shape("ball", at(p.x + 0.07, p.y, p.z + 0.02), ShapeGeometry::Sphere { radius: 0.03 }),
+        world_shape("post", at(p.x - 0.03, p.y + 0.09, p.z), ShapeGeometry::Capsule { radius: 0.04, length: 0.3 }),
+    ];
+    let world = CollisionWorld::new(&model, &shapes, CollisionSettings { margin: 0.1, ..Default::default() }, 0).unwrap();
+    let obj = avoidance();
+    assert!(world.self_pair_count() > 0, "self pairs are part of the check");
+    let mut rng = SplitMix64::new(3);
+    let mut checked = 0;
+    for _ in 0..20 {
+        let mut x: Vec<f64> = random_x(&model, &mut rng).iter().map(|v| v * 0.2).collect();
+        x[..6].iter_mut().for_each(|v| *v *= 0.1);
+        let mut g = vec![0.0; x.len()];
+        if eval_in(&model, &world, obj.as_ref(), &x, &History::default(), 0.0, &mut g) > 0.0 {
+            check_in(&model, &world, obj.as_ref(), &x, &History::default());
+            checked += 1;
+        }
+    }
+    assert!(checked >= 3, "only {checked} states near an obstacle");
+}
+
+#[test]
+fn adjacent_links_are_never_checked_and_separated_links_are() {
+    let model = test_arm();
+    let world = CollisionWorld::new(&model, &[], CollisionSettings::default(), 0).unwrap();
+    // base–upper and upper–fore are adjacent; base–fore and base–hand, upper–hand are not.
+    let pairs: Vec<(usize, usize)> = world_pairs(&world);
+    let (base, upper, fore) = (model.link_index("base").unwrap(), model.link_index("upper").unwrap(), model.link_index("fore").unwrap());
+    assert!(!pairs.contains(&(base, upper)) && !pairs.contains(&(upper, fore)));
+    assert!(!pairs.is_empty(), "some non-adjacent pairs are checked");
+}
+
+fn world_pairs(world: &CollisionWorld) -> Vec<(usize, usize)> {
+    world.link_pairs()
+}
+
+#[test]
+fn proximity_reports_close_pairs_by_name() {
+    let model = test_arm();
+    let p = hand_position(&model);
+    let ball = world_shape("ball", at(p.x, p.y, p.z + 0.03 + 0.05 + 0.02), ShapeGeometry::Sphere { radius: 0.05 });
+    let world = CollisionWorld::new(&model, &[ball], CollisionSettings::default(), 0).unwrap();
+    let prox = world.proximity(&model, &Kinematics::new(&model));
+    let hit = prox.iter().find(|e| e.shape1 == "hand" && e.shape2 == "ball").expect("hand–ball is reported");
+    assert!((hit.distance - 0.02).abs() < 1e-6, "{hit:?}");
+    assert!((hit.points[1][2] - hit.points[0][2] - 0.02).abs() < 1e-6);
+}
+
+#[test]
+fn shape_errors_are_specific_and_change_nothing() {
+    let model = test_arm();
+    let ball = world_shape("ball", at(0.5, 0.0, 0.0), ShapeGeometry::Sphere { radius: 0.05 });
+    let mut world = CollisionWorld::new(&model, std::slice::from_ref(&ball), CollisionSettings::default(), 0).unwrap();
+    let mut on_link = ball.clone();
+    on_link.name = "pad".into();
+    on_link.frame = "hnd".into();
+    let e = world.apply(&model, &[ShapeUpdate::Add { shape: on_link }]).unwrap_err();
+    assert_eq!(e.kind(), "unknownLink");
+    assert!(e.to_string().contains("hand") && e.to_string().contains("world"), "{e}");
+    let e = world.apply(&model, &[ShapeUpdate::Add { shape: ball.clone() }]).unwrap_err();
+    assert!(e.to_string().contains("two shapes are named 'ball'"), "{e}");
+    let e = world.apply(&model, &[ShapeUpdate::Delete { name: "bal".into() }]).unwrap_err();
+    assert!(e.to_string().contains("unknown shape 'bal'") && e.to_string().contains("ball"), "{e}");
+    let mut named_like_link = ball.clone();
+    named_like_link.name = "hand".into();
+    assert!(world.apply(&model, &[ShapeUpdate::Add { shape: named_like_link }]).is_err());
+    let bad_size = world_shape("b2", at(0.0, 0.0, 0.0), ShapeGeometry::Box { size: [0.1, -0.1, 0.1] });
+    assert_eq!(world.apply(&model, &[ShapeUpdate::Add { shape: bad_size }]).unwrap_err().kind(), "invalidNumber");
+    let zero_quat = Transform { translation: [0.0; 3], rotation: [0.0; 4] };
+    assert_eq!(world.apply(&model, &[ShapeUpdate::Move { name: "ball".into(), pose: zero_quat }]).unwrap_err().kind(), "invalidNumber");
+    // A valid delete followed by an invalid add: neither happens.
+    let bad_hull = world_shape("hull", at(0.0, 0.0, 0.0), ShapeGeometry::ConvexHull { points: vec![[0.0; 3]; 5] });
+    assert!(world.apply(&model, &[ShapeUpdate::Delete { name: "ball".into() }, ShapeUpdate::Add { shape: bad_hull }]).is_err());
+    assert_eq!(world.world_shape_names(), vec!["ball".to_string()]);
+}

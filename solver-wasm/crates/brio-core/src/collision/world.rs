@@ -1,0 +1,263 @@
+//! The collision world: URDF primitives and user shapes as bodies, the checked pairs, the
+//! Collision Avoidance cost with its analytic gradient, and proximity reports.
+
+use nalgebra::Isometry3;
+use parry3d_f64::shape::SharedShape;
+
+use super::barrier::barrier;
+use super::body::{closest, Body, Owner};
+use super::pairs::self_collision_pairs;
+use super::settings::CollisionSettings;
+use super::shape::{parry_shape, pose_of, urdf_shape, ShapeSpec, ShapeUpdate, WORLD_FRAME};
+use crate::error::closest_names;
+use crate::objectives::EvalContext;
+use crate::robot::{add_point_gradient, Kinematics, RobotModel};
+use crate::state::Proximity;
+use crate::SolverError;
+
+/// A user shape as validated: its spec, owner, pose and parry shape (with axis offset).
+#[derive(Clone)]
+struct UserShape {
+    spec: ShapeSpec,
+    owner: Option<usize>,
+    pose: Isometry3<f64>,
+    shape: SharedShape,
+    offset: Isometry3<f64>,
+}
+
+/// Every collision body and the pairs that are checked. Built once; changed only by
+/// [`CollisionWorld::apply`], which rebuilds exactly as construction does.
+#[derive(Clone, Default)]
+pub struct CollisionWorld {
+    settings: CollisionSettings,
+    seed: u64,
+    urdf_bodies: Vec<Body>,
+    user: Vec<UserShape>,
+    link_bodies: Vec<Body>,
+    world_bodies: Vec<Body>,
+    world_names: Vec<String>,
+    self_pairs: Vec<(usize, usize)>,
+}
+
+impl std::fmt::Debug for CollisionWorld {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CollisionWorld")
+            .field("link_bodies", &self.link_bodies.len())
+            .field("world_bodies", &self.world_names)
+            .field("self_pairs", &self.self_pairs.len())
+            .finish()
+    }
+}
+
+impl CollisionWorld {
+    /// A world with no bodies at all.
+    pub fn empty() -> CollisionWorld {
+        CollisionWorld::default()
+    }
+
+    /// The robot's URDF primitives (meshes are skipped) plus `shapes`.
+    pub fn new(model: &RobotModel, shapes: &[ShapeSpec], settings: CollisionSettings, seed: u64) -> Result<CollisionWorld, SolverError> {
+        let mut urdf_bodies = Vec::new();
+        for (l, link) in model.links.iter().enumerate() {
+            for c in &link.collisions {
+                if let Some((shape, offset)) = urdf_shape(&link.name, &c.geometry) {
+                    urdf_bodies.push(Body::new(Owner::Link(l), c.origin * offset, shape));
+                }
+            }
+        }
+        let mut world = CollisionWorld { settings, seed, urdf_bodies, ..CollisionWorld::default() };
+        let updates: Vec<ShapeUpdate> = shapes.iter().map(|s| ShapeUpdate::Add { shape: s.clone() }).collect();
+        world.edit(model, &updates)?;
+        world.rebuild(model, true);
+        Ok(world)
+    }
+
+    /// Applies run-time shape updates in order. On any error nothing changes.
+    pub fn apply(&mut self, model: &RobotModel, updates: &[ShapeUpdate]) -> Result<(), SolverError> {
+        if updates.is_empty() {
+            return Ok(());
+        }
+        let mut next = self.clone();
+        let links_changed = next.edit(model, updates)?;
+        next.rebuild(model, links_changed);
+        *self = next;
+        Ok(())
+    }
+
+    /// Edits the user shape list; returns whether a link-attached shape changed.
+    fn edit(&mut self, model: &RobotModel, updates: &[ShapeUpdate]) -> Result<bool, SolverError> {
+        let mut links_changed = false;
+        for u in updates {
+            match u {
+                ShapeUpdate::Add { shape } => {
+                    let s = self.validate(model, shape)?;
+                    links_changed |= s.owner.is_some();
+                    self.user.push(s);
+                }
+                ShapeUpdate::Move { name, pose } => {
+                    let i = self.find(name)?;
+                    self.user[i].pose = pose_of(name, pose)?;
+                    self.user[i].spec.pose = *pose;
+                    links_changed |= self.user[i].owner.is_some();
+                }
+                ShapeUpdate::Delete { name } => {
+                    let i = self.find(name)?;
+                    links_changed |= self.user.remove(i).owner.is_some();
+                }
+            }
+        }
+        Ok(links_changed)
+    }
+
+    fn find(&self, name: &str) -> Result<usize, SolverError> {
+        self.user.iter().position(|s| s.spec.name == name).ok_or_else(|| {
+            let closest = closest_names(name, self.user.iter().map(|s| s.spec.name.as_str()), 3);
+            let hint = if closest.is_empty() { String::new() } else { format!("; closest valid names: {}", closest.join(", ")) };
+            SolverError::invalid_input(format!("unknown shape '{name}'{hint}"))
+        })
+    }
+
+    fn validate(&self, model: &RobotModel, spec: &ShapeSpec) -> Result<UserShape, SolverError> {
+        let name = &spec.name;
+        if name.trim().is_empty() {
+            return Err(SolverError::invalid_input("a shape has an empty name"));
+        }
+        if self.user.iter().any(|s| &s.spec.name == name) {
+            return Err(SolverError::invalid_input(format!("two shapes are named '{name}'")));
+        }
+        if model.links.iter().any(|l| &l.name == name) {
+            return Err(SolverError::invalid_input(format!("shape name '{name}' is already a link name; pick another")));
+        }
+        let owner = if spec.frame == WORLD_FRAME {
+            None
+        } else {
+            // The frame may also be "world": offer it among the closest names.
+            Some(model.link_index(&spec.frame).map_err(|e| match e {
+                SolverError::UnknownLink { name, mut closest } => {
+                    closest.insert(0, WORLD_FRAME.to_string());
+                    closest.truncate(4);
+                    SolverError::UnknownLink { name, closest }
+                }
+                other => other,
+            })?)
+        };
+        let pose = pose_of(name, &spec.pose)?;
+        let (shape, offset) = parry_shape(name, &spec.geometry)?;
+        Ok(UserShape { spec: spec.clone(), owner, pose, shape, offset })
+    }
+
+    /// Rebuilds the bodies from the URDF and user shapes (and the self pairs if links changed).
+    fn rebuild(&mut self, model: &RobotModel, links_changed: bool) {
+        self.link_bodies = self.urdf_bodies.clone();
+        self.world_bodies.clear();
+        self.world_names.clear();
+        for s in &self.user {
+            match s.owner {
+                Some(l) => self.link_bodies.push(Body::new(Owner::Link(l), s.pose * s.offset, s.shape.clone())),
+                None => {
+                    self.world_bodies.push(Body::new(Owner::World(self.world_names.len()), s.pose * s.offset, s.shape.clone()));
+                    self.world_names.push(s.spec.name.clone());
+                }
+            }
+        }
+        if links_changed {
+            self.self_pairs = self_collision_pairs(model, &self.link_bodies, self.seed);
+        }
+    }
+
+    pub fn settings(&self) -> &CollisionSettings {
+        &self.settings
+    }
+
+    /// Number of link–link body pairs checked for self-collision.
+    pub fn self_pair_count(&self) -> usize {
+        self.self_pairs.len()
+    }
+
+    /// `Σ barrier(d, margin)` over checked self pairs (self margin) and link–world pairs (margin),
+    /// adding `scale · ∂/∂x` through the closest points: moving body a's witness point along the
+    /// normal n (a → b) changes d by `−n·δp_a`, moving b's by `+n·δp_b`.
+    pub(crate) fn avoidance_cost(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
+        let mut cost = 0.0;
+        let mut pair = |a: &Body, b: &Body, margin: f64| {
+            let Some(c) = closest(a, b, ctx.kin, margin) else { return };
+            let (phi, slope) = barrier(c.distance, margin);
+            cost += phi;
+            if scale != 0.0 {
+                if let Some(l) = a.link() {
+                    add_point_gradient(ctx.model, ctx.kin, l, &c.point_a, &(c.normal * -slope), scale, grad);
+                }
+                if let Some(l) = b.link() {
+                    add_point_gradient(ctx.model, ctx.kin, l, &c.point_b, &(c.normal * slope), scale, grad);
+                }
+            }
+        };
+        for &(i, k) in &self.self_pairs {
+            pair(&self.link_bodies[i], &self.link_bodies[k], self.settings.self_margin);
+        }
+        for a in &self.link_bodies {
+            for w in &self.world_bodies {
+                pair(a, w, self.settings.margin);
+            }
+        }
+        cost
+    }
+
+    /// Closest approach of every checked pair within the report distance, one entry per pair of
+    /// names (a link with all its shapes, or a world shape), the closest of their bodies.
+    pub fn proximity(&self, model: &RobotModel, kin: &Kinematics) -> Vec<Proximity> {
+        let within = self.settings.report_distance;
+        let mut out: Vec<((Owner, Owner), Proximity)> = Vec::new();
+        let name = |o: Owner| match o {
+            Owner::Link(l) => model.links[l].name.clone(),
+            Owner::World(w) => self.world_names[w].clone(),
+        };
+        let mut record = |a: &Body, b: &Body| {
+            let Some(c) = closest(a, b, kin, within) else { return };
+            let key = (a.owner, b.owner);
+            let entry = Proximity { shape1: String::new(), shape2: String::new(), distance: c.distance, points: [c.point_a.into(), c.point_b.into()] };
+            match out.iter_mut().find(|(k, _)| *k == key) {
+                Some((_, p)) if p.distance <= c.distance => {}
+                Some((_, p)) => *p = entry,
+                None => out.push((key, entry)),
+            }
+        };
+        for &(i, k) in &self.self_pairs {
+            record(&self.link_bodies[i], &self.link_bodies[k]);
+        }
+        for a in &self.link_bodies {
+            for w in &self.world_bodies {
+                record(a, w);
+            }
+        }
+        out.into_iter()
+            .map(|((a, b), mut p)| {
+                p.shape1 = name(a);
+                p.shape2 = name(b);
+                p
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+impl CollisionWorld {
+    /// Distinct (link, link) pairs checked for self-collision, smaller index first.
+    pub(crate) fn link_pairs(&self) -> Vec<(usize, usize)> {
+        let mut pairs: Vec<(usize, usize)> = self
+            .self_pairs
+            .iter()
+            .filter_map(|&(i, k)| {
+                let (a, b) = (self.link_bodies[i].link()?, self.link_bodies[k].link()?);
+                Some((a.min(b), a.max(b)))
+            })
+            .collect();
+        pairs.sort();
+        pairs.dedup();
+        pairs
+    }
+
+    pub(crate) fn world_shape_names(&self) -> Vec<String> {
+        self.world_names.clone()
+    }
+}

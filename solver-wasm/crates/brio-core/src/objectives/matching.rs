@@ -1,0 +1,177 @@
+//! Orientation Match, Joint Match and Distance Match (Position Match has its own file).
+
+use nalgebra::UnitQuaternion;
+
+use super::rotation::rotation_error;
+use super::{EvalContext, Objective};
+use crate::goals::{unit_quaternion_unchecked, Goal, GoalType};
+use crate::loss::{joint_groove, spatial_groove};
+use crate::robot::{add_joint_gradient, add_point_gradient, add_rotation_gradient};
+
+/// `cost = groove_spatial(θ²)` where `θ` is the angle (rad) between the link's world orientation
+/// and the Rotation goal `[x, y, z, w]` (identity until a goal is set).
+#[derive(Debug)]
+pub struct OrientationMatch {
+    link: usize,
+    goal: UnitQuaternion<f64>,
+}
+
+impl OrientationMatch {
+    pub fn new(link: usize) -> Self {
+        OrientationMatch { link, goal: UnitQuaternion::identity() }
+    }
+}
+
+impl Objective for OrientationMatch {
+    fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
+        let r = rotation_error(&ctx.kin.link_world[self.link].rotation, &self.goal);
+        let (cost, slope) = spatial_groove(r.norm_squared());
+        add_rotation_gradient(ctx.model, ctx.kin, self.link, &(r * (2.0 * slope)), scale, grad);
+        cost
+    }
+
+    fn goal_type(&self) -> Option<GoalType> {
+        Some(GoalType::Rotation)
+    }
+
+    fn set_goal(&mut self, goal: &Goal) {
+        if let Goal::Rotation { value } = goal {
+            self.goal = unit_quaternion_unchecked(*value);
+        }
+    }
+}
+
+/// `cost = groove_joint((q − goal)²)` for the joint's value `q` (a mimic joint's value follows its
+/// master, so matching a mimic moves the master). Scalar goal, radians or metres; 0 by default.
+#[derive(Debug)]
+pub struct JointMatch {
+    joint: usize,
+    goal: f64,
+}
+
+impl JointMatch {
+    pub fn new(joint: usize) -> Self {
+        JointMatch { joint, goal: 0.0 }
+    }
+}
+
+impl Objective for JointMatch {
+    fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
+        let e = ctx.kin.joint_values[self.joint] - self.goal;
+        let (cost, slope) = joint_groove(e * e);
+        add_joint_gradient(ctx.model, self.joint, 2.0 * e * slope, scale, grad);
+        cost
+    }
+
+    fn goal_type(&self) -> Option<GoalType> {
+        Some(GoalType::Scalar)
+    }
+
+    fn set_goal(&mut self, goal: &Goal) {
+        if let Goal::Scalar { value } = goal {
+            self.goal = *value;
+        }
+    }
+}
+
+/// `cost = groove_spatial((‖p₁ − p₂‖ − goal)²)`: keeps two link origins `goal` metres apart
+/// (Scalar goal, 0 by default).
+#[derive(Debug)]
+pub struct DistanceMatch {
+    link1: usize,
+    link2: usize,
+    goal: f64,
+}
+
+impl DistanceMatch {
+    pub fn new(link1: usize, link2: usize) -> Self {
+        DistanceMatch { link1, link2, goal: 0.0 }
+    }
+}
+
+impl Objective for DistanceMatch {
+    fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
+        let (p1, p2) = (ctx.kin.link_position(self.link1), ctx.kin.link_position(self.link2));
+        let diff = p1 - p2;
+        let d = diff.norm();
+        let e = d - self.goal;
+        let (cost, slope) = spatial_groove(e * e);
+        if d > 1e-12 {
+            let f = diff * (2.0 * e * slope / d);
+            add_point_gradient(ctx.model, ctx.kin, self.link1, &p1, &f, scale, grad);
+            add_point_gradient(ctx.model, ctx.kin, self.link2, &p2, &-f, scale, grad);
+        }
+        cost
+    }
+
+    fn goal_type(&self) -> Option<GoalType> {
+        Some(GoalType::Scalar)
+    }
+
+    fn set_goal(&mut self, goal: &Goal) {
+        if let Goal::Scalar { value } = goal {
+            self.goal = *value;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::objectives::testing::{assert_gradient_matches_random, cost_at, test_arm};
+    use crate::robot::Kinematics;
+
+    #[test]
+    fn orientation_match_is_zero_at_goal_and_grows_away() {
+        let model = test_arm();
+        let hand = model.link_index("hand").unwrap();
+        let x = vec![0.0; model.variable_count()];
+        let at = Kinematics::new(&model).link_world[hand].rotation;
+        let mut obj = OrientationMatch::new(hand);
+        obj.goal = at;
+        assert!(cost_at(&model, &obj, &x) < 1e-15);
+        let mut last = 0.0;
+        for angle in [0.1, 0.3, 0.9] {
+            obj.goal = UnitQuaternion::from_euler_angles(angle, 0.0, 0.0) * at;
+            let c = cost_at(&model, &obj, &x);
+            assert!(c > last, "{angle}: {c}");
+            last = c;
+        }
+        obj.set_goal(&Goal::Rotation { value: [0.1, 0.7, -0.2, 0.5] });
+        assert_gradient_matches_random(&model, &obj);
+    }
+
+    #[test]
+    fn joint_match_is_zero_at_goal_grows_away_and_moves_mimic_masters() {
+        let model = test_arm();
+        let knuckle = model.movable_joint_index("finger_joint").unwrap();
+        let mut obj = JointMatch::new(knuckle);
+        let x = vec![0.0; model.variable_count()];
+        let q = Kinematics::new(&model).joint_values[knuckle];
+        obj.set_goal(&Goal::Scalar { value: q });
+        assert!(cost_at(&model, &obj, &x) < 1e-15);
+        obj.set_goal(&Goal::Scalar { value: q + 0.2 });
+        let c1 = cost_at(&model, &obj, &x);
+        obj.set_goal(&Goal::Scalar { value: q + 0.4 });
+        assert!(cost_at(&model, &obj, &x) > c1 && c1 > 0.0);
+        assert_gradient_matches_random(&model, &obj);
+    }
+
+    #[test]
+    fn distance_match_is_zero_at_goal_and_grows_away() {
+        let model = test_arm();
+        let (a, b) = (model.link_index("upper").unwrap(), model.link_index("tip").unwrap());
+        let kin = Kinematics::new(&model);
+        let d = (kin.link_position(a) - kin.link_position(b)).norm();
+        let x = vec![0.0; model.variable_count()];
+        let mut obj = DistanceMatch::new(a, b);
+        obj.set_goal(&Goal::Scalar { value: d });
+        assert!(cost_at(&model, &obj, &x) < 1e-15);
+        obj.set_goal(&Goal::Scalar { value: d + 0.05 });
+        let c1 = cost_at(&model, &obj, &x);
+        obj.set_goal(&Goal::Scalar { value: d - 0.1 });
+        assert!(cost_at(&model, &obj, &x) > c1 && c1 > 0.0);
+        obj.set_goal(&Goal::Scalar { value: 0.2 });
+        assert_gradient_matches_random(&model, &obj);
+    }
+}
