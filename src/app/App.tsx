@@ -1,29 +1,63 @@
+import { ReactFlowProvider } from '@xyflow/react';
 import { StateCanvas } from '../editor/StateCanvas';
-import { Simulator } from '../sim/Simulator';
-import { ErrorBanner } from './ErrorBanner';
-import { StatusBar } from './StatusBar';
-import { useSolverLoop } from './useSolverLoop';
-import { RobotButton } from '../robots/ui/RobotButton';
+import '../editor/editor.css';
+import { Inspector } from '../inspector/Inspector';
+import { BlockPicker } from '../picker/BlockPicker';
 import { RobotOverlay } from '../robots/ui/RobotOverlay';
+import { Simulator } from '../sim/Simulator';
+import { restoreAutosave, startAutosave } from '../store/autosave';
+import { Dialogs } from './Dialogs';
+import { ErrorBanner } from './ErrorBanner';
+import { Notice } from './Notice';
+import { SplitPanes } from './SplitPanes';
+import { StatusBar } from './StatusBar';
+import { TopBar } from './TopBar';
+import { useFileDrop } from './useFileDrop';
+import { useShortcuts } from './useShortcuts';
+import { useSolverLoop } from './useSolverLoop';
+
+let persistence: (() => void) | null = null;
+/** Restores the autosaved program before the first render, then autosaves every change. */
+function startPersistence() {
+  if (persistence) return;
+  restoreAutosave(localStorage);
+  persistence = startAutosave(localStorage);
+}
 
 export function App() {
+  startPersistence();
   useSolverLoop();
+  useShortcuts();
+  const fileOver = useFileDrop();
   return (
     <div className="app">
-      <header className="top-bar">
-        <span className="brand" aria-label="Brio">Brio</span>
-        <span className="program-name">Reach demo</span>
-        <RobotButton />
-      </header>
+      <TopBar />
       <main className="workspace">
-        <div className="sim-pane">
-          <Simulator />
-          <RobotOverlay />
-          <ErrorBanner />
-        </div>
-        <StateCanvas />
+        <SplitPanes
+          panes={[
+            {
+              id: 'sim',
+              label: 'simulator',
+              initial: 4,
+              min: 260,
+              node: (
+                <div className="sim-pane">
+                  <Simulator />
+                  <RobotOverlay />
+                  <ErrorBanner />
+                </div>
+              ),
+            },
+            { id: 'picker', label: 'block picker', initial: 1.6, min: 180, node: <BlockPicker /> },
+            { id: 'canvas', label: 'state canvas', initial: 4.4, min: 320, node: <ReactFlowProvider><StateCanvas /></ReactFlowProvider> },
+            { id: 'inspector', label: 'inspector', initial: 2.4, min: 250, node: <Inspector /> },
+          ]}
+        />
       </main>
       <StatusBar />
+      <Notice />
+      <Dialogs />
+      {fileOver && <div className="file-drop-overlay">Drop a .brio.json file to import it</div>}
     </div>
   );
 }

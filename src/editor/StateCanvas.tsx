@@ -1,24 +1,110 @@
-// The state-machine canvas: Power On → Reach → Power Off for the foundation slice.
-import { Background, Controls, MiniMap, ReactFlow, type Edge, type Node } from '@xyflow/react';
+// The state-machine canvas (React Flow), driven by the program store: states as nodes, transitions
+// as edges. Drag between handles to connect, drop blocks from the picker, move states.
+import { Background, Controls, MarkerType, MiniMap, ReactFlow, useReactFlow, type Connection, type NodeChange } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
+import { useMemo, useState } from 'react';
+import { moveState } from '../program/stateEdits';
+import { addStateAt, addStateWithBehavior, connect } from '../store/programActions';
+import { useProgramStore } from '../store/programStore';
+import { useSelectionStore } from '../store/selectionStore';
+import { useUiStore } from '../store/uiStore';
+import { hasBlock, readBlock } from './blockDrag';
+import { StateNode, type StateNodeType } from './StateNode';
+import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
 
-const nodes: Node[] = [
-  { id: 'power-on', type: 'input', position: { x: 0, y: 80 }, data: { label: 'Power On' }, className: 'node-power-on' },
-  { id: 'reach', position: { x: 220, y: 80 }, data: { label: 'Reach' }, className: 'node-state' },
-  { id: 'power-off', type: 'output', position: { x: 440, y: 80 }, data: { label: 'Power Off' }, className: 'node-power-off' },
-];
-const edges: Edge[] = [
-  { id: 'on-reach', source: 'power-on', target: 'reach', animated: true },
-  { id: 'reach-off', source: 'reach', target: 'power-off', label: 'event: stop' },
-];
+const nodeTypes = { brioState: StateNode };
+const edgeTypes = { transition: TransitionEdge };
+const minimapColor = (n: { data: unknown }) => {
+  const kind = (n.data as StateNodeType['data']).state.kind;
+  return kind === 'powerOn' ? '#22c55e' : kind === 'powerOff' ? '#ef4444' : '#f59e0b';
+};
 
 export function StateCanvas() {
+  const program = useProgramStore((s) => s.program);
+  const selection = useSelectionStore((s) => s.selection);
+  const select = useSelectionStore((s) => s.select);
+  const [dragging, setDragging] = useState<Record<string, { x: number; y: number }>>({});
+  const flow = useReactFlow();
+
+  const nodes: StateNodeType[] = useMemo(
+    () =>
+      program.states.map((state) => ({
+        id: state.id,
+        type: 'brioState',
+        position: dragging[state.id] ?? state.position,
+        data: { state },
+        selected: selection?.kind !== 'transition' && selection?.stateId === state.id,
+      })),
+    [program.states, dragging, selection],
+  );
+  const names = useMemo(() => Object.fromEntries(program.states.map((s) => [s.id, s.name])), [program.states]);
+  const edges: TransitionEdgeType[] = useMemo(
+    () =>
+      program.transitions.map((t) => ({
+        id: t.id,
+        source: t.from,
+        target: t.to,
+        type: 'transition',
+        markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
+        selected: selection?.kind === 'transition' && selection.transitionId === t.id,
+        data: { transition: t, fromName: names[t.from] ?? t.from, toName: names[t.to] ?? t.to },
+      })),
+    [program.transitions, selection, names],
+  );
+
+  const onNodesChange = (changes: NodeChange<StateNodeType>[]) => {
+    for (const c of changes) {
+      if (c.type !== 'position' || !c.position) continue;
+      if (c.dragging) setDragging((d) => ({ ...d, [c.id]: c.position! }));
+    }
+    const ended = changes.filter((c): c is Extract<NodeChange<StateNodeType>, { type: 'position' }> => c.type === 'position' && c.dragging === false);
+    if (ended.length > 0) {
+      let next = useProgramStore.getState().program;
+      for (const c of ended) {
+        const pos = c.position ?? dragging[c.id];
+        if (pos) {
+          const moved = moveState(next, c.id, pos);
+          if (!('refused' in moved)) next = moved;
+        }
+      }
+      useProgramStore.getState().apply(next);
+      setDragging({});
+    }
+  };
+
+  const onDrop = (e: React.DragEvent) => {
+    const block = readBlock(e);
+    if (!block) return;
+    e.preventDefault();
+    const position = flow.screenToFlowPosition({ x: e.clientX, y: e.clientY });
+    if (block.type === 'behavior') addStateWithBehavior(block.kind, position);
+    else if (block.structure === 'group') useUiStore.getState().notify('Drop a group into a state.', 'error');
+    else addStateAt(block.structure, position);
+  };
+
   return (
-    <div className="state-canvas" role="region" aria-label="State machine">
-      <ReactFlow defaultNodes={nodes} defaultEdges={edges} fitView proOptions={{ hideAttribution: true }} colorMode="dark">
-        <Background />
-        <MiniMap pannable zoomable ariaLabel="State machine minimap" />
-        <Controls />
+    <div className="state-canvas" role="region" aria-label="State machine" onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))} onDrop={onDrop}>
+      <ReactFlow<StateNodeType, TransitionEdgeType>
+        nodes={nodes}
+        edges={edges}
+        nodeTypes={nodeTypes}
+        edgeTypes={edgeTypes}
+        onNodesChange={onNodesChange}
+        onConnect={(c: Connection) => c.source && c.target && connect(c.source, c.target)}
+        onNodeClick={(_, node) => select({ kind: 'state', stateId: node.id })}
+        onEdgeClick={(_, edge) => select({ kind: 'transition', transitionId: edge.id })}
+        onPaneClick={() => select(null)}
+        deleteKeyCode={null}
+        zoomOnDoubleClick={false}
+        fitView
+        fitViewOptions={{ padding: 0.2 }}
+        minZoom={0.2}
+        proOptions={{ hideAttribution: true }}
+        colorMode="dark"
+      >
+        <Background gap={24} />
+        <MiniMap pannable zoomable ariaLabel="State machine minimap" nodeColor={minimapColor} />
+        <Controls aria-label="Zoom and fit controls" />
       </ReactFlow>
     </div>
   );

@@ -1,4 +1,4 @@
-// The program a New command starts from: Power On → one empty state, and a Power Off.
+// The program a New command starts from: a Power On and a Power Off, nothing between.
 import { newId } from './ids';
 import { PROGRAM_FORMAT, PROGRAM_VERSION, type Program, type ProgramRobot } from './types';
 
@@ -6,7 +6,6 @@ export const FIXED_ROOT: Program['rootBounds'] = [0, 1, 2, 3, 4, 5].map(() => ({
 
 export function newProgram(robot: ProgramRobot = { preset: 'panda' }, name = 'Untitled program'): Program {
   const on = newId('state');
-  const idle = newId('state');
   const off = newId('state');
   return {
     format: PROGRAM_FORMAT,
@@ -17,10 +16,9 @@ export function newProgram(robot: ProgramRobot = { preset: 'panda' }, name = 'Un
     environment: [],
     states: [
       { id: on, name: 'Power On', kind: 'powerOn', position: { x: 0, y: 120 }, items: [] },
-      { id: idle, name: 'Idle', kind: 'state', position: { x: 240, y: 80 }, items: [] },
-      { id: off, name: 'Power Off', kind: 'powerOff', position: { x: 560, y: 120 }, items: [] },
+      { id: off, name: 'Power Off', kind: 'powerOff', position: { x: 640, y: 120 }, items: [] },
     ],
-    transitions: [{ id: newId('tr'), from: on, to: idle, trigger: { type: 'timer', seconds: 0.5 }, blend: 0.5 }],
+    transitions: [],
     settings: { seed: 1 },
   };
 }

@@ -9,7 +9,9 @@ const store = () => useProgramStore.getState();
 const idleId = () => store().program.states.find((s) => s.kind === 'state')!.id;
 
 beforeEach(() => {
-  useProgramStore.setState({ program: newProgram(), past: [], future: [], docName: null, lastEdit: null });
+  const withIdle = addState(newProgram(), 'state', { x: 200, y: 0 }, 'Idle');
+  if ('refused' in withIdle) throw new Error(withIdle.refused);
+  useProgramStore.setState({ program: withIdle.program, past: [], future: [], docName: null, lastEdit: null });
   useUiStore.setState({ notice: null });
 });
 

@@ -3,7 +3,7 @@ import { create } from 'zustand';
 import type { FileIssue } from '../program/issues';
 
 export type Notice = { id: number; text: string; tone: 'info' | 'error' };
-export type Dialog = null | 'open' | 'saveAs' | 'help' | 'robot' | { kind: 'importErrors'; fileName: string; issues: FileIssue[] };
+export type Dialog = null | 'open' | 'saveAs' | 'help' | 'settings' | { kind: 'importErrors'; fileName: string; issues: FileIssue[] };
 
 type UiStore = {
   notice: Notice | null;

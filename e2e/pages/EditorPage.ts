@@ -1,0 +1,94 @@
+// Page object for the editor (block picker, state canvas, inspector, top bar), by accessible names.
+import { expect, type Locator, type Page } from '@playwright/test';
+
+export class EditorPage {
+  constructor(readonly page: Page) {}
+
+  async open() {
+    await this.page.goto('/');
+    await expect(this.canvas()).toBeVisible();
+  }
+
+  canvas(): Locator {
+    return this.page.getByRole('region', { name: 'State machine' });
+  }
+
+  picker(): Locator {
+    return this.page.getByRole('navigation', { name: 'Block picker' });
+  }
+
+  inspector(): Locator {
+    return this.page.getByRole('complementary', { name: 'Inspector' });
+  }
+
+  block(label: string): Locator {
+    return this.picker().getByRole('button', { name: `${label} block`, exact: true });
+  }
+
+  /** A state node on the canvas ("State Wave", "Power On Power On"). */
+  state(name: string): Locator {
+    return this.canvas().getByRole('group', { name: new RegExp(`^(State|Power On|Power Off) ${name}$`) });
+  }
+
+  async screenshot(name: string) {
+    await this.page.screenshot({ path: `test-results/screenshots/editor-${name}.png` });
+  }
+
+  /** Drags a picker block onto an empty spot of the canvas, `dx`/`dy` from its top-left corner. */
+  async dragBlockToCanvas(label: string, dx: number, dy: number) {
+    await this.block(label).dragTo(this.canvas(), { targetPosition: { x: dx, y: dy } });
+  }
+
+  async dragBlockIntoState(label: string, state: string) {
+    await this.block(label).dragTo(this.state(state).getByRole('list', { name: `Properties of ${state}` }).locator('li').last());
+  }
+
+  async renameState(from: string, to: string) {
+    await this.state(from).getByText(from, { exact: true }).dblclick();
+    const input = this.page.getByRole('textbox', { name: `Rename ${from}` });
+    await input.fill(to);
+    await input.press('Enter');
+    await expect(this.state(to)).toBeVisible();
+  }
+
+  /** Drags from one state's outgoing handle to another's incoming handle with the mouse. */
+  async connect(from: string, to: string) {
+    const source = this.state(from).locator('.react-flow__handle.source');
+    const target = this.state(to).locator('.react-flow__handle.target');
+    const a = (await source.boundingBox())!;
+    const b = (await target.boundingBox())!;
+    await this.page.mouse.move(a.x + a.width / 2, a.y + a.height / 2);
+    await this.page.mouse.down();
+    await this.page.mouse.move((a.x + b.x) / 2, (a.y + b.y) / 2 + 20, { steps: 8 });
+    await this.page.mouse.move(b.x + b.width / 2, b.y + b.height / 2, { steps: 8 });
+    await this.page.mouse.up();
+  }
+
+  edge(from: string, to: string): Locator {
+    return this.canvas().getByRole('button', { name: new RegExp(`^Transition ${from} to ${to}:`) });
+  }
+
+  async fileMenu(item: string) {
+    await this.page.getByRole('button', { name: 'File ▾' }).click();
+    await this.page.getByRole('menuitem', { name: item }).click();
+  }
+
+  /** The program as autosaved in the browser (what a reload restores). */
+  autosaved(): Promise<unknown> {
+    return this.page.evaluate(() => JSON.parse(localStorage.getItem('brio.autosave') ?? 'null')?.program ?? null);
+  }
+
+  async exportToFile(): Promise<{ path: string; name: string; text: string }> {
+    const download = this.page.waitForEvent('download');
+    await this.fileMenu('Export .brio.json');
+    const file = await download;
+    const path = `test-results/downloads/${file.suggestedFilename()}`;
+    await file.saveAs(path);
+    const { readFileSync } = await import('node:fs');
+    return { path, name: file.suggestedFilename(), text: readFileSync(path, 'utf8') };
+  }
+
+  async importFile(path: string) {
+    await this.page.getByLabel('Import a program file').setInputFiles(path);
+  }
+}

@@ -1,0 +1,69 @@
+// The File menu: New, Open…, Save, Save as…, Export, Import…, and the examples.
+import { useEffect, useRef, useState } from 'react';
+import { useUiStore } from '../store/uiStore';
+import { EXAMPLES, exportProgram, importFile, newDocument, openExample, saveDocument } from './fileActions';
+
+export function FileMenu() {
+  const [open, setOpen] = useState(false);
+  const menu = useRef<HTMLDivElement>(null);
+  const fileInput = useRef<HTMLInputElement>(null);
+  const openDialog = useUiStore((s) => s.openDialog);
+
+  useEffect(() => {
+    if (!open) return;
+    menu.current?.querySelector<HTMLElement>('[role="menuitem"]')?.focus();
+    const close = (e: MouseEvent) => !menu.current?.parentElement?.contains(e.target as Node) && setOpen(false);
+    window.addEventListener('mousedown', close);
+    return () => window.removeEventListener('mousedown', close);
+  }, [open]);
+
+  const run = (fn: () => void) => () => (setOpen(false), fn());
+  const items: { label: string; hint?: string; fn: () => void }[] = [
+    { label: 'New', fn: newDocument },
+    { label: 'Open…', fn: () => openDialog('open') },
+    { label: 'Save', hint: 'Ctrl+S', fn: saveDocument },
+    { label: 'Save as…', fn: () => openDialog('saveAs') },
+    { label: 'Export .brio.json', fn: exportProgram },
+    { label: 'Import…', hint: 'or drop a file', fn: () => fileInput.current?.click() },
+    ...EXAMPLES.map((x) => ({ label: `Example: ${x.title}`, fn: () => void openExample(x.file) })),
+  ];
+
+  return (
+    <div className="menu-wrap">
+      <button type="button" aria-haspopup="menu" aria-expanded={open} onClick={() => setOpen((o) => !o)}>File ▾</button>
+      {open && (
+        <div
+          ref={menu}
+          className="menu"
+          role="menu"
+          aria-label="File"
+          onKeyDown={(e) => {
+            const all = Array.from(menu.current?.querySelectorAll<HTMLElement>('[role="menuitem"]') ?? []);
+            const at = all.indexOf(document.activeElement as HTMLElement);
+            if (e.key === 'Escape') setOpen(false);
+            if (e.key === 'ArrowDown' || e.key === 'ArrowUp') (e.preventDefault(), all[(at + (e.key === 'ArrowDown' ? 1 : all.length - 1)) % all.length]?.focus());
+          }}
+        >
+          {items.map((item) => (
+            <button key={item.label} type="button" role="menuitem" onClick={run(item.fn)}>
+              {item.label}
+              {item.hint && <span className="menu-hint">{item.hint}</span>}
+            </button>
+          ))}
+        </div>
+      )}
+      <input
+        ref={fileInput}
+        type="file"
+        accept=".json,.brio.json,application/json"
+        hidden
+        aria-label="Import a program file"
+        onChange={(e) => {
+          const file = e.target.files?.[0];
+          e.target.value = '';
+          if (file) void importFile(file);
+        }}
+      />
+    </div>
+  );
+}

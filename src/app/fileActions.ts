@@ -1,0 +1,102 @@
+// New / Open / Save / Save as / Export / Import and the examples: what the file menu and the
+// drop zone do. Import never touches the open program when the file has problems.
+import { newProgram } from '../program/newProgram';
+import { parseProgram } from '../program/parseProgram';
+import type { Program } from '../program/types';
+import { listLibrary, saveToLibrary } from '../store/programLibrary';
+import { useProgramStore } from '../store/programStore';
+import { useSelectionStore } from '../store/selectionStore';
+import { useUiStore } from '../store/uiStore';
+
+export const EXAMPLES = [
+  { file: 'kiosk.brio.json', title: 'Kiosk (Pepper)', description: 'Idle liveliness; greets a person who approaches' },
+  { file: 'cobot.brio.json', title: 'Cobot keyframes (Panda)', description: 'Gripper waypoints with timed transitions' },
+];
+
+const ui = () => useUiStore.getState();
+
+function open(program: Program, docName: string | null, message: string) {
+  useProgramStore.getState().replace(program, docName);
+  useSelectionStore.getState().select(null);
+  ui().closeDialog();
+  ui().notify(message);
+}
+
+export function newDocument(): void {
+  open(newProgram(useProgramStore.getState().program.robot), null, 'New program (Undo brings the previous one back).');
+}
+
+export function openFromLibrary(name: string): void {
+  const entry = listLibrary(localStorage).entries.find((e) => e.name === name);
+  if (!entry) return ui().notify(`“${name}” is no longer in the library.`, 'error');
+  open(entry.program, name, `Opened “${name}”.`);
+}
+
+export function saveDocument(): void {
+  const { docName } = useProgramStore.getState();
+  if (!docName) return ui().openDialog('saveAs');
+  saveAs(docName);
+}
+
+export function saveAs(name: string): void {
+  const trimmed = name.trim();
+  if (!trimmed) return ui().notify('Give the program a name to save it under.', 'error');
+  const store = useProgramStore.getState();
+  try {
+    saveToLibrary(localStorage, trimmed, store.program);
+  } catch (e) {
+    return ui().notify(`Could not save: ${(e as Error).message}. Export the program to keep it.`, 'error');
+  }
+  store.setDocName(trimmed);
+  ui().closeDialog();
+  ui().notify(`Saved as “${trimmed}”.`);
+}
+
+export function fileNameFor(program: Program): string {
+  const slug = program.name.trim().toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '') || 'program';
+  return `${slug}.brio.json`;
+}
+
+export function exportProgram(): void {
+  const program = useProgramStore.getState().program;
+  const blob = new Blob([`${JSON.stringify(program, null, 2)}\n`], { type: 'application/json' });
+  const url = URL.createObjectURL(blob);
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = fileNameFor(program);
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+export function importText(text: string, fileName: string): boolean {
+  const result = parseProgram(text);
+  if (!result.ok) {
+    ui().openDialog({ kind: 'importErrors', fileName, issues: result.issues });
+    return false;
+  }
+  open(result.program, null, result.migratedFrom !== null ? `Imported ${fileName} (upgraded from version ${result.migratedFrom}).` : `Imported ${fileName}.`);
+  return true;
+}
+
+export async function importFile(file: File): Promise<boolean> {
+  try {
+    return importText(await file.text(), file.name);
+  } catch (e) {
+    ui().openDialog({ kind: 'importErrors', fileName: file.name, issues: [{ path: '$', message: `could not read the file: ${(e as Error).message}` }] });
+    return false;
+  }
+}
+
+export async function openExample(file: string): Promise<void> {
+  try {
+    const res = await fetch(`${import.meta.env.BASE_URL}examples/${file}`);
+    if (!res.ok) throw new Error(`HTTP ${res.status}`);
+    const parsed = parseProgram(await res.text());
+    if (!parsed.ok) return ui().openDialog({ kind: 'importErrors', fileName: file, issues: parsed.issues });
+    open(parsed.program, null, `Opened the ${parsed.program.name} example.`);
+  } catch (e) {
+    ui().notify(`Could not load the example ${file}: ${(e as Error).message}`, 'error');
+  }
+}

@@ -1,0 +1,12 @@
+// Keyboard shortcuts, listed once: the help overlay shows this table and useShortcuts acts on it.
+export const SHORTCUTS = [
+  { keys: 'Ctrl/⌘ + Z', does: 'Undo' },
+  { keys: 'Ctrl/⌘ + Shift + Z  or  Ctrl + Y', does: 'Redo' },
+  { keys: 'Ctrl/⌘ + C / V', does: 'Copy / paste the selected state' },
+  { keys: 'Ctrl/⌘ + D', does: 'Duplicate the selected state' },
+  { keys: 'Delete / Backspace', does: 'Delete the selected state, property or transition' },
+  { keys: 'Alt + ↑ / ↓', does: 'Move the focused property up or down' },
+  { keys: 'Ctrl/⌘ + S', does: 'Save (Save as the first time)' },
+  { keys: '?', does: 'This help' },
+  { keys: 'Escape', does: 'Close a dialog, clear the selection' },
+];

@@ -1,0 +1,36 @@
+// The editor's keyboard shortcuts (listed in shortcuts.ts). Ignored while typing in a field,
+// except undo/redo which then stay the field's own.
+import { useEffect } from 'react';
+import { copySelection, deleteSelection, duplicateSelection, pasteClipboard } from '../store/programActions';
+import { useProgramStore } from '../store/programStore';
+import { useSelectionStore } from '../store/selectionStore';
+import { useUiStore } from '../store/uiStore';
+import { saveDocument } from './fileActions';
+
+function typing(target: EventTarget | null): boolean {
+  const el = target as HTMLElement | null;
+  return !!el && (el.tagName === 'INPUT' || el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable);
+}
+
+export function useShortcuts() {
+  useEffect(() => {
+    const onKey = (e: KeyboardEvent) => {
+      const ui = useUiStore.getState();
+      const mod = e.ctrlKey || e.metaKey;
+      const key = e.key.toLowerCase();
+      if (mod && key === 's') return e.preventDefault(), saveDocument();
+      if (ui.dialog !== null || typing(e.target)) return;
+      const store = useProgramStore.getState();
+      if (mod && key === 'z') return e.preventDefault(), e.shiftKey ? store.redo() : store.undo();
+      if (mod && key === 'y') return e.preventDefault(), store.redo();
+      if (mod && key === 'c') return copySelection();
+      if (mod && key === 'v') return e.preventDefault(), pasteClipboard();
+      if (mod && key === 'd') return e.preventDefault(), duplicateSelection();
+      if (e.key === 'Delete' || e.key === 'Backspace') return e.preventDefault(), deleteSelection();
+      if (e.key === '?') return ui.openDialog('help');
+      if (e.key === 'Escape') return useSelectionStore.getState().select(null);
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, []);
+}

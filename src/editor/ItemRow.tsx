@@ -1,0 +1,53 @@
+// One property row inside a state node: category colour, name, what it acts on, its weight.
+// Click selects it; Alt+↑/↓ reorders; drag moves it (drop on another row to insert before it).
+import { useState } from 'react';
+import { BEHAVIORS, CATEGORY_STYLE } from '../program/behaviors';
+import type { PropertyItem } from '../program/types';
+import { nudgeSelectedItem } from '../store/programActions';
+import { useSelectionStore } from '../store/selectionStore';
+import { dropTarget, writeItem } from './itemDrag';
+
+type Props = { property: PropertyItem; stateId: string; groupId: string | null; index: number; weight: number };
+
+function target(p: PropertyItem): string {
+  const b = p.behavior as unknown as Record<string, unknown>;
+  return [b.link, b.link1, b.link2, b.joint, b.joint1, b.joint2].filter((x) => typeof x === 'string').join(' ↔ ');
+}
+
+export function weightText(p: { muted?: boolean; weightOverride?: number | null }, weight: number): string {
+  if (p.muted) return 'muted';
+  return `${p.weightOverride != null ? '✎' : 'w'} ${weight >= 100 ? weight.toFixed(0) : weight.toFixed(1)}`;
+}
+
+export function ItemRow({ property, stateId, groupId, index, weight }: Props) {
+  const selected = useSelectionStore((s) => s.selection?.kind === 'item' && s.selection.itemId === property.id);
+  const select = useSelectionStore((s) => s.select);
+  const [over, setOver] = useState(false);
+  const style = CATEGORY_STYLE[BEHAVIORS[property.behavior.kind].category];
+  const on = target(property);
+  return (
+    <li className={`item-row${over ? ' drop-before' : ''}`} {...dropTarget({ stateId, groupId, index }, setOver)}>
+      <button
+        type="button"
+        className={`item nodrag${selected ? ' selected' : ''}${property.muted ? ' muted' : ''}`}
+        style={{ ['--block-color' as string]: style.color }}
+        draggable
+        aria-pressed={selected}
+        aria-label={`${property.name}, ${BEHAVIORS[property.behavior.kind].label}${on ? ` on ${on}` : ''}, ${weightText(property, weight)}`}
+        aria-keyshortcuts="Alt+ArrowUp Alt+ArrowDown"
+        onDragStart={(e) => (e.stopPropagation(), writeItem(e, property.id))}
+        onClick={(e) => (e.stopPropagation(), select({ kind: 'item', stateId, itemId: property.id }))}
+        onKeyDown={(e) => {
+          if (e.altKey && (e.key === 'ArrowUp' || e.key === 'ArrowDown')) {
+            e.preventDefault();
+            nudgeSelectedItem(property.id, e.key === 'ArrowUp' ? -1 : 1);
+          }
+        }}
+      >
+        <span className="item-icon" aria-hidden="true">{style.icon}</span>
+        <span className="item-name">{property.name}{on && <span className="item-target"> · {on}</span>}</span>
+        <span className="item-weight" aria-hidden="true">{weightText(property, weight)}</span>
+      </button>
+    </li>
+  );
+}

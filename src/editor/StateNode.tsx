@@ -1,0 +1,89 @@
+// A state on the canvas: header with inline rename and collapse, then its ordered items with their
+// weights. Power On has only an outgoing handle, Power Off only an incoming one.
+import { Handle, Position, type NodeProps, type Node } from '@xyflow/react';
+import { useMemo, useState } from 'react';
+import { KIND_LABEL, renameState, setCollapsed } from '../program/stateEdits';
+import type { ProgramState } from '../program/types';
+import { inferWeights } from '../program/weights';
+import { useProgramStore } from '../store/programStore';
+import { GroupRow } from './GroupRow';
+import { dropTarget } from './itemDrag';
+import { ItemRow } from './ItemRow';
+
+export type StateNodeType = Node<{ state: ProgramState }, 'brioState'>;
+
+function InlineName({ state }: { state: ProgramState }) {
+  const [editing, setEditing] = useState(false);
+  const [text, setText] = useState(state.name);
+  const commit = () => {
+    setEditing(false);
+    if (text.trim() && text !== state.name) useProgramStore.getState().apply(renameState(useProgramStore.getState().program, state.id, text));
+    else setText(state.name);
+  };
+  if (editing)
+    return (
+      <input
+        className="state-name-input nodrag"
+        aria-label={`Rename ${state.name}`}
+        autoFocus
+        value={text}
+        onChange={(e) => setText(e.target.value)}
+        onBlur={commit}
+        onKeyDown={(e) => {
+          e.stopPropagation();
+          if (e.key === 'Enter') commit();
+          if (e.key === 'Escape') (setText(state.name), setEditing(false));
+        }}
+      />
+    );
+  return (
+    <span className="state-name" title="Double-click to rename" onDoubleClick={() => (setText(state.name), setEditing(true))}>
+      {state.name}
+    </span>
+  );
+}
+
+export function StateNode({ data, selected }: NodeProps<StateNodeType>) {
+  const { state } = data;
+  const weights = useMemo(() => inferWeights(state.items), [state.items]);
+  const [overEnd, setOverEnd] = useState(false);
+  const count = state.items.length;
+  return (
+    <div className={`state-node kind-${state.kind}${selected ? ' selected' : ''}`} role="group" aria-label={`${KIND_LABEL[state.kind]} ${state.name}`}>
+      {state.kind !== 'powerOn' && <Handle type="target" position={Position.Left} aria-label={`Into ${state.name}`} />}
+      <header className="state-header">
+        <span className="state-kind" aria-hidden="true">{state.kind === 'powerOn' ? '⏻' : state.kind === 'powerOff' ? '⏼' : '▭'}</span>
+        <InlineName state={state} />
+        {state.kind === 'state' && (
+          <button
+            type="button"
+            className="icon-button nodrag"
+            aria-label={`${state.collapsed ? 'Expand' : 'Collapse'} ${state.name}`}
+            aria-expanded={!state.collapsed}
+            onClick={(e) => (e.stopPropagation(), useProgramStore.getState().apply(setCollapsed(useProgramStore.getState().program, state.id, !state.collapsed)))}
+          >
+            {state.collapsed ? '▸' : '▾'}
+          </button>
+        )}
+      </header>
+      {state.kind === 'state' &&
+        (state.collapsed ? (
+          <p className="state-summary">{count} item{count === 1 ? '' : 's'}</p>
+        ) : (
+          <ul className="state-items" aria-label={`Properties of ${state.name}`}>
+            {state.items.map((item, i) =>
+              item.type === 'property' ? (
+                <ItemRow key={item.id} property={item} stateId={state.id} groupId={null} index={i} weight={weights[item.id] ?? 0} />
+              ) : (
+                <GroupRow key={item.id} group={item} stateId={state.id} index={i} weights={weights} />
+              ),
+            )}
+            <li className={`drop-end${overEnd ? ' over' : ''}`} {...dropTarget({ stateId: state.id, groupId: null }, setOverEnd)}>
+              {count === 0 ? 'Drop Behavior Properties here' : ' '}
+            </li>
+          </ul>
+        ))}
+      {state.kind !== 'powerOff' && <Handle type="source" position={Position.Right} aria-label={`Out of ${state.name}`} />}
+    </div>
+  );
+}

@@ -1,0 +1,59 @@
+// A number input with a unit. Shows `value × scale` (e.g. radians as degrees), keeps what the user
+// typed while it is invalid (flagged in place, never committed), and commits valid values at once.
+import { useEffect, useId, useState } from 'react';
+
+export type NumberRule = { min?: number; max?: number; minExclusive?: boolean };
+
+type Props = {
+  label: string;
+  /** Shown instead of `label` (which stays the accessible name), e.g. just the axis. */
+  shortLabel?: string;
+  value: number;
+  unit?: string;
+  /** Displayed = stored × scale. */
+  scale?: number;
+  step?: number;
+  rule?: NumberRule;
+  onCommit: (value: number) => void;
+};
+
+export function checkNumber(text: string, rule: NumberRule = {}): { value: number } | { error: string } {
+  if (text.trim() === '') return { error: 'enter a number' };
+  const value = Number(text);
+  if (!Number.isFinite(value)) return { error: 'not a number' };
+  if (rule.min !== undefined && (rule.minExclusive ? value <= rule.min : value < rule.min)) return { error: rule.minExclusive ? `must be more than ${rule.min}` : `must be at least ${rule.min}` };
+  if (rule.max !== undefined && value > rule.max) return { error: `must be at most ${rule.max}` };
+  return { value };
+}
+
+const show = (v: number) => String(Number(v.toFixed(6)));
+
+export function NumberField({ label, shortLabel, value, unit, scale = 1, step = 0.01, rule, onCommit }: Props) {
+  const id = useId();
+  const [text, setText] = useState(show(value * scale));
+  const [error, setError] = useState<string | null>(null);
+  useEffect(() => {
+    if (!error && Number(text) !== Number(show(value * scale))) setText(show(value * scale));
+    // only follow outside changes (undo, another editor) while the field holds a valid value
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [value, scale]);
+
+  const change = (next: string) => {
+    setText(next);
+    const checked = checkNumber(next, rule);
+    if ('error' in checked) return setError(checked.error);
+    setError(null);
+    onCommit(checked.value / scale);
+  };
+
+  return (
+    <label className={`field number-field${error ? ' invalid' : ''}`} htmlFor={id}>
+      <span className="field-label">{shortLabel ?? label}</span>
+      <span className="field-input">
+        <input id={id} type="number" aria-label={shortLabel ? label : undefined} inputMode="decimal" step={step} value={text} aria-invalid={error ? true : undefined} aria-describedby={error ? `${id}-error` : undefined} onChange={(e) => change(e.target.value)} />
+        {unit && <span className="unit" aria-hidden="true">{unit}</span>}
+      </span>
+      {error && <span id={`${id}-error`} className="field-error" role="alert">{label}: {error}</span>}
+    </label>
+  );
+}

@@ -1,0 +1,73 @@
+// The inspector for one Behavior Property: name, parameters (robot-fed pickers), goal, weight
+// (inferred, override, mute), order and delete.
+import { BEHAVIORS, CATEGORY_STYLE } from '../program/behaviors';
+import { updateItem } from '../program/itemEdits';
+import type { PropertyItem } from '../program/types';
+import { deleteSelection, nudgeSelectedItem, robotNames } from '../store/programActions';
+import { useProgramStore } from '../store/programStore';
+import { useRobotStore } from '../store/robotStore';
+import type { ObjectiveKind } from '../solver/types';
+import { GoalEditor } from './GoalEditor';
+import { NamePicker } from './NamePicker';
+import { NumberField } from './NumberField';
+import { TextField } from './TextField';
+import { goalUnits } from './units';
+
+type Props = { property: PropertyItem; inferred: number };
+
+export function PropertyFields({ property, inferred }: Props) {
+  const info = useRobotStore((s) => s.info);
+  const loading = info === null;
+  const names = robotNames();
+  const behavior = BEHAVIORS[property.behavior.kind];
+  const params = property.behavior as unknown as Record<string, unknown>;
+  const edit = (patch: Parameters<typeof updateItem>[2], key?: string) =>
+    useProgramStore.getState().apply(updateItem(useProgramStore.getState().program, property.id, patch), key && `${property.id}.${key}`);
+  const setParam = (key: string, value: unknown, coalesce = false) => edit({ behavior: { ...property.behavior, [key]: value } as ObjectiveKind }, coalesce ? key : undefined);
+  const units = goalUnits(property.behavior, info);
+  const style = CATEGORY_STYLE[behavior.category];
+
+  return (
+    <section className="inspector-section" aria-label={`Property ${property.name}`}>
+      <header className="inspector-title">
+        <span className="category-chip" style={{ background: style.color }} aria-hidden="true">{style.icon}</span>
+        <div>
+          <h2>{behavior.label}</h2>
+          <p className="hint">{behavior.category} · {behavior.description}</p>
+        </div>
+      </header>
+      <TextField label="Name" value={property.name} onCommit={(name) => edit({ name }, 'name')} />
+      {behavior.params.map((p) => {
+        if (p.type === 'link') return <NamePicker key={p.key} label={p.label} value={String(params[p.key] ?? '')} options={names.links} loading={loading} onPick={(v) => setParam(p.key, v)} />;
+        if (p.type === 'joint') return <NamePicker key={p.key} label={p.label} value={String(params[p.key] ?? '')} options={names.joints} loading={loading} onPick={(v) => setParam(p.key, v)} />;
+        if (p.type === 'frequency')
+          return <NumberField key={p.key} label={p.label} value={Number(params[p.key])} unit="Hz" step={0.05} rule={{ min: 0, minExclusive: true }} onCommit={(v) => setParam(p.key, v, true)} />;
+        return (
+          <label key={p.key} className="field checkbox-field">
+            <input type="checkbox" checked={params[p.key] !== false} onChange={(e) => setParam(p.key, e.target.checked)} />
+            <span>{p.label}</span>
+          </label>
+        );
+      })}
+      {property.goal && <GoalEditor goal={property.goal} scalar={units.scalar} size={units.size} onCommit={(goal) => edit({ goal }, 'goal')} />}
+      <fieldset className="weight-fields">
+        <legend>Weight</legend>
+        <p className="hint" aria-label="Inferred weight">Inferred from its place: <strong>{inferred.toFixed(1)}</strong></p>
+        <label className="field checkbox-field">
+          <input type="checkbox" checked={property.weightOverride != null} onChange={(e) => edit({ weightOverride: e.target.checked ? Number(inferred.toFixed(1)) : null })} />
+          <span>Override the weight</span>
+        </label>
+        {property.weightOverride != null && <NumberField label="Weight override" value={property.weightOverride} step={1} rule={{ min: 0 }} onCommit={(w) => edit({ weightOverride: w }, 'weight')} />}
+        <label className="field checkbox-field">
+          <input type="checkbox" checked={!!property.muted} onChange={(e) => edit({ muted: e.target.checked })} />
+          <span>Mute (weight 0)</span>
+        </label>
+      </fieldset>
+      <div className="button-row">
+        <button type="button" onClick={() => nudgeSelectedItem(property.id, -1)}>Move up</button>
+        <button type="button" onClick={() => nudgeSelectedItem(property.id, 1)}>Move down</button>
+        <button type="button" className="danger" onClick={deleteSelection}>Delete property</button>
+      </div>
+    </section>
+  );
+}

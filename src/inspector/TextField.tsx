@@ -1,0 +1,27 @@
+// A text input that commits as the user types (merged into one undo step) and refuses blank.
+import { useEffect, useId, useState } from 'react';
+
+type Props = { label: string; value: string; allowEmpty?: boolean; onCommit: (value: string) => void };
+
+export function TextField({ label, value, allowEmpty = false, onCommit }: Props) {
+  const id = useId();
+  const [text, setText] = useState(value);
+  useEffect(() => setText(value), [value]);
+  const blank = !allowEmpty && text.trim() === '';
+  return (
+    <label className={`field${blank ? ' invalid' : ''}`} htmlFor={id}>
+      <span className="field-label">{label}</span>
+      <input
+        id={id}
+        type="text"
+        value={text}
+        aria-invalid={blank || undefined}
+        onChange={(e) => {
+          setText(e.target.value);
+          if (allowEmpty || e.target.value.trim() !== '') onCommit(e.target.value);
+        }}
+      />
+      {blank && <span className="field-error" role="alert">{label}: must not be empty</span>}
+    </label>
+  );
+}

@@ -1,0 +1,50 @@
+// Edits one transition: target, trigger (event label or seconds), blend, delete.
+import { KIND_LABEL } from '../program/stateEdits';
+import { removeTransition, updateTransition } from '../program/transitionEdits';
+import type { Program, Transition, Trigger } from '../program/types';
+import { useProgramStore } from '../store/programStore';
+import { useSelectionStore } from '../store/selectionStore';
+import { NumberField } from './NumberField';
+import { TextField } from './TextField';
+
+type Props = { transition: Transition; program: Program };
+
+export function TransitionRow({ transition, program }: Props) {
+  const apply = (patch: Parameters<typeof updateTransition>[2], key?: string) =>
+    useProgramStore.getState().apply(updateTransition(useProgramStore.getState().program, transition.id, patch), key && `${transition.id}.${key}`);
+  const from = program.states.find((s) => s.id === transition.from);
+  const targets = program.states.filter((s) => s.id !== transition.from && s.kind !== 'powerOn');
+  const t = transition.trigger;
+  const setType = (type: Trigger['type']) => apply({ trigger: type === 'event' ? { type, label: 'event' } : { type, seconds: 1 } });
+  const selected = useSelectionStore((s) => s.selection?.kind === 'transition' && s.selection.transitionId === transition.id);
+  const name = `${from?.name ?? '?'} → ${program.states.find((s) => s.id === transition.to)?.name ?? '?'}`;
+
+  return (
+    <li className={`transition-row${selected ? ' selected' : ''}`} aria-label={`Transition ${name}`}>
+      <label className="field">
+        <span className="field-label">Goes to</span>
+        <select value={transition.to} onChange={(e) => apply({ to: e.target.value })}>
+          {targets.map((s) => (
+            <option key={s.id} value={s.id}>{s.name}{s.kind !== 'state' ? ` (${KIND_LABEL[s.kind]})` : ''}</option>
+          ))}
+        </select>
+      </label>
+      <label className="field">
+        <span className="field-label">Trigger</span>
+        <select value={t.type} onChange={(e) => setType(e.target.value as Trigger['type'])}>
+          <option value="timer">Timed</option>
+          <option value="event">Event</option>
+        </select>
+      </label>
+      {t.type === 'event' ? (
+        <TextField label="Event label" value={t.label} onCommit={(label) => apply({ trigger: { type: 'event', label: label.trim() || label } }, 'label')} />
+      ) : (
+        <NumberField label="After" value={t.seconds} unit="s" step={0.1} rule={{ min: 0, minExclusive: true }} onCommit={(seconds) => apply({ trigger: { type: 'timer', seconds } }, 'seconds')} />
+      )}
+      <NumberField label="Blend" value={transition.blend} unit="s" step={0.1} rule={{ min: 0 }} onCommit={(blend) => apply({ blend }, 'blend')} />
+      <button type="button" className="danger" aria-label={`Delete transition ${name}`} onClick={() => useProgramStore.getState().apply(removeTransition(useProgramStore.getState().program, transition.id))}>
+        Delete
+      </button>
+    </li>
+  );
+}

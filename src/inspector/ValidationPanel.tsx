@@ -1,0 +1,43 @@
+// Live problems of the program; clicking one selects its culprit.
+import { useMemo } from 'react';
+import { validateProgram, type IssueTarget, type ProgramIssue } from '../program/validate';
+import { useProgramStore } from '../store/programStore';
+import { useRobotStore } from '../store/robotStore';
+import { useSelectionStore, type Selection } from '../store/selectionStore';
+
+function selectionFor(target: IssueTarget): Selection {
+  if (target.kind === 'state') return { kind: 'state', stateId: target.stateId };
+  if (target.kind === 'item') return { kind: 'item', stateId: target.stateId, itemId: target.itemId };
+  if (target.kind === 'transition') return { kind: 'transition', transitionId: target.transitionId };
+  return null;
+}
+
+export function useProgramIssues(): ProgramIssue[] {
+  const program = useProgramStore((s) => s.program);
+  const info = useRobotStore((s) => s.info);
+  return useMemo(() => validateProgram(program, info), [program, info]);
+}
+
+export function ValidationPanel() {
+  const issues = useProgramIssues();
+  const select = useSelectionStore((s) => s.select);
+  const errors = issues.filter((i) => i.severity === 'error').length;
+  return (
+    <section className="inspector-section validation-panel" aria-label="Problems">
+      <h3>
+        Problems <span className={`count${errors ? ' bad' : ''}`}>{issues.length === 0 ? 'none' : `${errors} error${errors === 1 ? '' : 's'}, ${issues.length - errors} warning${issues.length - errors === 1 ? '' : 's'}`}</span>
+      </h3>
+      <ul>
+        {issues.map((issue, i) => (
+          <li key={i}>
+            <button type="button" className={`issue ${issue.severity}`} onClick={() => select(selectionFor(issue.target))}>
+              <span className="issue-icon" aria-hidden="true">{issue.severity === 'error' ? '✖' : '▲'}</span>
+              <span className="visually-hidden">{issue.severity}: </span>
+              {issue.message}
+            </button>
+          </li>
+        ))}
+      </ul>
+    </section>
+  );
+}

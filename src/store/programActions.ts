@@ -1,0 +1,118 @@
+// What the editor's controls do: each action runs a pure edit on the current program, commits it
+// through the program store (undoable) and selects what it made. One place for the UI to call.
+import { addGroup, addProperty, findItem, moveItem, nudgeItem, removeItem, type Place } from '../program/itemEdits';
+import { addState, deleteStates, duplicateStates, findState, isRefusal, pasteStates } from '../program/stateEdits';
+import { addTransition, removeTransition } from '../program/transitionEdits';
+import type { ProgramState, StateKind, Transition } from '../program/types';
+import type { ObjectiveKindName } from '../solver/types';
+import { useProgramStore } from './programStore';
+import { useRobotStore } from './robotStore';
+import { useSelectionStore } from './selectionStore';
+import { useUiStore } from './uiStore';
+
+const program = () => useProgramStore.getState().program;
+const apply = (...args: Parameters<ReturnType<typeof useProgramStore.getState>['apply']>) => useProgramStore.getState().apply(...args);
+const select = (s: Parameters<ReturnType<typeof useSelectionStore.getState>['select']>[0]) => useSelectionStore.getState().select(s);
+
+/** Link names and movable joint names of the loaded robot (for filling new properties). */
+export function robotNames(): { links: string[]; joints: string[] } {
+  const info = useRobotStore.getState().info;
+  if (!info) return { links: [], joints: [] };
+  return { links: info.links, joints: info.joints.filter((j) => j.kind !== 'fixed' && !j.mimics).map((j) => j.name) };
+}
+
+export function addStateAt(kind: StateKind, position: { x: number; y: number }): string | null {
+  const r = addState(program(), kind, position);
+  if (isRefusal(r)) return apply(r), null;
+  apply(r.program);
+  select({ kind: 'state', stateId: r.id });
+  return r.id;
+}
+
+export function addBehaviorAt(kind: ObjectiveKindName, place: Place): string | null {
+  const r = addProperty(program(), kind, place, robotNames());
+  if (isRefusal(r)) return apply(r), null;
+  apply(r.program);
+  select({ kind: 'item', stateId: place.stateId, itemId: r.id });
+  return r.id;
+}
+
+/** Dropping a behaviour on empty canvas: a new state holding it. */
+export function addStateWithBehavior(kind: ObjectiveKindName, position: { x: number; y: number }): void {
+  const s = addState(program(), 'state', position);
+  if (isRefusal(s)) return void apply(s);
+  const r = addProperty(s.program, kind, { stateId: s.id, groupId: null }, robotNames());
+  if (isRefusal(r)) return void apply(r);
+  apply(r.program);
+  select({ kind: 'item', stateId: s.id, itemId: r.id });
+}
+
+export function addGroupAt(place: Place): void {
+  const r = addGroup(program(), place);
+  if (isRefusal(r)) return void apply(r);
+  apply(r.program);
+  select({ kind: 'item', stateId: place.stateId, itemId: r.id });
+}
+
+export function moveItemTo(itemId: string, place: Place): void {
+  apply(moveItem(program(), itemId, place));
+}
+
+export function nudgeSelectedItem(itemId: string, delta: -1 | 1): void {
+  apply(nudgeItem(program(), itemId, delta));
+}
+
+export function connect(from: string, to: string): string | null {
+  const r = addTransition(program(), from, to);
+  if (isRefusal(r)) return apply(r), null;
+  apply(r.program);
+  select({ kind: 'transition', transitionId: r.id });
+  return r.id;
+}
+
+/** Deletes whatever is selected (Delete key). */
+export function deleteSelection(): void {
+  const sel = useSelectionStore.getState().selection;
+  if (!sel) return;
+  if (sel.kind === 'state') {
+    if (apply(deleteStates(program(), [sel.stateId]))) select(null);
+  } else if (sel.kind === 'item') {
+    if (apply(removeItem(program(), sel.itemId))) select({ kind: 'state', stateId: sel.stateId });
+  } else if (apply(removeTransition(program(), sel.transitionId))) select(null);
+}
+
+export function duplicateSelection(): void {
+  const id = selectedStateId();
+  if (!id) return;
+  const r = duplicateStates(program(), [id]);
+  apply(r.program);
+  select({ kind: 'state', stateId: r.ids[0] });
+}
+
+type Clipboard = { states: ProgramState[]; transitions: Transition[] };
+let clipboard: Clipboard | null = null;
+
+function selectedStateId(): string | null {
+  const sel = useSelectionStore.getState().selection;
+  return sel?.kind === 'state' ? sel.stateId : null;
+}
+
+export function copySelection(): void {
+  const id = selectedStateId();
+  const state = id ? findState(program(), id) : undefined;
+  if (!state) return;
+  clipboard = { states: [structuredClone(state)], transitions: [] };
+  useUiStore.getState().notify(`Copied ${state.name}.`);
+}
+
+export function pasteClipboard(): void {
+  if (!clipboard) return void useUiStore.getState().notify('Nothing to paste: select a state and copy it first.');
+  const r = pasteStates(program(), clipboard.states, clipboard.transitions);
+  apply(r.program);
+  select({ kind: 'state', stateId: r.ids[0] });
+}
+
+/** The state an item is in, for selection after it moved. */
+export function stateOfItem(itemId: string): string | null {
+  return findItem(program(), itemId)?.state.id ?? null;
+}
