@@ -26,10 +26,13 @@ export function serveRobots(robotsDir: string): Plugin {
     createReadStream(file).pipe(res);
   };
   let outDir = 'dist';
+  let isBuild = false;
   return {
     name: 'brio-serve-robots',
     configResolved(config) {
       outDir = resolve(config.root, config.build.outDir);
+      // Vitest also resolves this config (with a dummy outDir); copy only for a real `vite build`.
+      isBuild = config.command === 'build' && !process.env.VITEST;
     },
     configureServer(server) {
       server.middlewares.use(middleware);
@@ -38,7 +41,7 @@ export function serveRobots(robotsDir: string): Plugin {
       server.middlewares.use(middleware);
     },
     closeBundle() {
-      if (!existsSync(root)) return;
+      if (!isBuild || !existsSync(root)) return;
       for (const entry of readdirSync(root)) {
         const from = join(root, entry);
         if (statSync(from).isDirectory()) cpSync(from, join(outDir, 'robots', entry), { recursive: true });
