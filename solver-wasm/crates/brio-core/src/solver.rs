@@ -10,7 +10,8 @@ use crate::error::finite;
 use crate::goals::Goal;
 use crate::objectives::{EvalContext, ObjectiveSpec, WeightedObjective};
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
-use crate::solve::{frame_bounds, validate_root_bounds, Lbfgsb, RootBounds, SolveOptions};
+use crate::random::{mix, SplitMix64};
+use crate::solve::{frame_bounds, validate_root_bounds, Lbfgsb, MinimizeReport, RootBounds, SolveOptions};
 use crate::state::{History, State, NOMINAL_STEP};
 use crate::SolverError;
 
@@ -66,7 +67,12 @@ pub struct Solver {
     lbfgs: Lbfgsb,
     lo: Vec<f64>,
     hi: Vec<f64>,
+    /// Frames solved so far (seeds the restarts).
+    frame: u64,
 }
+
+/// A solve that stops within one iteration with `cost > STALLED_COST · Σ weights` is retried.
+const STALLED_COST: f64 = 1e-3;
 
 fn check_weight(name: &str, w: f64) -> Result<f64, SolverError> {
     let w = finite(&format!("weight of '{name}'"), w)?;
@@ -122,6 +128,7 @@ impl Solver {
             lbfgs: Lbfgsb::new(n),
             lo: vec![0.0; n],
             hi: vec![0.0; n],
+            frame: 0,
             model,
             objectives,
             by_name,
@@ -199,17 +206,54 @@ impl Solver {
         }
         frame_bounds(&self.model, &self.root_bounds, self.history.previous(0), self.history.step(0), &mut self.lo, &mut self.hi);
 
-        let (model, objectives, history, kin, collision) = (&self.model, &self.objectives, &self.history, &mut self.kin, &self.collision);
-        let report = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, self.options.max_iterations, self.options.tolerance, |x, grad| {
-            total_cost(model, objectives, history, collision, kin, time, x, grad)
-        });
+        let report = self.minimize(time);
         self.kin.update(&self.model, &self.x);
         let ctx = EvalContext { model: &self.model, kin: &self.kin, x: &self.x, history: &self.history, time, collision: &self.collision };
         let state = capture_state(&ctx, &self.objectives, report.iterations, report.converged);
         self.history.push_newest(&self.x, &self.kin.link_world);
         self.last_time = Some(time);
+        self.frame += 1;
         Ok(state)
     }
+
+    /// Warm-started minimisation from the previous frame, plus seeded restarts if it ends pressed
+    /// against a joint limit. Restarts are uniform in the frame's bounds; the best result is kept.
+    fn minimize(&mut self, time: f64) -> MinimizeReport {
+        let (model, objectives, history, kin, collision) = (&self.model, &self.objectives, &self.history, &mut self.kin, &self.collision);
+        let mut f = |x: &[f64], grad: &mut [f64]| total_cost(model, objectives, history, collision, kin, time, x, grad);
+        let (iterations, tolerance) = (self.options.max_iterations, self.options.tolerance);
+        let mut best = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, iterations, tolerance, &mut f);
+        // A solve that did (almost) nothing while far from satisfied is stuck at a stationary point.
+        let weights: f64 = objectives.iter().map(|o| o.weight).sum();
+        let stalled = best.iterations <= 1 && best.cost > STALLED_COST * weights;
+        if self.options.max_retries == 0 || !(stalled || at_joint_limit(model, &self.x, self.lbfgs.gradient())) {
+            return best;
+        }
+        let mut rng = SplitMix64::new(mix(self.options.seed ^ self.frame.wrapping_mul(0xA24B_AED4_963E_E407)));
+        let mut trial = self.x.clone();
+        for _ in 0..self.options.max_retries {
+            for (v, t) in trial.iter_mut().enumerate() {
+                let (lo, hi) = (self.lo[v], self.hi[v]);
+                *t = if lo.is_finite() && hi.is_finite() { rng.range(lo, hi) } else { self.x[v] + rng.range(-1.0, 1.0) };
+            }
+            let report = self.lbfgs.minimize(&mut trial, &self.lo, &self.hi, iterations, tolerance, &mut f);
+            if report.cost < best.cost {
+                best = MinimizeReport { iterations: best.iterations + report.iterations, ..report };
+                self.x.copy_from_slice(&trial);
+            } else {
+                best.iterations += report.iterations;
+            }
+        }
+        best
+    }
+}
+
+/// True when some joint sits on one of its position limits with the gradient pushing outward.
+fn at_joint_limit(model: &RobotModel, x: &[f64], grad: &[f64]) -> bool {
+    (ROOT_VARS..x.len()).any(|v| {
+        let (lo, hi) = model.variable_limits(v);
+        (x[v] <= lo + 1e-9 && grad[v] > 0.0) || (x[v] >= hi - 1e-9 && grad[v] < 0.0)
+    })
 }
 
 /// `Σ wᵢ · costᵢ(x)` and its gradient, with forward kinematics computed once for all objectives.

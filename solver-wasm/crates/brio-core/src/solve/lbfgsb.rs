@@ -12,6 +12,9 @@ const ARMIJO: f64 = 1e-4;
 const MAX_BACKTRACKS: usize = 30;
 /// Largest change of any variable in a first (steepest-descent) step, radians or metres.
 const FIRST_STEP: f64 = 0.1;
+/// Largest change of any variable in one quasi-Newton step (keeps unbounded, e.g. continuous,
+/// joints from leaping whole turns on a flat stretch of cost).
+const MAX_STEP: f64 = 1.0;
 
 /// What a minimisation did.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -89,12 +92,11 @@ impl Lbfgsb {
                 stored = 0;
                 self.direction(0, 0);
             }
-            if stored == 0 {
-                let biggest = self.d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                if biggest > FIRST_STEP {
-                    let k = FIRST_STEP / biggest;
-                    self.d.iter_mut().for_each(|v| *v *= k);
-                }
+            let cap = if stored == 0 { FIRST_STEP } else { MAX_STEP };
+            let biggest = self.d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            if biggest > cap {
+                let k = cap / biggest;
+                self.d.iter_mut().for_each(|v| *v *= k);
             }
             let mut step = 1.0;
             let mut accepted = None;
@@ -142,6 +144,11 @@ impl Lbfgsb {
             }
         }
         MinimizeReport { cost: fx, iterations, converged }
+    }
+
+    /// The gradient at the point the last [`Lbfgsb::minimize`] returned.
+    pub fn gradient(&self) -> &[f64] {
+        &self.g
     }
 
     /// `d = −H g` on the free variables (two-loop recursion over the newest `stored` pairs).

@@ -16,13 +16,16 @@ pub struct SolveOptions {
     pub tolerance: f64,
     /// Seed of every random or noise source; same inputs and seed give bit-identical output.
     pub seed: u64,
+    /// Seeded random restarts tried when a solve ends pressed against a joint limit (a likely local
+    /// minimum); a restart is kept only if it lowers the cost. 0 disables them.
+    pub max_retries: usize,
     /// Collision margins and the proximity report distance.
     pub collision: CollisionSettings,
 }
 
 impl Default for SolveOptions {
     fn default() -> Self {
-        SolveOptions { max_iterations: 100, tolerance: 1e-6, seed: 0, collision: CollisionSettings::default() }
+        SolveOptions { max_iterations: 100, tolerance: 1e-6, seed: 0, max_retries: 1, collision: CollisionSettings::default() }
     }
 }
 
