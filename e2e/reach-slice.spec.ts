@@ -29,7 +29,7 @@ test('the Panda follows the moving target, solved in the worker every frame', as
 });
 
 test('a broken URDF is reported in words, not a blank screen', async ({ page }) => {
-  await page.route('**/robots/panda/urdf/panda.urdf', (route) =>
+  await page.route('**/robots/panda/urdf/panda_collision.urdf', (route) =>
     route.fulfill({ status: 200, contentType: 'application/xml', body: '<robot name="broken"><link name="a">' }),
   );
   const studio = new StudioPage(page);

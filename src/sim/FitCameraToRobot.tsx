@@ -19,7 +19,10 @@ export function FitCameraToRobot({ robot }: { robot: THREE.Object3D }) {
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const radius = Math.max(sphere.radius, 0.2);
     const direction = camera.position.clone().sub(controls.target).normalize();
-    const distance = radius / Math.sin(THREE.MathUtils.degToRad(camera.fov / 2)) * 1.05;
+    // The narrower of the vertical and horizontal fields of view decides (tall or wide panes).
+    const halfV = THREE.MathUtils.degToRad(camera.fov / 2);
+    const halfH = Math.atan(Math.tan(halfV) * camera.aspect);
+    const distance = (radius / Math.sin(Math.min(halfV, halfH))) * 1.02;
     controls.target.copy(sphere.center);
     camera.position.copy(sphere.center).addScaledVector(direction, distance);
     camera.near = distance / 100;

@@ -4,6 +4,7 @@ import * as THREE from 'three';
 import URDFLoader, { type URDFRobot } from 'urdf-loader';
 import type { ShapeSpec } from '../solver/types';
 import type { MeshReport } from '../store/robotStore';
+import { meshExtension } from '../robots/collision/meshPoints';
 import { loadMesh } from './meshLoaders';
 import { shapeMesh } from './shapeMesh';
 
@@ -58,7 +59,7 @@ export function buildRobot(
       } else report.loaded += 1;
       done(mesh);
       publish();
-    });
+    }, meshExtension(url));
   };
   const robot = loader.parse(urdf);
   if (primitives) addPrimitiveVisuals(robot, primitives);

@@ -90,10 +90,11 @@ function loadObj(url: string, manager: THREE.LoadingManager, material: THREE.Mat
   );
 }
 
-/** Loads one mesh file into an Object3D, choosing the loader by extension. */
-export function loadMesh(url: string, manager: THREE.LoadingManager, material: THREE.Material | null, done: Done) {
+/** Loads one mesh file into an Object3D, choosing the loader by extension (of `url`, or `extension`). */
+export function loadMesh(url: string, manager: THREE.LoadingManager, material: THREE.Material | null, done: Done, extension?: string) {
   const fail = (why: unknown) => done(placeholderMesh(), why instanceof Error ? why : new Error(String(why)));
-  const ext = url.split('?')[0].split('.').pop()?.toLowerCase();
+  // The extension comes from the URDF's file name when the URL cannot show it (object URLs).
+  const ext = extension ?? url.split('?')[0].split('.').pop()?.toLowerCase();
   if (url.startsWith('missing:')) return fail(new Error('not among the loaded files'));
   switch (ext) {
     case 'stl':

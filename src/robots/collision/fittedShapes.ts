@@ -30,11 +30,20 @@ function inertiaBox(link: UrdfLinkGeometry, name: string): ShapeSpec | null {
   return { name, frame: link.name, pose: inertial.origin, type: 'Box', size: [edge(iyy, izz, ixx), edge(ixx, izz, iyy), edge(ixx, iyy, izz)] };
 }
 
+/** Whether a link or anything below it has mass (sensor and touch frames have none: no body to fit). */
+function carriesMass(model: UrdfGeometryModel, name: string, seen = new Set<string>()): boolean {
+  if (seen.has(name)) return false;
+  seen.add(name);
+  const link = model.links.find((l) => l.name === name);
+  if ((link?.inertial?.mass ?? 0) > 1e-4) return true;
+  return model.joints.some((j) => j.parent === name && carriesMass(model, j.child, seen));
+}
+
 /** Fitted shapes of one link (empty when the link is only a frame). */
 export function fitLinkShapes(model: UrdfGeometryModel, link: UrdfLinkGeometry): ShapeSpec[] {
   const shapes: ShapeSpec[] = [];
   for (const j of model.joints) {
-    if (j.parent !== link.name) continue;
+    if (j.parent !== link.name || !carriesMass(model, j.child)) continue;
     const t = j.origin.translation;
     const length = Math.hypot(t[0], t[1], t[2]);
     if (length < MIN_SEGMENT) continue;

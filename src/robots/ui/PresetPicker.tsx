@@ -5,7 +5,7 @@ export function PresetPicker({ current, onPick }: { current: string | null; onPi
   return (
     <div className="preset-list" role="radiogroup" aria-label="Robot presets">
       {ROBOT_PRESETS.map((p) => (
-        <button key={p.id} type="button" role="radio" aria-checked={current === p.id} className="preset" onClick={() => onPick(p.id)}>
+        <button key={p.id} type="button" role="radio" aria-label={p.name} aria-checked={current === p.id} className="preset" onClick={() => onPick(p.id)}>
           {p.name}
           <small>
             {p.package}

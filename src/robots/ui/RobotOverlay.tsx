@@ -10,6 +10,7 @@ export function RobotOverlay() {
   const name = useRobotStore((s) => s.name);
   const showCollision = useRobotStore((s) => s.showCollision);
   const setShowCollision = useRobotStore((s) => s.setShowCollision);
+  const presetId = useRobotStore((s) => s.presetId);
   const busy = loading || (meshes.total > 0 && !meshes.done);
   const fraction = meshes.total ? (meshes.loaded + meshes.failed.length) / meshes.total : 0;
   return (
@@ -17,7 +18,8 @@ export function RobotOverlay() {
       <button type="button" className="collision-toggle" aria-pressed={showCollision} onClick={() => setShowCollision(!showCollision)}>
         Collision view
       </button>
-      <div className="robot-overlay">
+      <div className="robot-overlay" data-testid="robot-overlay" data-robot={presetId || 'custom'}
+        data-loading={loading} data-meshes-total={meshes.total} data-meshes-failed={meshes.failed.length} data-meshes-done={meshes.done}>
         {busy && (
           <div className="robot-progress">
             <span>{loading ? 'Loading robot…' : `Loading ${name} meshes ${meshes.loaded + meshes.failed.length}/${meshes.total}`}</span>
