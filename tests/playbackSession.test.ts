@@ -82,10 +82,10 @@ describe('playback session with the real solver', () => {
     s.pause();
     expect(s.step(DT)).toBeNull();
     const stepped = s.step(DT, true)!;
-    expect(stepped.playback!.time).toBeCloseTo(2 * DT, 12);
+    expect(stepped.playback!.time).toBeCloseTo(DT, 12); // a run's first frame is solved at 0
     s.setSpeed(2);
     s.play();
-    expect(s.step(DT)!.playback!.time).toBeCloseTo(4 * DT, 12);
+    expect(s.step(DT)!.playback!.time).toBeCloseTo(3 * DT, 12);
     expect(() => s.setSpeed(0)).toThrow('speed must be');
     s.stop();
     expect(s.step(DT)!.mode).toBe('preview');

@@ -1,12 +1,16 @@
 // The worker's message handler driven with the real wasm solver and the real Panda URDF.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { reachObjectives } from '../src/playback/reachDemo';
 import { createHandler } from '../src/solver/handleMessage';
 import type { FromSolver, ToSolver } from '../src/solver/protocol';
-import type { SolverState } from '../src/solver/types';
+import type { ObjectiveSpec, SolverState } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 let send: (msg: ToSolver) => FromSolver;
+const reachObjectives = (link: string): ObjectiveSpec[] => [
+  { name: 'reach', kind: 'PositionMatch', link, weight: 50, goal: { type: 'Translation', value: [0.45, 0.15, 0.45] } },
+  { name: 'joint limits', kind: 'JointLimits', weight: 10 },
+  { name: 'smoothness', kind: 'JointVelocityMinimization', weight: 5 },
+];
 const panda = () => readRobotFile('panda/urdf/panda.urdf');
 
 beforeAll(async () => {

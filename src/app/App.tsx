@@ -12,6 +12,8 @@ import { Notice } from './Notice';
 import { SplitPanes } from './SplitPanes';
 import { StatusBar } from './StatusBar';
 import { TopBar } from './TopBar';
+import { PlaybackControls } from '../playback/PlaybackControls';
+import { PlaybackPanel } from '../playback/PlaybackPanel';
 import { useFileDrop } from './useFileDrop';
 import { useShortcuts } from './useShortcuts';
 import { useSolverLoop } from './useSolverLoop';
@@ -31,7 +33,7 @@ export function App() {
   const fileOver = useFileDrop();
   return (
     <div className="app">
-      <TopBar />
+      <TopBar playControls={<PlaybackControls />} />
       <main className="workspace">
         <SplitPanes
           panes={[
@@ -41,10 +43,13 @@ export function App() {
               initial: 4,
               min: 260,
               node: (
-                <div className="sim-pane">
-                  <Simulator />
-                  <RobotOverlay />
-                  <ErrorBanner />
+                <div className="sim-column">
+                  <div className="sim-pane">
+                    <Simulator />
+                    <RobotOverlay />
+                    <ErrorBanner />
+                  </div>
+                  <PlaybackPanel />
                 </div>
               ),
             },

@@ -1,28 +1,49 @@
-// One line: solve time per frame, frame rate, frames solved, mesh loading.
+// One line: the robot, the worker's solve time and loop rate, frames seen, total cost, mesh
+// loading, and — when it happens — a solve that overran its budget or a playback problem.
 import { useEffect, useState } from 'react';
 import { liveStore } from '../store/liveStore';
+import { usePlaybackStore } from '../store/playbackStore';
 import { useRobotStore } from '../store/robotStore';
 
 const SAMPLE_MS = 250;
+/** An overrun stays on the bar this long after the last one. */
+const OVERRUN_SHOWN_MS = 2000;
 
 export function StatusBar() {
   const [live, setLive] = useState(() => liveStore.getState());
+  const [now, setNow] = useState(() => performance.now());
   const meshes = useRobotStore((s) => s.meshes);
   const info = useRobotStore((s) => s.info);
+  const name = useRobotStore((s) => s.name);
+  const rate = usePlaybackStore((s) => s.rate);
+  const problem = usePlaybackStore((s) => s.problem);
   useEffect(() => {
-    const id = setInterval(() => setLive(liveStore.getState()), SAMPLE_MS);
+    const id = setInterval(() => {
+      setLive(liveStore.getState());
+      setNow(performance.now());
+    }, SAMPLE_MS);
     return () => clearInterval(id);
   }, []);
   const meshText = meshes.total === 0 ? 'meshes: —' : `meshes: ${meshes.loaded}/${meshes.total}${meshes.failed.length ? `, ${meshes.failed.length} failed` : ''}`;
+  const overrun = live.overrun && now - live.overrun.at < OVERRUN_SHOWN_MS ? live.overrun : null;
   return (
     <footer className="status-bar" role="status" aria-label="Solver status" data-testid="status"
       data-frames={live.frame} data-mesh-failures={meshes.failed.length} data-meshes-done={meshes.done}>
-      <span>{info ? `${info.name} · ${info.jointNames.length} joints` : 'loading robot…'}</span>
+      <span>{info ? `${name || info.name} · ${info.jointNames.length} joints` : 'loading robot…'}</span>
       <span data-testid="solve-ms">solve {live.solveMs.toFixed(2)} ms</span>
-      <span>{live.framesPerSecond.toFixed(0)} fps</span>
+      <span title="solver loop rate in the worker · frames received here per second">{rate} Hz · {live.framesPerSecond.toFixed(0)} fps</span>
       <span>{live.frame} frames</span>
-      <span>{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>
+      <span data-testid="total-cost">{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>
       <span className={meshes.failed.length ? 'warn' : ''} title={meshes.failed.join('\n')}>{meshText}</span>
+      {overrun && (
+        <span className="overrun" data-testid="overrun">
+          {overrun.solveMs > overrun.budgetMs
+            ? `solve ${overrun.solveMs.toFixed(1)} ms over the ${overrun.budgetMs.toFixed(1)} ms budget`
+            : 'the solve loop fell behind'}
+          {overrun.droppedSteps ? `: ${overrun.droppedSteps} step${overrun.droppedSteps === 1 ? '' : 's'} skipped to keep time` : ''}
+        </span>
+      )}
+      {problem && <span className="problem" role="alert" data-testid="playback-problem" title={problem}>{problem}</span>}
     </footer>
   );
 }

@@ -1,58 +1,101 @@
-// Loads the default robot, builds the solver in the worker, and solves the Reach state every frame.
+// The bridge runtime ⇄ solver ⇄ stores: loads the program's robot, sends the compiled program to
+// the worker's playback session after every edit, previews the selected state, passes playback
+// commands, and feeds the worker's fixed-rate frames to liveStore (fast) and playbackStore (changes).
 import { useEffect } from 'react';
-import { DEFAULT_ROBOT_ID, findPreset, presetUrdfUrl } from '../robots/catalog';
-import { REACH_OBJECTIVE, reachObjectives, reachTarget } from '../playback/reachDemo';
+import { compileForRobot } from '../playback/compileForRobot';
+import { recordRunFrame, recordRunLog, type RecordingContext } from '../playback/runRecording';
+import type { Program } from '../program/types';
+import { useRobotLoader } from '../robots/useRobotLoader';
 import { SolverClient } from '../solver/SolverClient';
-import { SolverRequestError } from '../solver/protocol';
-import { liveStore, recordSolvedFrame } from '../store/liveStore';
-import { useRobotStore } from '../store/robotStore';
+import { liveStore, recordLoopFrame } from '../store/liveStore';
+import { usePlaybackStore } from '../store/playbackStore';
+import { useProgramStore } from '../store/programStore';
+import { useRobotStore, type RobotStoreState } from '../store/robotStore';
+import { selectSelectedStateId, useSelectionStore } from '../store/selectionStore';
 
-async function fetchUrdf(url: string): Promise<string> {
-  const res = await fetch(url);
-  if (!res.ok) throw new SolverRequestError({ kind: 'invalidUrdf', message: `could not load ${url}: HTTP ${res.status}` });
-  return res.text();
+const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
+
+/** Whether the loaded robot is the one the program names (a preset by id; an embedded URDF as loaded). */
+function robotMatches(program: Program, robot: RobotStoreState): boolean {
+  if (!robot.urdf || !robot.info) return false;
+  return 'preset' in program.robot ? robot.presetId === program.robot.preset : robot.presetId === '';
 }
 
 export function useSolverLoop() {
+  useRobotLoader();
+
   useEffect(() => {
     const client = new SolverClient();
-    const robot = useRobotStore.getState();
-    client.onWorkerError = (e) => robot.setError(e);
+    const playback = usePlaybackStore.getState();
+    let recording: RecordingContext | null = null;
+    let loadedProgram: Program | null = null;
+    let loadedUrdf: string | null = null;
     let alive = true;
-    let raf = 0;
 
-    (async () => {
-      const preset = findPreset(DEFAULT_ROBOT_ID)!;
+    client.onWorkerError = (e) => useRobotStore.getState().setError(e);
+    client.onLoopError = (e) => playback.setProblem(`the solver stopped: ${e.message}`);
+    client.onFrame = (frame) => {
+      if (!alive) return;
+      recordLoopFrame(frame, performance.now());
+      playback.applyStatus(frame.status);
+      if (recording) playback.setRecordedFrames(recordRunFrame(frame, recording));
+    };
+
+    const preview = () => {
+      const stateId = selectSelectedStateId(useSelectionStore.getState());
+      const states = loadedProgram?.states ?? [];
+      client.control({ type: 'preview', stateId: states.some((s) => s.id === stateId) ? stateId : null }).catch(() => {});
+    };
+
+    const load = () => {
+      const program = useProgramStore.getState().program;
+      const robot = useRobotStore.getState();
+      if (!robotMatches(program, robot) || (program === loadedProgram && robot.urdf === loadedUrdf)) return;
+      let compiled;
       try {
-        const urdf = await fetchUrdf(presetUrdfUrl(preset));
-        const { robot: info } = await client.createSolver({ urdf, objectives: reachObjectives(preset.endEffector) });
-        robot.setInfo(info);
-        robot.setUrdf(urdf);
-        liveStore.setState({ jointNames: info.jointNames });
+        compiled = compileForRobot(program, { urdf: robot.urdf!, linkShapes: robot.linkShapes });
       } catch (e) {
-        const err = e instanceof SolverRequestError ? { kind: e.kind, message: e.message } : { kind: 'invalidInput' as const, message: String(e) };
-        robot.setError(err);
+        playback.setProblem(`the program cannot be played: ${message(e)}`);
         return;
       }
-      const t0 = performance.now();
-      const tick = async () => {
-        if (!alive) return;
-        const time = (performance.now() - t0) / 1000;
-        const target = reachTarget(time);
-        try {
-          const solved = await client.solve({ time, goals: { [REACH_OBJECTIVE]: { type: 'Translation', value: target } } });
-          if (solved && alive) recordSolvedFrame(solved.state, solved.solveMs, target, performance.now());
-        } catch (e) {
-          if (e instanceof SolverRequestError) robot.setError({ kind: e.kind, message: e.message });
-        }
-        raf = requestAnimationFrame(tick);
-      };
-      raf = requestAnimationFrame(tick);
-    })();
+      const first = loadedUrdf !== robot.urdf;
+      loadedProgram = program;
+      loadedUrdf = robot.urdf;
+      client.loadProgram(robot.urdf!, compiled).then(
+        (loaded) => {
+          if (!loaded || !alive) return;
+          recording = { programName: program.name, robotName: robot.name, jointNames: loaded.robot.jointNames, program: compiled };
+          liveStore.setState({ jointNames: loaded.robot.jointNames });
+          playback.applyStatus(loaded.status);
+          if (usePlaybackStore.getState().problem?.startsWith('the solver refused')) playback.setProblem(null);
+          if (first || loaded.status.mode === 'preview') preview();
+        },
+        (e) => alive && playback.setProblem(`the solver refused the program: ${message(e)}`),
+      );
+    };
+
+    playback.setController((command) => {
+      client.control(command).then(
+        ({ status, fired }) => {
+          playback.applyStatus(status);
+          if (recording) recordRunLog(status.log, recording);
+          if (fired && !fired.ok) playback.setProblem(fired.message);
+        },
+        (e) => playback.setProblem(message(e)),
+      );
+    });
+
+    load();
+    const unsubProgram = useProgramStore.subscribe((s, prev) => s.program !== prev.program && load());
+    const unsubRobot = useRobotStore.subscribe((s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info) && load());
+    const unsubSelection = useSelectionStore.subscribe((s, prev) => selectSelectedStateId(s) !== selectSelectedStateId(prev) && preview());
 
     return () => {
       alive = false;
-      cancelAnimationFrame(raf);
+      unsubProgram();
+      unsubRobot();
+      unsubSelection();
+      playback.setController(null);
       client.dispose();
     };
   }, []);

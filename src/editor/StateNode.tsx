@@ -6,6 +6,7 @@ import { KIND_LABEL, renameState, setCollapsed } from '../program/stateEdits';
 import type { ProgramState } from '../program/types';
 import { inferWeights } from '../program/weights';
 import { useProgramStore } from '../store/programStore';
+import { usePlaybackStore } from '../store/playbackStore';
 import { GroupRow } from './GroupRow';
 import { dropTarget } from './itemDrag';
 import { ItemRow } from './ItemRow';
@@ -48,8 +49,9 @@ export function StateNode({ data, selected }: NodeProps<StateNodeType>) {
   const weights = useMemo(() => inferWeights(state.items), [state.items]);
   const [overEnd, setOverEnd] = useState(false);
   const count = state.items.length;
+  const active = usePlaybackStore((s) => s.activeStateId === state.id);
   return (
-    <div className={`state-node kind-${state.kind}${selected ? ' selected' : ''}`} role="group" aria-label={`${KIND_LABEL[state.kind]} ${state.name}`}>
+    <div className={`state-node kind-${state.kind}${selected ? ' selected' : ''}${active ? ' active' : ''}`} role="group" aria-label={`${KIND_LABEL[state.kind]} ${state.name}`} aria-current={active ? 'step' : undefined}>
       {state.kind !== 'powerOn' && <Handle type="target" position={Position.Left} aria-label={`Into ${state.name}`} />}
       <header className="state-header">
         <span className="state-kind" aria-hidden="true">{state.kind === 'powerOn' ? '⏻' : state.kind === 'powerOff' ? '⏼' : '▭'}</span>

@@ -1,6 +1,7 @@
 // A transition on the canvas: an arrow with a label button saying its trigger and blend.
 import { BaseEdge, EdgeLabelRenderer, getBezierPath, type Edge, type EdgeProps } from '@xyflow/react';
 import type { Transition } from '../program/types';
+import { useTimerRemaining } from '../store/playbackStore';
 import { useSelectionStore } from '../store/selectionStore';
 
 export type TransitionEdgeType = Edge<{ transition: Transition; fromName: string; toName: string }, 'transition'>;
@@ -12,6 +13,7 @@ export function triggerLabel(t: Transition): string {
 export function TransitionEdge({ id, sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition, markerEnd, data, selected }: EdgeProps<TransitionEdgeType>) {
   const [path, labelX, labelY] = getBezierPath({ sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition });
   const select = useSelectionStore((s) => s.select);
+  const remaining = useTimerRemaining(id);
   if (!data) return null;
   const t = data.transition;
   return (
@@ -27,6 +29,7 @@ export function TransitionEdge({ id, sourceX, sourceY, targetX, targetY, sourceP
         >
           {triggerLabel(t)}
           <span className="edge-blend"> · {t.blend} s</span>
+          {remaining !== null && <span className="edge-countdown" data-testid={`countdown-${t.id}`}> · fires in {remaining.toFixed(1)} s</span>}
         </button>
       </EdgeLabelRenderer>
     </>

@@ -60,6 +60,8 @@ export class PlaybackSession {
   private reported = 0;
   private lastState: SolverState | null = null;
   private endedAt: number | null = null;
+  /** The next step is a run's first frame: it is solved at time 0. */
+  private fresh = false;
   mode: SessionMode = 'preview';
   previewStateId: string | null = null;
   speed = 1;
@@ -83,7 +85,8 @@ export class PlaybackSession {
   load(urdf: string, program: CompiledProgram): { robot: RobotInfo; objectiveNames: string[] } {
     const key = structureKey(urdf, program);
     if (key !== this.key) {
-      const next = this.makeSolver(solverConfig(urdf, program, this.currentJoints()));
+      // Same robot: rebuild from the current pose; another robot starts from its own.
+      const next = this.makeSolver(solverConfig(urdf, program, urdf === this.urdf ? this.currentJoints() : undefined));
       this.runtime?.setProgram(program);
       this.solver.free();
       this.solver = next;
@@ -118,6 +121,7 @@ export class PlaybackSession {
     this.runtime = new PlaybackRuntime(this.program, 0);
     this.reported = 0;
     this.endedAt = null;
+    this.fresh = true;
     this.mode = 'playing';
   }
 
@@ -155,7 +159,8 @@ export class PlaybackSession {
     if (this.mode === 'ended' || (this.mode === 'paused' && !force)) return null;
     let targets: Targets;
     if (this.runtime) {
-      const playDt = dt * this.speed;
+      const playDt = this.fresh ? 0 : dt * this.speed;
+      this.fresh = false;
       this.runtime.advanceTo(this.runtime.time + playDt);
       this.solverTime += playDt;
       targets = this.runtime.targets();

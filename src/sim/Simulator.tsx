@@ -1,16 +1,26 @@
-// The 3D view: Z-up world, grid floor, lights, orbit controls, the robot and its goal marker.
+// The 3D view: Z-up world, grid floor, lights, orbit controls, the robot, environment objects,
+// the selected property's goal gizmo, proximity lines; over it the scene toolbar and event buttons.
 import { Grid, OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
 import * as THREE from 'three';
+import { EventButtons } from '../playback/EventButtons';
+import { EnvironmentObjects } from './EnvironmentObjects';
+import { ExposeProjection } from './ExposeProjection';
+import { GoalGizmos } from './GoalGizmos';
+import { ProximityLines } from './ProximityLines';
 import { RobotView } from './RobotView';
-import { TargetMarker } from './TargetMarker';
+import { SceneToolbar } from './SceneToolbar';
+import { useSceneStore } from './sceneStore';
 
 THREE.Object3D.DEFAULT_UP.set(0, 0, 1);
 
 export function Simulator() {
+  const showProximity = useSceneStore((s) => s.showProximity);
+  const selectShape = useSceneStore((s) => s.selectShape);
   return (
     <div className="simulator" data-testid="simulator" role="region" aria-label="Robot simulator">
       <Canvas
+        onPointerMissed={() => selectShape(null)}
         gl={{ preserveDrawingBuffer: true, antialias: true }}
         dpr={[1, 1.5]}
         camera={{ position: [1.5, 1.1, 1.0], up: [0, 0, 1], fov: 45, near: 0.01, far: 50 }}
@@ -31,9 +41,14 @@ export function Simulator() {
         />
         <axesHelper args={[0.15]} />
         <RobotView />
-        <TargetMarker />
+        <EnvironmentObjects />
+        <GoalGizmos />
+        {showProximity && <ProximityLines />}
         <OrbitControls makeDefault target={[0.2, 0, 0.4]} />
+        <ExposeProjection />
       </Canvas>
+      <SceneToolbar />
+      <EventButtons />
     </div>
   );
 }

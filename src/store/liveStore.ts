@@ -1,7 +1,13 @@
-// Fast per-frame data (solved joint values, the current goal marker, timing). A vanilla store read
-// inside useFrame, never bound to React state; the status bar samples it a few times a second.
+// Fast per-frame data (solved state, timing, recent history for the plots). A vanilla store read
+// inside useFrame and by canvases, never bound to React state; the status bar samples it a few
+// times a second.
 import { createStore } from 'zustand/vanilla';
-import type { SolverState, Vec3 } from '../solver/types';
+import { FrameHistory } from '../plots/frameHistory';
+import type { LoopFrame } from '../solver/protocol';
+import type { SolverState } from '../solver/types';
+
+/** Seconds of history kept for the plots (at 60 Hz). */
+export const HISTORY_SECONDS = 10;
 
 export type LiveState = {
   /** Increments on every solved frame. */
@@ -9,12 +15,16 @@ export type LiveState = {
   jointNames: string[];
   jointValues: number[];
   lastState: SolverState | null;
-  /** Where the active Position Match goal is (for the target marker). */
-  target: Vec3 | null;
-  /** Exponential moving averages. */
+  /** Playback time of the last frame (null when not playing). */
+  playbackTime: number | null;
+  /** Moving average of the worker's solve time; frames received in the last second. */
   solveMs: number;
   framesPerSecond: number;
   lastFrameAt: number;
+  /** The last overrun and when (performance.now()) it was seen. */
+  overrun: (NonNullable<LoopFrame['overrun']> & { at: number }) | null;
+  /** Joint values over the last seconds (solver time). */
+  joints: FrameHistory;
 };
 
 export const liveStore = createStore<LiveState>(() => ({
@@ -22,27 +32,34 @@ export const liveStore = createStore<LiveState>(() => ({
   jointNames: [],
   jointValues: [],
   lastState: null,
-  target: null,
+  playbackTime: null,
   solveMs: 0,
   framesPerSecond: 0,
   lastFrameAt: 0,
+  overrun: null,
+  joints: new FrameHistory(60 * HISTORY_SECONDS),
 }));
 
 const SMOOTHING = 0.1;
+const arrivals: number[] = [];
 
-/** Records one solved frame. */
-export function recordSolvedFrame(state: SolverState, solveMs: number, target: Vec3 | null, now: number) {
+/** Records one frame from the worker's loop. */
+export function recordLoopFrame(frame: LoopFrame, now: number) {
   const s = liveStore.getState();
-  const dt = s.lastFrameAt ? (now - s.lastFrameAt) / 1000 : 0;
-  const fps = dt > 0 ? 1 / dt : 0;
+  // Frames received over the last second (messages can arrive in bursts when the page is busy).
+  arrivals.push(now);
+  while (arrivals.length && arrivals[0] < now - 1000) arrivals.shift();
+  const fps = arrivals.length;
+  s.joints.push(frame.solverTime, frame.state.jointValues);
   liveStore.setState({
     frame: s.frame + 1,
-    jointValues: state.jointValues,
-    lastState: state,
-    target,
-    solveMs: s.frame ? s.solveMs + SMOOTHING * (solveMs - s.solveMs) : solveMs,
-    framesPerSecond: s.framesPerSecond ? s.framesPerSecond + SMOOTHING * (fps - s.framesPerSecond) : fps,
+    jointValues: frame.state.jointValues,
+    lastState: frame.state,
+    playbackTime: frame.status.playback?.time ?? null,
+    solveMs: s.frame ? s.solveMs + SMOOTHING * (frame.solveMs - s.solveMs) : frame.solveMs,
+    framesPerSecond: fps,
     lastFrameAt: now,
+    overrun: frame.overrun ? { ...frame.overrun, at: now } : s.overrun,
   });
 }
 
@@ -52,4 +69,4 @@ declare global {
     __brio?: { live: typeof liveStore };
   }
 }
-if (typeof window !== 'undefined') window.__brio = { live: liveStore };
+if (typeof window !== 'undefined') window.__brio = { ...window.__brio, live: liveStore };

@@ -1,0 +1,35 @@
+// Playback end to end in real Chromium: the real worker loop and wasm solver on the shipped examples.
+import { expect, test } from '@playwright/test';
+import { PlaybackPage } from './pages/PlaybackPage';
+
+test('Kiosk: play, fire "person approaches", the active state changes and the head turns', async ({ page }) => {
+  const pb = new PlaybackPage(page);
+  await pb.open();
+  await pb.openExample('Kiosk (Pepper)');
+  await expect(pb.status()).toContainText('Pepper', { timeout: 30_000 });
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  await pb.waitForMoreFrames(5);
+
+  await pb.button('Play').click();
+  await expect(pb.mode()).toHaveText('playing');
+  await expect(pb.events()).toContainText('Idle', { timeout: 20_000 });
+  await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Idle');
+  const fire = pb.events().getByRole('button', { name: /person approaches/ });
+  await expect(fire).toBeVisible();
+  await pb.waitForMoreFrames(20);
+  const headBefore = await pb.jointValue('HeadYaw');
+  await pb.screenshot('kiosk-idle');
+
+  await fire.click();
+  await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Greeting');
+  await expect(pb.events()).toContainText('Greeting');
+  await expect(pb.canvas().getByTestId('countdown-done-greeting')).toBeVisible(); // Greeting's 4 s timer counts down on its edge
+  await expect(await pb.eventLog()).toContainText('"person approaches": Idle → Greeting');
+  await expect.poll(async () => Math.abs((await pb.jointValue('HeadYaw')) - headBefore), { timeout: 20_000 }).toBeGreaterThan(0.1);
+  await pb.screenshot('kiosk-greeting');
+
+  await pb.button('Pause').click();
+  await expect(pb.mode()).toHaveText('paused');
+  await pb.button('Stop').click();
+  await expect(pb.mode()).toHaveText('previewing');
+});

@@ -1,0 +1,59 @@
+// Play / Pause / Stop / Step and the speed, for the top bar's play-controls slot.
+import { useEffect } from 'react';
+import { usePlaybackStore } from '../store/playbackStore';
+import { PauseIcon, PlayIcon, StepIcon, StopIcon } from './icons';
+import './playback.css';
+
+export const SPEEDS = [0.25, 0.5, 1, 2, 4];
+
+export function PlaybackControls() {
+  const mode = usePlaybackStore((s) => s.mode);
+  const speed = usePlaybackStore((s) => s.speed);
+  const send = usePlaybackStore((s) => s.send);
+  const ready = mode !== 'loading';
+  const running = mode === 'playing' || mode === 'paused';
+
+  useEffect(() => {
+    const onKey = (e: KeyboardEvent) => {
+      if (e.code !== 'Space' || isTyping(e.target)) return;
+      e.preventDefault();
+      send({ type: usePlaybackStore.getState().mode === 'playing' ? 'pause' : 'play' });
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, [send]);
+
+  return (
+    <div className="playback-controls" role="toolbar" aria-label="Playback controls" data-mode={mode}>
+      {mode === 'playing' ? (
+        <button type="button" onClick={() => send({ type: 'pause' })} aria-label="Pause" title="Pause (Space)"><PauseIcon /></button>
+      ) : (
+        <button type="button" onClick={() => send({ type: 'play' })} disabled={!ready} aria-label={mode === 'paused' ? 'Resume' : 'Play'} title="Play from Power On (Space)"><PlayIcon /></button>
+      )}
+      <button type="button" onClick={() => send({ type: 'stop' })} disabled={!running && mode !== 'ended'} aria-label="Stop" title="Stop and go back to previewing the selection"><StopIcon /></button>
+      <button type="button" onClick={() => send({ type: 'step' })} disabled={!ready || mode === 'playing'} aria-label="Step" title="One solver step"><StepIcon /></button>
+      <label className="speed">
+        <span>speed</span>
+        <select aria-label="Playback speed" value={speed} onChange={(e) => send({ type: 'speed', speed: Number(e.target.value) })}>
+          {SPEEDS.map((s) => (
+            <option key={s} value={s}>{s}×</option>
+          ))}
+        </select>
+      </label>
+      <span className="playback-mode" data-testid="playback-mode">{MODE_TEXT[mode]}</span>
+    </div>
+  );
+}
+
+const MODE_TEXT: Record<string, string> = {
+  loading: 'loading…',
+  preview: 'previewing',
+  playing: 'playing',
+  paused: 'paused',
+  ended: 'ended',
+};
+
+export function isTyping(target: EventTarget | null): boolean {
+  const el = target as HTMLElement | null;
+  return !!el && (el.tagName === 'INPUT' || el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable);
+}

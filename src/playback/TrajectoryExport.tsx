@@ -1,0 +1,24 @@
+// Download what the robot did in the last run: joint values and base pose per frame, with the
+// active state and events, as CSV or JSON.
+import { usePlaybackStore } from '../store/playbackStore';
+import { downloadText, fileStem } from './download';
+import { currentTrajectory } from './runRecording';
+import { trajectoryToCsv, trajectoryToJson } from './trajectory';
+
+export function TrajectoryExport() {
+  const frames = usePlaybackStore((s) => s.recordedFrames);
+  const save = (kind: 'csv' | 'json') => {
+    const t = currentTrajectory();
+    if (!t) return;
+    const stem = `${fileStem(t.program)}-trajectory`;
+    if (kind === 'csv') downloadText(`${stem}.csv`, trajectoryToCsv(t), 'text/csv');
+    else downloadText(`${stem}.json`, trajectoryToJson(t), 'application/json');
+  };
+  return (
+    <div className="trajectory-export" role="group" aria-label="Trajectory export">
+      <span className="muted">{frames ? `${frames} frames recorded` : 'no run recorded yet'}</span>
+      <button type="button" disabled={!frames} onClick={() => save('csv')}>Export CSV</button>
+      <button type="button" disabled={!frames} onClick={() => save('json')}>Export JSON</button>
+    </div>
+  );
+}

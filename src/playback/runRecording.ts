@@ -1,0 +1,47 @@
+// The studio's recording of the current (or last) run, for trajectory export. A run starts with
+// its 'start' log entry (which may come in the reply to Play, before any frame); log entries that
+// arrive outside a frame join the next frame's events.
+import type { CompiledProgram } from '../program/types';
+import type { LoopFrame } from '../solver/protocol';
+import type { PlaybackLogEntry } from './runtime';
+import { TrajectoryRecorder, type Trajectory } from './trajectory';
+
+let recorder: TrajectoryRecorder | null = null;
+let pending: PlaybackLogEntry[] = [];
+
+export type RecordingContext = { programName: string; robotName: string; jointNames: string[]; program: CompiledProgram };
+
+function startIfNew(log: PlaybackLogEntry[], ctx: RecordingContext) {
+  if (recorder && !log.some((e) => e.kind === 'start')) return;
+  recorder = new TrajectoryRecorder(
+    { program: ctx.programName, robot: ctx.robotName, seed: ctx.program.seed, jointNames: ctx.jointNames },
+    (id) => ctx.program.states[id]?.name ?? id,
+  );
+  pending = [];
+}
+
+/** Records a loop frame if it belongs to a run; returns the number of frames recorded. */
+export function recordRunFrame(frame: LoopFrame, ctx: RecordingContext): number {
+  const p = frame.status.playback;
+  if (!p) return recorder?.length ?? 0;
+  startIfNew(frame.status.log, ctx);
+  recorder!.add(p.time, p.activeStateId, [...pending, ...frame.status.log], frame.state);
+  pending = [];
+  return recorder!.length;
+}
+
+/** Log entries reported outside a frame (the reply to Play, an event fired while paused). */
+export function recordRunLog(log: PlaybackLogEntry[], ctx: RecordingContext) {
+  if (!log.length) return;
+  if (log.some((e) => e.kind === 'start')) startIfNew(log, ctx);
+  pending.push(...log);
+}
+
+export function currentTrajectory(): Trajectory | null {
+  if (!recorder || !recorder.length) return null;
+  if (pending.length) {
+    recorder.addLog(pending);
+    pending = [];
+  }
+  return recorder.result();
+}

@@ -1,0 +1,64 @@
+// Joint values over the last seconds, one line per joint, on a shared radian axis.
+import { useState } from 'react';
+import { HISTORY_SECONDS, liveStore } from '../store/liveStore';
+import { seriesColor } from './palette';
+import { useCanvasPainter } from './useCanvasPainter';
+
+const PAD = { left: 30, right: 6, top: 6, bottom: 14 };
+
+export function JointPlot() {
+  const [names, setNames] = useState<string[]>([]);
+  const ref = useCanvasPainter((ctx, w, h) => {
+    const { joints, jointNames } = liveStore.getState();
+    if (jointNames.join() !== names.join()) setNames(jointNames);
+    const n = joints.size;
+    if (n < 2) return;
+    const tEnd = joints.latestTime();
+    const tStart = tEnd - HISTORY_SECONDS;
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (let j = 0; j < joints.width; j++) for (let k = 0; k < n; k++) {
+      const v = joints.value(j, k);
+      lo = Math.min(lo, v);
+      hi = Math.max(hi, v);
+    }
+    if (hi - lo < 0.1) [lo, hi] = [(lo + hi) / 2 - 0.05, (lo + hi) / 2 + 0.05];
+    const x = (t: number) => PAD.left + ((t - tStart) / HISTORY_SECONDS) * (w - PAD.left - PAD.right);
+    const y = (v: number) => PAD.top + (1 - (v - lo) / (hi - lo)) * (h - PAD.top - PAD.bottom);
+    ctx.font = '10px system-ui';
+    ctx.fillStyle = '#9ca3af';
+    ctx.strokeStyle = '#2d3748';
+    ctx.lineWidth = 1;
+    for (const v of [lo, (lo + hi) / 2, hi]) {
+      ctx.beginPath();
+      ctx.moveTo(PAD.left, y(v));
+      ctx.lineTo(w - PAD.right, y(v));
+      ctx.stroke();
+      ctx.fillText(v.toFixed(2), 2, y(v) + 3);
+    }
+    ctx.fillText(`last ${HISTORY_SECONDS} s · rad`, PAD.left, h - 3);
+    ctx.lineWidth = 1.5;
+    for (let j = 0; j < joints.width; j++) {
+      ctx.strokeStyle = seriesColor(j);
+      ctx.beginPath();
+      for (let k = 0; k < n; k++) {
+        const px = x(joints.time(k));
+        const py = y(joints.value(j, k));
+        if (k === 0) ctx.moveTo(px, py);
+        else ctx.lineTo(px, py);
+      }
+      ctx.stroke();
+    }
+  });
+  return (
+    <figure className="plot" aria-label="Joint values over time" style={{ margin: 0 }}>
+      <h3>Joints</h3>
+      <canvas ref={ref} role="img" aria-label={`Joint values of ${names.length} joints over the last ${HISTORY_SECONDS} seconds`} />
+      <div className="legend">
+        {names.map((n, i) => (
+          <span key={n}><i style={{ background: seriesColor(i) }} />{n}</span>
+        ))}
+      </div>
+    </figure>
+  );
+}

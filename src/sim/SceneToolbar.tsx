@@ -1,0 +1,52 @@
+// Over the simulator: the proximity-lines toggle (the collision view toggle is the robot
+// overlay's), adding environment objects, and the gizmo mode and delete for the selected object.
+import { useProgramStore } from '../store/programStore';
+import { addShape, ENVIRONMENT_KINDS, removeShape, type EnvironmentKind } from './environmentEdits';
+import { useSceneStore, type GizmoMode } from './sceneStore';
+import '../playback/playback.css';
+import './scene.css';
+
+const MODES: [GizmoMode, string][] = [['translate', 'Move'], ['rotate', 'Rotate'], ['scale', 'Resize']];
+
+export function SceneToolbar() {
+  const { showProximity, setShowProximity, selectedShape, selectShape, gizmoMode, setGizmoMode } = useSceneStore();
+  const add = (kind: EnvironmentKind) => {
+    const store = useProgramStore.getState();
+    const { program, name } = addShape(store.program, kind);
+    if (store.apply(program)) selectShape(name);
+  };
+  const remove = () => {
+    if (!selectedShape) return;
+    const store = useProgramStore.getState();
+    if (store.apply(removeShape(store.program, selectedShape))) selectShape(null);
+  };
+  return (
+    <div className="scene-toolbar" role="toolbar" aria-label="Scene">
+      <div className="row">
+        <label title="Lines between the closest points of near collision bodies (red: touching, amber: close)">
+          <input type="checkbox" checked={showProximity} onChange={(e) => setShowProximity(e.target.checked)} /> Proximity lines
+        </label>
+        <select aria-label="Add object" value="" onChange={(e) => e.target.value && add(e.target.value as EnvironmentKind)}>
+          <option value="">+ Add object…</option>
+          {ENVIRONMENT_KINDS.map((k) => (
+            <option key={k} value={k}>{k}</option>
+          ))}
+        </select>
+      </div>
+      <div className="row">
+        <span role="radiogroup" aria-label="Gizmo mode" className="modes" title="What the gizmo of an object or a bounding region does">
+          {MODES.map(([mode, label]) => (
+            <button key={mode} type="button" role="radio" aria-checked={gizmoMode === mode} onClick={() => setGizmoMode(mode)}>{label}</button>
+          ))}
+        </span>
+        {selectedShape && (
+          <>
+            <span className="selected-shape" data-testid="selected-shape">{selectedShape}</span>
+            <button type="button" onClick={remove} aria-label={`Delete ${selectedShape}`}>Delete</button>
+            <button type="button" onClick={() => selectShape(null)} aria-label="Deselect object">✕</button>
+          </>
+        )}
+      </div>
+    </div>
+  );
+}

@@ -1,0 +1,95 @@
+// Where playback is, for React: the mode, the active state, its timers and events, the run's log,
+// the last problem. Updated from the worker's frames only when something changes (the fast
+// playback clock is in liveStore). Commands go through the controller the solve loop installs.
+import { useEffect, useState } from 'react';
+import { create } from 'zustand';
+import type { PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
+import type { SessionMode } from '../playback/session';
+import type { PlaybackCommand, SessionStatus } from '../solver/protocol';
+import { liveStore } from './liveStore';
+
+export type PlaybackController = (command: PlaybackCommand) => void;
+
+export type PlaybackStore = {
+  /** 'loading' until the first program reached the solver. */
+  mode: SessionMode | 'loading';
+  speed: number;
+  rate: number;
+  /** The state the run is in (null when not playing: the simulator previews the selection). */
+  activeStateId: string | null;
+  enteredAt: number;
+  timers: RuntimeSnapshot['timers'];
+  blend: RuntimeSnapshot['blend'];
+  log: PlaybackLogEntry[];
+  /** The last thing that went wrong (a rejected event, a solve error), in words. */
+  problem: string | null;
+  /** Frames recorded in the current (or last) run, for the export buttons. */
+  recordedFrames: number;
+  controller: PlaybackController | null;
+  send: (command: PlaybackCommand) => void;
+  applyStatus: (status: SessionStatus) => void;
+  setProblem: (problem: string | null) => void;
+  setRecordedFrames: (n: number) => void;
+  setController: (controller: PlaybackController | null) => void;
+};
+
+const sameTimers = (a: RuntimeSnapshot['timers'], b: RuntimeSnapshot['timers']) =>
+  a.length === b.length && a.every((t, i) => t.transitionId === b[i].transitionId && t.firesAt === b[i].firesAt);
+
+export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
+  mode: 'loading',
+  speed: 1,
+  rate: 60,
+  activeStateId: null,
+  enteredAt: 0,
+  timers: [],
+  blend: null,
+  log: [],
+  problem: null,
+  recordedFrames: 0,
+  controller: null,
+  send: (command) => get().controller?.(command),
+  applyStatus: (status) => {
+    const s = get();
+    const p = status.playback;
+    const patch: Partial<PlaybackStore> = {};
+    if (s.mode !== status.mode) patch.mode = status.mode;
+    if (s.speed !== status.speed) patch.speed = status.speed;
+    if (s.rate !== status.rate) patch.rate = status.rate;
+    const active = p?.activeStateId ?? null;
+    if (s.activeStateId !== active) patch.activeStateId = active;
+    if (p && s.enteredAt !== p.enteredAt) patch.enteredAt = p.enteredAt;
+    const timers = p?.timers ?? [];
+    if (!sameTimers(s.timers, timers)) patch.timers = timers;
+    const blendKey = (b: RuntimeSnapshot['blend']) => (b ? `${b.toStateId}@${b.start}` : '');
+    if (blendKey(s.blend) !== blendKey(p?.blend ?? null)) patch.blend = p?.blend ?? null;
+    if (status.log.length) {
+      const fresh = status.log.some((e) => e.kind === 'start');
+      patch.log = fresh ? [...status.log] : [...s.log, ...status.log];
+      const rejected = status.log.filter((e) => e.kind === 'rejected').at(-1);
+      if (rejected && rejected.kind === 'rejected') patch.problem = rejected.message;
+      else if (fresh) patch.problem = null;
+    }
+    if (Object.keys(patch).length) set(patch);
+  },
+  setProblem: (problem) => set({ problem }),
+  setRecordedFrames: (recordedFrames) => set({ recordedFrames }),
+  setController: (controller) => set({ controller }),
+}));
+
+export const selectIsRunning = (s: PlaybackStore) => s.mode === 'playing' || s.mode === 'paused';
+export const selectActiveStateId = (s: PlaybackStore) => s.activeStateId;
+
+/** Seconds left on a timed transition of the active state (null if it is not counting), ~10 updates a second. */
+export function useTimerRemaining(transitionId: string): number | null {
+  const timer = usePlaybackStore((s) => s.timers.find((t) => t.transitionId === transitionId) ?? null);
+  const running = usePlaybackStore((s) => s.mode === 'playing' || s.mode === 'paused');
+  const [now, setNow] = useState(() => liveStore.getState().playbackTime);
+  useEffect(() => {
+    if (!timer || !running) return;
+    const id = setInterval(() => setNow(liveStore.getState().playbackTime), 100);
+    return () => clearInterval(id);
+  }, [timer, running]);
+  if (!timer || !running || now === null) return null;
+  return Math.max(0, timer.firesAt - now);
+}
