@@ -97,7 +97,9 @@ test('a run exports as CSV and JSON with one row per solved frame', async ({ pag
   const json = JSON.parse(readFileSync((await jsonDownload.path())!, 'utf8'));
   expect(json).toMatchObject({ format: 'brio.trajectory', version: 1, program: 'Cobot keyframes', robot: 'Franka Panda' });
   expect(json.frames).toHaveLength(data.length);
-  expect(json.log.map((e: { kind: string }) => e.kind)).toEqual(['start', 'transition', 'transition']);
+  const log = json.log as { kind: string; to?: string }[];
+  expect(log.slice(0, 3).map((e) => `${e.kind}${e.to ? `→${e.to}` : ''}`)).toEqual(['start', 'transition→above-pick', 'transition→pick']);
+  expect(log.filter((e) => e.kind === 'transition')).toHaveLength(rows.filter((r) => r.includes(' → ')).length);
   await pb.showTab('Costs');
   await pb.screenshot('export-costs');
 });

@@ -13,6 +13,9 @@ const BASELINE_NAMES: Record<string, string> = {
 };
 const ROW = 15;
 
+/** Costs span many orders of magnitude: small ones in exponent form rather than a row of zeros. */
+export const formatCost = (c: number) => (c === 0 ? '0' : Math.abs(c) < 0.001 ? c.toExponential(1) : c.toFixed(3));
+
 export function CostPlot() {
   const ref = useCanvasPainter((ctx, w, h) => {
     const state = liveStore.getState().lastState;
@@ -23,7 +26,7 @@ export function CostPlot() {
       const found = findItem(program, name);
       return found ? `${found.item.name} · ${found.state.name}` : name;
     };
-    const rows = state.costs.filter((c) => c.weight > 0).sort((a, b) => b.weight - a.weight);
+    const rows = state.costs.filter((c) => c.weight > 0).sort((a, b) => Math.abs(b.cost) - Math.abs(a.cost) || b.weight - a.weight);
     const max = Math.max(1e-9, ...rows.map((r) => Math.abs(r.cost)));
     const labelW = Math.min(190, w * 0.5);
     ctx.font = '11px system-ui';
@@ -35,13 +38,13 @@ export function CostPlot() {
       ctx.fillStyle = seriesColor(i);
       ctx.fillRect(labelW, y + 3, Math.max(1, barW), ROW - 5);
       ctx.fillStyle = '#9ca3af';
-      ctx.fillText(`${r.cost.toFixed(3)} (w ${r.weight.toFixed(1)})`, labelW + barW + 4, y + 11);
+      ctx.fillText(`${formatCost(r.cost)} (w ${r.weight.toFixed(1)})`, labelW + barW + 4, y + 11);
     });
   });
   return (
     <figure className="plot" aria-label="Costs of the active properties" style={{ margin: 0 }}>
       <h3>Costs now</h3>
-      <canvas ref={ref} role="img" aria-label="Cost of each weighted property, largest weight first" />
+      <canvas ref={ref} role="img" aria-label="Cost of each weighted property, largest first" />
     </figure>
   );
 }

@@ -1,6 +1,8 @@
 // Over the simulator: the proximity-lines toggle (the collision view toggle is the robot
 // overlay's), adding environment objects, and the gizmo mode and delete for the selected object.
+import { findItem } from '../program/itemEdits';
 import { useProgramStore } from '../store/programStore';
+import { useSelectionStore } from '../store/selectionStore';
 import { addShape, ENVIRONMENT_KINDS, removeShape, type EnvironmentKind } from './environmentEdits';
 import { useSceneStore, type GizmoMode } from './sceneStore';
 import '../playback/playback.css';
@@ -10,6 +12,11 @@ const MODES: [GizmoMode, string][] = [['translate', 'Move'], ['rotate', 'Rotate'
 
 export function SceneToolbar() {
   const { showProximity, setShowProximity, selectedShape, selectShape, gizmoMode, setGizmoMode } = useSceneStore();
+  // The gizmo modes matter for an environment object and a bounding region only.
+  const selection = useSelectionStore((s) => s.selection);
+  const program = useProgramStore((s) => s.program);
+  const found = selection?.kind === 'item' ? findItem(program, selection.itemId) : undefined;
+  const boundingSelected = found?.item.type === 'property' && found.item.behavior.kind === 'PositionBounding';
   const add = (kind: EnvironmentKind) => {
     const store = useProgramStore.getState();
     const { program, name } = addShape(store.program, kind);
@@ -33,7 +40,7 @@ export function SceneToolbar() {
           ))}
         </select>
       </div>
-      <div className="row">
+      {(selectedShape || boundingSelected) && <div className="row">
         <span role="radiogroup" aria-label="Gizmo mode" className="modes" title="What the gizmo of an object or a bounding region does">
           {MODES.map(([mode, label]) => (
             <button key={mode} type="button" role="radio" aria-checked={gizmoMode === mode} onClick={() => setGizmoMode(mode)}>{label}</button>
@@ -46,7 +53,7 @@ export function SceneToolbar() {
             <button type="button" onClick={() => selectShape(null)} aria-label="Deselect object">✕</button>
           </>
         )}
-      </div>
+      </div>}
     </div>
   );
 }
