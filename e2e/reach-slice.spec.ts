@@ -1,8 +1,8 @@
-// The foundation slice end to end: real wasm solver in the worker, real Panda meshes, real Chromium.
+// The thin slice end to end: real wasm solver in the worker, real Panda meshes, real Chromium.
 import { expect, test } from '@playwright/test';
 import { StudioPage } from './pages/StudioPage';
 
-test('the Panda follows the moving target, solved in the worker every frame', async ({ page }) => {
+test('the Panda is solved in the worker every frame, and moves when a program plays', async ({ page }) => {
   const meshErrors: string[] = [];
   page.on('console', (m) => {
     if (/mesh failed/i.test(m.text())) meshErrors.push(m.text());
@@ -13,7 +13,11 @@ test('the Panda follows the moving target, solved in the worker every frame', as
   await expect(studio.status()).toHaveAttribute('data-mesh-failures', '0');
   await expect(studio.status()).toContainText('meshes: 11/11');
 
-  await studio.waitForFrames(10);
+  await studio.waitForFrames(10); // the worker's loop previews the new program's state
+  await page.getByRole('button', { name: 'File ▾' }).click();
+  await page.getByRole('menuitem', { name: 'Example: Cobot keyframes (Panda)' }).click();
+  await expect(page.getByRole('region', { name: 'State machine' }).getByText('Above pick')).toBeVisible();
+  await page.getByRole('toolbar', { name: 'Playback controls' }).getByRole('button', { name: 'Play' }).click();
   const before = await studio.jointValues();
   await page.waitForTimeout(1500);
   const after = await studio.jointValues();
@@ -21,7 +25,6 @@ test('the Panda follows the moving target, solved in the worker every frame', as
   const moved = before.map((v, i) => Math.abs(v - after[i])).reduce((a, b) => Math.max(a, b), 0);
   expect(moved).toBeGreaterThan(0.01);
 
-  await expect(page.getByRole('region', { name: 'State machine' }).getByText('Reach')).toBeVisible();
   await expect(page.getByRole('region', { name: 'State machine' }).getByText('Power On')).toBeVisible();
   expect(await studio.canvasCoverage()).toBeGreaterThan(0.05);
   expect(meshErrors).toEqual([]);
