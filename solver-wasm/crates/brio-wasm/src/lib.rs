@@ -53,7 +53,7 @@ pub struct Solver {
 
 #[wasm_bindgen]
 impl Solver {
-    /// `config`: `{ urdf, objectives, rootBounds?, initialJoints?, options? }`.
+    /// `config`: `{ urdf, objectives, rootBounds?, initialJoints?, shapes?, options? }`.
     #[wasm_bindgen(constructor)]
     pub fn new(config: JsValue) -> Result<Solver, JsValue> {
         let config: SolverConfig = from_js("solver config", config)?;
@@ -77,7 +77,7 @@ impl Solver {
         self.inner.objective_names()
     }
 
-    /// `input`: `{ time, goals?, weights? }`. Returns the solved State.
+    /// `input`: `{ time, goals?, weights?, shapeUpdates? }`. Returns the solved State.
     pub fn solve(&mut self, input: JsValue) -> Result<JsValue, JsValue> {
         let input: SolveInput = from_js("solve input", input)?;
         let state = self.inner.solve(&input).map_err(solver_error)?;
