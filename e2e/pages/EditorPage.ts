@@ -59,8 +59,8 @@ export class EditorPage {
     const b = (await target.boundingBox())!;
     await this.page.mouse.move(a.x + a.width / 2, a.y + a.height / 2);
     await this.page.mouse.down();
-    await this.page.mouse.move((a.x + b.x) / 2, (a.y + b.y) / 2 + 20, { steps: 8 });
-    await this.page.mouse.move(b.x + b.width / 2, b.y + b.height / 2, { steps: 8 });
+    await this.page.mouse.move((a.x + b.x) / 2, (a.y + b.y) / 2 + 20, { steps: 3 });
+    await this.page.mouse.move(b.x + b.width / 2, b.y + b.height / 2, { steps: 3 });
     await this.page.mouse.up();
   }
 

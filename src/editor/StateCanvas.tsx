@@ -2,7 +2,7 @@
 // as edges. Drag between handles to connect, drop blocks from the picker, move states.
 import { Background, Controls, MarkerType, MiniMap, ReactFlow, useReactFlow, type Connection, type NodeChange } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
-import { useMemo, useState } from 'react';
+import { useEffect, useMemo, useState } from 'react';
 import { moveState } from '../program/stateEdits';
 import { addStateAt, addStateWithBehavior, connect } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
@@ -24,7 +24,15 @@ export function StateCanvas() {
   const selection = useSelectionStore((s) => s.selection);
   const select = useSelectionStore((s) => s.select);
   const [dragging, setDragging] = useState<Record<string, { x: number; y: number }>>({});
+  // measured sizes, passed back so React Flow never hides a node to re-measure it on a re-render
+  const [sizes, setSizes] = useState<Record<string, { width: number; height: number }>>({});
   const flow = useReactFlow();
+  const loads = useProgramStore((s) => s.loads);
+  useEffect(() => {
+    // a newly opened program: fit it once React Flow has measured the new nodes
+    const t = setTimeout(() => void flow.fitView({ padding: 0.15, duration: 200 }), 60);
+    return () => clearTimeout(t);
+  }, [loads, flow]);
 
   const nodes: StateNodeType[] = useMemo(
     () =>
@@ -33,9 +41,10 @@ export function StateCanvas() {
         type: 'brioState',
         position: dragging[state.id] ?? state.position,
         data: { state },
+        measured: sizes[state.id],
         selected: selection?.kind !== 'transition' && selection?.stateId === state.id,
       })),
-    [program.states, dragging, selection],
+    [program.states, dragging, selection, sizes],
   );
   const names = useMemo(() => Object.fromEntries(program.states.map((s) => [s.id, s.name])), [program.states]);
   const edges: TransitionEdgeType[] = useMemo(
@@ -53,6 +62,9 @@ export function StateCanvas() {
   );
 
   const onNodesChange = (changes: NodeChange<StateNodeType>[]) => {
+    const measured: Record<string, { width: number; height: number }> = {};
+    for (const c of changes) if (c.type === 'dimensions' && c.dimensions) measured[c.id] = c.dimensions;
+    if (Object.keys(measured).length > 0) setSizes((old) => ({ ...old, ...measured }));
     for (const c of changes) {
       if (c.type !== 'position' || !c.position) continue;
       if (c.dragging) setDragging((d) => ({ ...d, [c.id]: c.position! }));
@@ -96,14 +108,15 @@ export function StateCanvas() {
         onPaneClick={() => select(null)}
         deleteKeyCode={null}
         zoomOnDoubleClick={false}
+        autoPanOnNodeFocus={false}
         fitView
-        fitViewOptions={{ padding: 0.2 }}
+        fitViewOptions={{ padding: 0.15 }}
         minZoom={0.2}
         proOptions={{ hideAttribution: true }}
         colorMode="dark"
       >
         <Background gap={24} />
-        <MiniMap pannable zoomable ariaLabel="State machine minimap" nodeColor={minimapColor} />
+        <MiniMap pannable zoomable ariaLabel="State machine minimap" nodeColor={minimapColor} style={{ width: 150, height: 96 }} bgColor="#151a24" maskColor="rgba(10, 12, 18, 0.55)" />
         <Controls aria-label="Zoom and fit controls" />
       </ReactFlow>
     </div>

@@ -38,7 +38,11 @@ function InlineName({ state }: { state: ProgramState }) {
       />
     );
   return (
-    <span className="state-name" title="Double-click to rename" onDoubleClick={() => (setText(state.name), setEditing(true))}>
+    <span
+      className="state-name nodrag"
+      title="Double-click to rename"
+      onDoubleClick={() => (setText(state.name), setEditing(true))}
+    >
       {state.name}
     </span>
   );

@@ -9,9 +9,9 @@ type Entry = { block: Block; label: string; description: string; color: string; 
 
 const STRUCTURES: Entry[] = [
   { block: { type: 'structure', structure: 'state' }, label: 'State', description: 'A behaviour the robot holds', color: '#f59e0b', icon: '▭' },
-  { block: { type: 'structure', structure: 'group' }, label: 'Group', description: 'Properties sharing a priority', color: '#a3a3a3', icon: '⧉' },
-  { block: { type: 'structure', structure: 'powerOn' }, label: 'Power On', description: 'Where the program starts (one)', color: '#22c55e', icon: '⏻' },
-  { block: { type: 'structure', structure: 'powerOff' }, label: 'Power Off', description: 'Where the program ends', color: '#ef4444', icon: '⏼' },
+  { block: { type: 'structure', structure: 'group' }, label: 'Group', description: 'Properties sharing a priority', color: '#a3a3a3', icon: '▣' },
+  { block: { type: 'structure', structure: 'powerOn' }, label: 'Power On', description: 'Where the program starts (one)', color: '#22c55e', icon: '▶' },
+  { block: { type: 'structure', structure: 'powerOff' }, label: 'Power Off', description: 'Where the program ends', color: '#ef4444', icon: '■' },
 ];
 
 const SECTIONS: { title: string; entries: Entry[] }[] = [

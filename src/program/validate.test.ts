@@ -33,7 +33,7 @@ describe('validateProgram', () => {
     expect(validateProgram(p, null)).toEqual([]);
   });
 
-  it('flags unreachable states, dead ends, empty states and a lost Power Off', () => {
+  it('flags unreachable states (Power Off too), dead ends and empty states', () => {
     const p = twoStateProgram();
     p.transitions = p.transitions.filter((t) => t.id !== 't4' && t.id !== 't3');
     p.states.push({ id: 'lonely', name: 'Lonely', kind: 'state', position: { x: 0, y: 0 }, items: [] });
@@ -44,7 +44,6 @@ describe('validateProgram', () => {
       ['unreachable', { kind: 'state', stateId: 'lonely' }],
       ['deadEnd', { kind: 'state', stateId: 'lonely' }],
       ['emptyState', { kind: 'state', stateId: 'lonely' }],
-      ['noPowerOffPath', { kind: 'state', stateId: 'off' }],
     ]);
   });
 

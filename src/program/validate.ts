@@ -15,7 +15,7 @@ export type IssueTarget =
 
 export type ProgramIssue = {
   severity: 'error' | 'warning';
-  code: 'invalidValue' | 'unknownLink' | 'unknownJoint' | 'unreachable' | 'deadEnd' | 'noPowerOffPath' | 'emptyState' | 'duplicateTransition' | 'ambiguousEvent' | 'leavesPowerOff' | 'reservedName';
+  code: 'invalidValue' | 'unknownLink' | 'unknownJoint' | 'unreachable' | 'deadEnd' | 'emptyState' | 'duplicateTransition' | 'ambiguousEvent' | 'leavesPowerOff' | 'reservedName';
   message: string;
   target: IssueTarget;
 };
@@ -91,14 +91,12 @@ function graphIssues(program: Program): ProgramIssue[] {
   for (const s of program.states) {
     const outgoing = program.transitions.filter((t) => t.from === s.id);
     const target = { kind: 'state', stateId: s.id } as const;
+    // (an unreachable Power Off is also the "program never ends" warning)
     if (powerOn && !seen.has(s.id)) out.push({ severity: 'warning', code: 'unreachable', message: `${s.name} cannot be reached from Power On`, target });
     if (s.kind === 'powerOff' && outgoing.length > 0) out.push({ severity: 'error', code: 'leavesPowerOff', message: `Power Off is final: remove the transitions leaving it`, target });
     if (s.kind !== 'powerOff' && outgoing.length === 0) out.push({ severity: 'warning', code: 'deadEnd', message: `${s.name} has no way out (no outgoing transition)`, target });
     if (s.kind === 'state' && s.items.length === 0) out.push({ severity: 'warning', code: 'emptyState', message: `${s.name} has no properties`, target });
   }
-  const powerOffs = program.states.filter((s) => s.kind === 'powerOff');
-  if (powerOn && powerOffs.length > 0 && !powerOffs.some((s) => seen.has(s.id)))
-    out.push({ severity: 'warning', code: 'noPowerOffPath', message: 'Power Off cannot be reached from Power On', target: { kind: 'state', stateId: powerOffs[0].id } });
   program.transitions.forEach((t, i) => {
     const earlier = program.transitions.slice(0, i);
     if (earlier.some((u) => sameTransition(u, t)))

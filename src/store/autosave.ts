@@ -6,7 +6,7 @@ import { useUiStore } from './uiStore';
 /** Restores the last session's program (not undoable: it is where this session starts). */
 export function restoreAutosave(storage: KeyValueStorage): void {
   const { save, issues } = readAutosave(storage);
-  if (save) useProgramStore.setState({ program: save.program, docName: save.docName, past: [], future: [] });
+  if (save) useProgramStore.setState((s) => ({ program: save.program, docName: save.docName, past: [], future: [], loads: s.loads + 1 }));
   if (issues.length > 0)
     useUiStore.getState().notify(`The autosaved program could not be read (${issues[0].path}: ${issues[0].message}); it is kept aside and a new program was started.`, 'error');
 }

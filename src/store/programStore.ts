@@ -17,6 +17,8 @@ export type ProgramStore = {
   /** The name the program is saved under in the local library (null: never saved). */
   docName: string | null;
   lastEdit: { key: string; at: number } | null;
+  /** Counts whole-program replacements (New, Open, Import, undo past one): the canvas re-fits its view. */
+  loads: number;
   /** Applies an edit's result: a new program is committed (undoable), a refusal is shown. */
   apply: (result: EditResult, key?: string) => boolean;
   /** Replaces the whole program (New, Open, Import, example); undoable. */
@@ -34,6 +36,7 @@ export const useProgramStore = create<ProgramStore>()((set, get) => ({
   future: [],
   docName: null,
   lastEdit: null,
+  loads: 0,
   apply: (result, key) => {
     if (isRefusal(result)) {
       useUiStore.getState().notify(result.refused, 'error');
@@ -48,7 +51,7 @@ export const useProgramStore = create<ProgramStore>()((set, get) => ({
   },
   replace: (program, docName) => {
     get().apply(program);
-    set({ docName });
+    set({ docName, loads: get().loads + 1 });
   },
   setDocName: (docName) => set({ docName }),
   setRobot: (robot) => get().apply({ ...get().program, robot }),
