@@ -69,12 +69,15 @@ test('a box added in the robot\'s path is avoided: proximity stays positive thro
   console.log(`box at [${placed.map((v) => v.toFixed(2))}], closest approach ${(Math.min(...distances) * 1000).toFixed(1)} mm over ${distances.length} samples`);
 });
 
-test('a run exports as CSV and JSON with one row per solved frame', async ({ page }) => {
+test('a run ends at Power Off and exports as CSV and JSON with one row per solved frame', async ({ page }) => {
   const pb = new PlaybackPage(page);
   await openCobot(pb);
+  await pb.controls().getByRole('combobox', { name: 'Playback speed' }).selectOption('0.5');
   await pb.button('Play').click();
   await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Pick', { timeout: 20_000 });
-  await pb.button('Pause').click();
+  await page.keyboard.press('1'); // Pick's first (only) event: "stop"
+  await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'Power Off Power Off');
+  await expect(pb.mode()).toHaveText('ended', { timeout: 20_000 }); // after the blend and the robot settling
   const exporter = page.getByRole('group', { name: 'Trajectory export' });
   await expect(exporter).toContainText('frames recorded');
 
@@ -98,8 +101,9 @@ test('a run exports as CSV and JSON with one row per solved frame', async ({ pag
   expect(json).toMatchObject({ format: 'brio.trajectory', version: 1, program: 'Cobot keyframes', robot: 'Franka Panda' });
   expect(json.frames).toHaveLength(data.length);
   const log = json.log as { kind: string; to?: string }[];
-  expect(log.slice(0, 3).map((e) => `${e.kind}${e.to ? `→${e.to}` : ''}`)).toEqual(['start', 'transition→above-pick', 'transition→pick']);
-  expect(log.filter((e) => e.kind === 'transition')).toHaveLength(rows.filter((r) => r.includes(' → ')).length);
+  expect(log.map((e) => `${e.kind}${e.to ? `→${e.to}` : ''}`)).toEqual(['start', 'transition→above-pick', 'transition→pick', 'transition→power-off', 'end']);
+  expect(rows.some((r) => r.includes('"stop": Pick → Power Off'))).toBe(true);
+  expect(data.at(-1)![1]).toBe('Power Off');
   await pb.showTab('Costs');
   await pb.screenshot('export-costs');
 });

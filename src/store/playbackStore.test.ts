@@ -1,0 +1,31 @@
+import { beforeEach, describe, expect, it } from 'vitest';
+import type { SessionStatus } from '../solver/protocol';
+import { usePlaybackStore } from './playbackStore';
+
+const status = (patch: Partial<SessionStatus>): SessionStatus => ({ mode: 'playing', previewStateId: null, speed: 1, rate: 60, playback: null, log: [], ...patch });
+const playback = (activeStateId: string, timers: { transitionId: string; firesAt: number }[] = []) => ({
+  time: 1, activeStateId, enteredAt: 0.5, ended: false, blend: null, timers,
+});
+
+describe('playback store', () => {
+  beforeEach(() => usePlaybackStore.setState({ mode: 'loading', activeStateId: null, log: [], problem: null, timers: [] }));
+
+  it('takes the active state, timers and log from the worker, and changes only what changed', () => {
+    const store = usePlaybackStore.getState();
+    store.applyStatus(status({ playback: playback('idle', [{ transitionId: 't', firesAt: 2 }]), log: [{ time: 0, kind: 'start', stateId: 'on' }] }));
+    const first = usePlaybackStore.getState();
+    expect(first).toMatchObject({ mode: 'playing', activeStateId: 'idle', timers: [{ transitionId: 't', firesAt: 2 }] });
+    store.applyStatus(status({ playback: playback('idle', [{ transitionId: 't', firesAt: 2 }]) }));
+    expect(usePlaybackStore.getState()).toBe(first); // nothing new: no re-render
+  });
+
+  it('shows a rejected event as the problem and starts a fresh log with each run', () => {
+    const store = usePlaybackStore.getState();
+    store.applyStatus(status({ log: [{ time: 0, kind: 'start', stateId: 'on' }] }));
+    store.applyStatus(status({ log: [{ time: 1, kind: 'rejected', event: 'wave', stateId: 'on', message: 'no transition "wave" leaves Power On' }] }));
+    expect(usePlaybackStore.getState().problem).toBe('no transition "wave" leaves Power On');
+    expect(usePlaybackStore.getState().log).toHaveLength(2);
+    store.applyStatus(status({ log: [{ time: 0, kind: 'start', stateId: 'on' }] }));
+    expect(usePlaybackStore.getState()).toMatchObject({ problem: null, log: [{ kind: 'start' }] });
+  });
+});
