@@ -41,14 +41,14 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   // transitions dragged between states: Power On → Reach (timed), Reach → Rest (event), Rest → Power Off
   await editor.connect('Power On', 'Reach');
   await expect(editor.edge('Power On', 'Reach')).toContainText('1 s');
-  await editor.connect('Reach', 'Rest');
-  await editor.edge('Reach', 'Rest').click();
+  await editor.connect('Reach', 'Rest'); // a new transition is selected in the inspector
+  await expect(inspector.getByRole('region', { name: 'Transition' })).toBeVisible();
   await inspector.getByRole('combobox', { name: 'Trigger' }).selectOption('event');
   await inspector.getByRole('textbox', { name: 'Event label' }).fill('person approaches');
   await inspector.getByRole('spinbutton', { name: 'Blend' }).fill('0.8');
   await expect(editor.edge('Reach', 'Rest')).toContainText('person approaches');
   await editor.connect('Rest', 'Power Off');
-  await editor.edge('Rest', 'Power Off').click();
+  await expect(inspector.getByRole('listitem', { name: 'Transition Rest → Power Off' })).toBeVisible();
   await inspector.getByRole('spinbutton', { name: 'After' }).fill('3');
   await expect(editor.edge('Rest', 'Power Off')).toContainText('3 s');
   // a second Reach → Rest is refused with a message

@@ -58,7 +58,7 @@ export function StateNode({ data, selected }: NodeProps<StateNodeType>) {
     <div className={`state-node kind-${state.kind}${selected ? ' selected' : ''}${active ? ' active' : ''}`} role="group" aria-label={`${KIND_LABEL[state.kind]} ${state.name}`} aria-current={active ? 'step' : undefined}>
       {state.kind !== 'powerOn' && <Handle type="target" position={Position.Left} aria-label={`Into ${state.name}`} />}
       <header className="state-header">
-        <span className="state-kind" aria-hidden="true">{state.kind === 'powerOn' ? '⏻' : state.kind === 'powerOff' ? '⏼' : '▭'}</span>
+        <span className="state-kind" aria-hidden="true">{state.kind === 'powerOn' ? '▶' : state.kind === 'powerOff' ? '■' : '▭'}</span>
         <InlineName state={state} />
         {state.kind === 'state' && (
           <button

@@ -7,7 +7,7 @@ import { useSelectionStore } from '../store/selectionStore';
 export type TransitionEdgeType = Edge<{ transition: Transition; fromName: string; toName: string }, 'transition'>;
 
 export function triggerLabel(t: Transition): string {
-  return t.trigger.type === 'event' ? `⚡ ${t.trigger.label}` : `⏱ ${t.trigger.seconds} s`;
+  return t.trigger.type === 'event' ? `on “${t.trigger.label}”` : `after ${t.trigger.seconds} s`;
 }
 
 export function TransitionEdge({ id, sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition, markerEnd, data, selected }: EdgeProps<TransitionEdgeType>) {

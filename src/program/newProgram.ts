@@ -16,7 +16,7 @@ export function newProgram(robot: ProgramRobot = { preset: 'panda' }, name = 'Un
     environment: [],
     states: [
       { id: on, name: 'Power On', kind: 'powerOn', position: { x: 0, y: 120 }, items: [] },
-      { id: off, name: 'Power Off', kind: 'powerOff', position: { x: 640, y: 120 }, items: [] },
+      { id: off, name: 'Power Off', kind: 'powerOff', position: { x: 520, y: 120 }, items: [] },
     ],
     transitions: [],
     settings: { seed: 1 },
