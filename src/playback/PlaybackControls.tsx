@@ -15,7 +15,10 @@ export function PlaybackControls() {
 
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
-      if (e.code !== 'Space' || isTyping(e.target)) return;
+      // Only from the page itself or the 3D view: a focused button takes Space as a click, and the
+      // state canvas uses it for panning.
+      const target = e.target as Element | null;
+      if (e.code !== 'Space' || (target !== document.body && !target?.closest?.('.simulator'))) return;
       e.preventDefault();
       send({ type: usePlaybackStore.getState().mode === 'playing' ? 'pause' : 'play' });
     };

@@ -1,7 +1,8 @@
 // A joint goal (Joint Match, Joint Bounding): an arc on the joint over its range, the goal as a
-// handle to drag around the axis (and the bounded band for a range), the joint's current angle as a tick.
+// handle to drag around the axis (and the bounded band for a range), the joint's current angle as a
+// tick. Drawn over the robot so the joint's own links never hide it.
 import { useFrame, useThree, type ThreeEvent } from '@react-three/fiber';
-import { useMemo, useRef, useState } from 'react';
+import { useEffect, useMemo, useRef, useState } from 'react';
 import * as THREE from 'three';
 import type { JointInfo } from '../solver/types';
 import { liveStore } from '../store/liveStore';
@@ -10,11 +11,10 @@ import { linkWorld } from './linkWorld';
 
 const RADIUS = 0.11;
 
-function arcPoints(from: number, to: number, steps = 48): THREE.Vector3[] {
-  return Array.from({ length: steps + 1 }, (_, i) => {
-    const a = from + ((to - from) * i) / steps;
-    return new THREE.Vector3(Math.cos(a) * RADIUS, Math.sin(a) * RADIUS, 0);
-  });
+/** A tube along the arc from angle `from` to `to` (radians) in the XY plane. */
+function arcGeometry(from: number, to: number, tube: number): THREE.BufferGeometry {
+  const span = Math.max(1e-3, to - from);
+  return new THREE.TorusGeometry(RADIUS, tube, 6, Math.max(8, Math.ceil(span * 24)), span).rotateZ(from);
 }
 
 type Props = { propertyId: string; joint: JointInfo; axis: [number, number, number]; value: number; delta?: number };
@@ -28,11 +28,13 @@ export function JointArc({ propertyId, joint, axis, value, delta }: Props) {
   const upper = joint.upper ?? Math.PI;
   // The arc lies in the plane normal to the axis, drawn in a frame whose Z is the axis.
   const toAxis = useMemo(() => new THREE.Quaternion().setFromUnitVectors(new THREE.Vector3(0, 0, 1), new THREE.Vector3(...axis)), [axis]);
-  const range = useMemo(() => new THREE.BufferGeometry().setFromPoints(arcPoints(lower, upper)), [lower, upper]);
+  const range = useMemo(() => arcGeometry(lower, upper, 0.0025), [lower, upper]);
   const band = useMemo(
-    () => (delta === undefined ? null : new THREE.BufferGeometry().setFromPoints(arcPoints(Math.max(lower, value - delta), Math.min(upper, value + delta)))),
+    () => (delta === undefined ? null : arcGeometry(Math.max(lower, value - delta), Math.min(upper, value + delta), 0.006)),
     [delta, value, lower, upper],
   );
+  useEffect(() => () => range.dispose(), [range]);
+  useEffect(() => () => band?.dispose(), [band]);
 
   // Place the arc at the joint in its zero-angle frame: child link pose × rotation(axis, −q).
   useFrame(() => {
@@ -79,22 +81,21 @@ export function JointArc({ propertyId, joint, axis, value, delta }: Props) {
 
   return (
     <group ref={frame} name={`goal:${propertyId}`}>
-      <lineSegments geometry={range}>
-        <lineBasicMaterial color="#94a3b8" />
-      </lineSegments>
-      {band && (
-        <line>
-          <primitive object={band} attach="geometry" />
-          <lineBasicMaterial color="#34d399" linewidth={3} />
-        </line>
-      )}
-      <mesh ref={tick}>
-        <sphereGeometry args={[0.008, 12, 8]} />
-        <meshBasicMaterial color="#e5e7eb" />
+      <mesh geometry={range} renderOrder={6}>
+        <meshBasicMaterial color="#cbd5e1" depthTest={false} transparent opacity={0.9} />
       </mesh>
-      <mesh position={[Math.cos(value) * RADIUS, Math.sin(value) * RADIUS, 0]} onPointerDown={down} onPointerMove={move} onPointerUp={up}>
+      {band && (
+        <mesh geometry={band} renderOrder={6}>
+          <meshBasicMaterial color="#34d399" depthTest={false} transparent opacity={0.8} />
+        </mesh>
+      )}
+      <mesh ref={tick} renderOrder={7}>
+        <sphereGeometry args={[0.009, 12, 8]} />
+        <meshBasicMaterial color="#e5e7eb" depthTest={false} transparent />
+      </mesh>
+      <mesh position={[Math.cos(value) * RADIUS, Math.sin(value) * RADIUS, 0]} renderOrder={8} onPointerDown={down} onPointerMove={move} onPointerUp={up}>
         <sphereGeometry args={[dragging ? 0.02 : 0.016, 16, 12]} />
-        <meshStandardMaterial color="#f59e0b" emissive="#b45309" />
+        <meshBasicMaterial color="#f59e0b" depthTest={false} transparent />
       </mesh>
     </group>
   );
