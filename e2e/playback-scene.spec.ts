@@ -102,7 +102,8 @@ test('a run ends at Power Off and exports as CSV and JSON with one row per solve
   expect(json.frames).toHaveLength(data.length);
   const log = json.log as { kind: string; to?: string }[];
   expect(log.map((e) => `${e.kind}${e.to ? `→${e.to}` : ''}`)).toEqual(['start', 'transition→above-pick', 'transition→pick', 'transition→power-off', 'end']);
-  expect(rows.some((r) => r.includes('"stop": Pick → Power Off'))).toBe(true);
+  expect(json.frames.some((f: { events: string[] }) => f.events.includes('"stop": Pick → Power Off'))).toBe(true);
+  expect(rows.some((r) => r.includes('""stop"": Pick → Power Off'))).toBe(true); // CSV doubles quotes inside a quoted cell
   expect(data.at(-1)![1]).toBe('Power Off');
   await pb.showTab('Costs');
   await pb.screenshot('export-costs');
