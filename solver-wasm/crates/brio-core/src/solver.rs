@@ -11,7 +11,7 @@ use crate::goals::Goal;
 use crate::objectives::{EvalContext, ObjectiveSpec, WeightedObjective};
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::random::{mix, SplitMix64};
-use crate::solve::{frame_bounds, validate_root_bounds, Lbfgsb, MinimizeReport, RootBounds, SolveOptions};
+use crate::solve::{frame_bounds, validate_root_bounds, Escape, Lbfgsb, MinimizeReport, RootBounds, SolveOptions};
 use crate::state::{History, State, NOMINAL_STEP};
 use crate::SolverError;
 
@@ -67,8 +67,13 @@ pub struct Solver {
     lbfgs: Lbfgsb,
     lo: Vec<f64>,
     hi: Vec<f64>,
-    /// Frames solved so far (seeds the restarts).
-    frame: u64,
+    /// The goal last applied to each objective (to tell a changed request from a repeated one).
+    goals: Vec<Option<Goal>>,
+    escape: Escape,
+    /// Seeds the escape restarts.
+    rng: SplitMix64,
+    /// Scratch: the next travel point of an escape.
+    next: Vec<f64>,
 }
 
 /// A solve that stops within one iteration with `cost > STALLED_COST · Σ weights` is retried.
@@ -120,6 +125,8 @@ impl Solver {
         kin.update(&model, &x);
         let mut history = History::default();
         history.push_newest(&x, &kin.link_world);
+        let (mut full_lo, mut full_hi) = (vec![0.0; n], vec![0.0; n]);
+        frame_bounds(&model, &root_bounds, None, 0.0, &mut full_lo, &mut full_hi);
         Ok(Solver {
             kin,
             x,
@@ -128,7 +135,10 @@ impl Solver {
             lbfgs: Lbfgsb::new(n),
             lo: vec![0.0; n],
             hi: vec![0.0; n],
-            frame: 0,
+            goals: vec![None; objectives.len()],
+            escape: Escape::new(full_lo, full_hi),
+            rng: SplitMix64::new(mix(options.seed ^ 0xE5CA_9E00_5EED)),
+            next: vec![0.0; n],
             model,
             objectives,
             by_name,
@@ -189,15 +199,22 @@ impl Solver {
             next.apply(&self.model, &input.shape_updates)?;
             collision = Some(next);
         }
-        // Everything is valid: apply.
+        // Everything is valid: apply, noting whether the request actually changed.
+        let mut changed = collision.is_some();
         for (i, goal) in goal_updates {
+            changed |= self.goals[i].as_ref() != Some(&goal);
             self.objectives[i].objective.set_goal(&goal);
+            self.goals[i] = Some(goal);
         }
         for (i, w) in weight_updates {
+            changed |= self.objectives[i].weight != w;
             self.objectives[i].weight = w;
         }
         if let Some(next) = collision {
             self.collision = next;
+        }
+        if changed {
+            self.escape.reset();
         }
         let dt = self.last_time.map_or(NOMINAL_STEP, |last| time - last);
         self.history.set_current_step(dt);
@@ -206,45 +223,64 @@ impl Solver {
         }
         frame_bounds(&self.model, &self.root_bounds, self.history.previous(0), self.history.step(0), &mut self.lo, &mut self.hi);
 
-        let report = self.minimize(time);
+        let report = self.minimize(time, changed);
         self.kin.update(&self.model, &self.x);
         let ctx = EvalContext { model: &self.model, kin: &self.kin, x: &self.x, history: &self.history, time, collision: &self.collision };
         let state = capture_state(&ctx, &self.objectives, report.iterations, report.converged);
         self.history.push_newest(&self.x, &self.kin.link_world);
         self.last_time = Some(time);
-        self.frame += 1;
         Ok(state)
     }
 
-    /// Warm-started minimisation from the previous frame, plus seeded restarts if it ends pressed
-    /// against a joint limit. Restarts are uniform in the frame's bounds; the best result is kept.
-    fn minimize(&mut self, time: f64) -> MinimizeReport {
+    /// The frame's optimisation: a step of an escape under way, or the warm-started minimisation
+    /// from the previous frame followed, when it is stuck, by the escape search
+    /// ([`crate::solve::Escape`]; `changed`: the request differs from the previous frame's).
+    fn minimize(&mut self, time: f64, changed: bool) -> MinimizeReport {
+        if self.escape.is_travelling() {
+            if let Some(report) = self.travel(time) {
+                return report;
+            }
+        }
         let (model, objectives, history, kin, collision) = (&self.model, &self.objectives, &self.history, &mut self.kin, &self.collision);
         let mut f = |x: &[f64], grad: &mut [f64]| total_cost(model, objectives, history, collision, kin, time, x, grad);
         let (iterations, tolerance) = (self.options.max_iterations, self.options.tolerance);
-        let mut best = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, iterations, tolerance, &mut f);
+        let mut report = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, iterations, tolerance, &mut f);
         // A solve that did (almost) nothing while far from satisfied is stuck at a stationary point.
         let weights: f64 = objectives.iter().map(|o| o.weight).sum();
-        let stalled = best.iterations <= 1 && best.cost > STALLED_COST * weights;
-        if self.options.max_retries == 0 || !(stalled || at_joint_limit(model, &self.x, self.lbfgs.gradient())) {
-            return best;
+        let stalled = report.iterations <= 1 && report.cost > STALLED_COST * weights;
+        let stuck = !changed && report.converged && (stalled || at_joint_limit(model, &self.x, self.lbfgs.gradient()));
+        let retries = self.options.max_retries;
+        report.iterations += self.escape.after_solve(stuck, &self.x, report.cost, retries, iterations, tolerance, &mut self.rng, &mut f);
+        report
+    }
+
+    /// One step of the escape under way: `None` when the regular solve should run this frame
+    /// (arrived at the target, or the escape was abandoned because the step would raise the
+    /// collision cost).
+    fn travel(&mut self, time: f64) -> Option<MinimizeReport> {
+        let arrived = self.escape.travel(&self.x, &self.lo, &self.hi, &mut self.next);
+        let before = self.collision_cost(time, false);
+        let after = self.collision_cost(time, true);
+        if after > before + 1e-12 {
+            self.escape.abandon();
+            return None;
         }
-        let mut rng = SplitMix64::new(mix(self.options.seed ^ self.frame.wrapping_mul(0xA24B_AED4_963E_E407)));
-        let mut trial = self.x.clone();
-        for _ in 0..self.options.max_retries {
-            for (v, t) in trial.iter_mut().enumerate() {
-                let (lo, hi) = (self.lo[v], self.hi[v]);
-                *t = if lo.is_finite() && hi.is_finite() { rng.range(lo, hi) } else { self.x[v] + rng.range(-1.0, 1.0) };
-            }
-            let report = self.lbfgs.minimize(&mut trial, &self.lo, &self.hi, iterations, tolerance, &mut f);
-            if report.cost < best.cost {
-                best = MinimizeReport { iterations: best.iterations + report.iterations, ..report };
-                self.x.copy_from_slice(&trial);
-            } else {
-                best.iterations += report.iterations;
-            }
+        self.x.copy_from_slice(&self.next);
+        if arrived {
+            self.escape.abandon();
+            return None;
         }
-        best
+        // `next` is free again: it takes the gradient nobody reads.
+        let cost = total_cost(&self.model, &self.objectives, &self.history, &self.collision, &mut self.kin, time, &self.x, &mut self.next);
+        Some(MinimizeReport { cost, iterations: 0, converged: false })
+    }
+
+    /// The unweighted collision cost at the current point, or at the travel point `next`.
+    fn collision_cost(&mut self, time: f64, next: bool) -> f64 {
+        let x = if next { &self.next } else { &self.x };
+        self.kin.update(&self.model, x);
+        let ctx = EvalContext { model: &self.model, kin: &self.kin, x, history: &self.history, time, collision: &self.collision };
+        self.collision.avoidance_cost(&ctx, 0.0, &mut [])
     }
 }
 

@@ -1,9 +1,9 @@
 //! Accuracy: 500 random reachable hand poses (forward kinematics of random joint values within
-//! the limits, fixed seed), each solved from the ready pose with Position + Orientation Match.
-//! The bar is 99 % reaching 1 mm and 0.01 rad within 30 solves; we measure 97.4 % (the
-//! misses are local minima against the wrist's joint limit that 5 seeded restarts per solve do not
-//! escape), so the assertion is 97 % until the restart strategy improves. The solves are 1 s apart so the
-//! URDF velocity limits do not bind: this measures the optimiser, not the robot's speed.
+//! the limits, fixed seed), each solved from the ready pose with Position + Orientation Match,
+//! solves 1 s apart. The bar: 99 % reach 1 mm and 0.01 rad within 30 solves. The URDF
+//! velocity limits still bind (≈ 2.2–2.6 rad per solve against ranges of up to 5.8 rad), so a
+//! target behind a joint limit is reached by the solver's escape (seeded restarts over the full
+//! limits, then a velocity-limited travel: `solve/escape.rs`), 5 restarts per search here.
 
 mod common;
 
@@ -51,5 +51,5 @@ fn five_hundred_random_reachable_targets() {
     frames_needed.sort();
     let median = frames_needed.get(frames_needed.len() / 2).copied().unwrap_or(0);
     println!("reached {reached}/{TARGETS}, median frames {median}");
-    assert!(reached * 100 >= TARGETS * 97, "only {reached} of {TARGETS} targets reached (median frames {median})");
+    assert!(reached * 100 >= TARGETS * 99, "only {reached} of {TARGETS} targets reached (median frames {median})");
 }

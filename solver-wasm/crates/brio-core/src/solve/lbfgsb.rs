@@ -3,6 +3,13 @@
 //! Variables at a bound whose gradient pushes outward are held fixed for the step; the L-BFGS
 //! direction is computed on the others, projected onto the box, and backtracked until it decreases
 //! the cost enough. Deterministic: no randomness, no allocation after [`Lbfgsb::new`].
+//!
+//! The curvature pairs persist from one minimisation to the next: warm-started per frame, the
+//! previous frame's curvature is a good model of this frame's, so the first step is already a
+//! quasi-Newton step (a direction that fails to descend drops the memory). [`Lbfgsb::forget`]
+//! starts from scratch. A solve stops when the projected gradient is below the tolerance, or when
+//! an accepted step lowers the cost by less than [`RELATIVE_DECREASE`] of its value (the
+//! remaining gain is far below anything visible, and real-time frames cannot afford it).
 
 /// Curvature pairs kept.
 const MEMORY: usize = 10;
@@ -15,6 +22,9 @@ const FIRST_STEP: f64 = 0.1;
 /// Largest change of any variable in one quasi-Newton step (keeps unbounded, e.g. continuous,
 /// joints from leaping whole turns on a flat stretch of cost).
 const MAX_STEP: f64 = 1.0;
+/// Converged when a step lowers the cost by less than this fraction of it (or of 1e-9 when the
+/// cost is nearly 0, so exact matches are still polished to the tolerance).
+pub const RELATIVE_DECREASE: f64 = 1e-6;
 
 /// What a minimisation did.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,7 +45,11 @@ pub struct Lbfgsb {
     g_new: Vec<f64>,
     d: Vec<f64>,
     x_new: Vec<f64>,
-    free: Vec<bool>,
+    /// 1 for variables free in the current step, 0 for those held at a bound.
+    free: Vec<f64>,
+    /// Curvature pairs held (≤ MEMORY) and the slot the next one goes to.
+    stored: usize,
+    head: usize,
 }
 
 impl Lbfgsb {
@@ -49,12 +63,14 @@ impl Lbfgsb {
             g_new: vec![0.0; n],
             d: vec![0.0; n],
             x_new: vec![0.0; n],
-            free: vec![true; n],
+            free: vec![1.0; n],
+            stored: 0,
+            head: 0,
         }
     }
 
-    /// Minimises `f` over the box `[lo, hi]` starting from `x` (projected first), leaving the result
-    /// in `x`. `f(x, grad)` returns the cost and writes the full gradient (overwriting `grad`).
+    /// Minimises `f` over the box `[lo, hi]` starting from `x` (projected first) and from the
+    /// curvature pairs of the previous call, leaving the result in `x`. `f(x, grad)` returns the cost and writes the full gradient (overwriting `grad`).
     pub fn minimize(
         &mut self,
         x: &mut [f64],
@@ -69,7 +85,7 @@ impl Lbfgsb {
             x[i] = x[i].clamp(lo[i], hi[i]);
         }
         let mut fx = f(x, &mut self.g);
-        let (mut stored, mut head) = (0usize, 0usize);
+        let (mut stored, mut head) = (self.stored, self.head);
         let mut iterations = 0;
         let mut converged = false;
         while iterations < max_iterations {
@@ -77,8 +93,8 @@ impl Lbfgsb {
             for i in 0..n {
                 let step = (x[i] - self.g[i]).clamp(lo[i], hi[i]) - x[i];
                 pg = pg.max(step.abs());
-                self.free[i] = hi[i] > lo[i]
-                    && !((x[i] <= lo[i] && self.g[i] > 0.0) || (x[i] >= hi[i] && self.g[i] < 0.0));
+                let held = hi[i] <= lo[i] || (x[i] <= lo[i] && self.g[i] > 0.0) || (x[i] >= hi[i] && self.g[i] < 0.0);
+                self.free[i] = if held { 0.0 } else { 1.0 };
             }
             if pg < tolerance {
                 converged = true;
@@ -138,12 +154,20 @@ impl Lbfgsb {
             std::mem::swap(&mut self.g, &mut self.g_new);
             let improvement = fx - f_new;
             fx = f_new;
-            if improvement <= 1e-12 * fx.abs().max(1.0) {
+            if improvement <= RELATIVE_DECREASE * fx.abs().max(1e-9) {
                 converged = true;
                 break;
             }
         }
+        self.stored = stored;
+        self.head = head;
         MinimizeReport { cost: fx, iterations, converged }
+    }
+
+    /// Drops the curvature pairs, so the next minimisation starts with a steepest-descent step.
+    pub fn forget(&mut self) {
+        self.stored = 0;
+        self.head = 0;
     }
 
     /// The gradient at the point the last [`Lbfgsb::minimize`] returned.
@@ -152,27 +176,25 @@ impl Lbfgsb {
     }
 
     /// `d = −H g` on the free variables (two-loop recursion over the newest `stored` pairs).
+    /// `d` is 0 on held variables throughout, so plain dot products with it are the masked ones.
     fn direction(&mut self, stored: usize, head: usize) {
         let n = self.d.len();
+        let free = &self.free;
         for i in 0..n {
-            self.d[i] = if self.free[i] { -self.g[i] } else { 0.0 };
+            self.d[i] = if free[i] > 0.0 { -self.g[i] } else { 0.0 };
         }
-        let masked_dot = |a: &[f64], b: &[f64], free: &[bool]| -> f64 {
-            (0..n).filter(|&i| free[i]).map(|i| a[i] * b[i]).sum()
-        };
+        let dot = |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(p, q)| p * q).sum() };
         for k in 0..stored {
             let m = (head + MEMORY - 1 - k) % MEMORY;
-            let a = self.rho[m] * masked_dot(&self.s[m], &self.d, &self.free);
+            let a = self.rho[m] * dot(&self.s[m], &self.d);
             self.alpha[m] = a;
-            for i in 0..n {
-                if self.free[i] {
-                    self.d[i] -= a * self.y[m][i];
-                }
+            for ((d, y), f) in self.d.iter_mut().zip(&self.y[m]).zip(free) {
+                *d -= a * y * f;
             }
         }
         if stored > 0 {
             let m = (head + MEMORY - 1) % MEMORY;
-            let yy = masked_dot(&self.y[m], &self.y[m], &self.free);
+            let yy: f64 = self.y[m].iter().zip(free).map(|(y, f)| y * y * f).sum();
             if yy > 0.0 {
                 let gamma = 1.0 / (self.rho[m] * yy);
                 self.d.iter_mut().for_each(|v| *v *= gamma);
@@ -180,11 +202,10 @@ impl Lbfgsb {
         }
         for k in (0..stored).rev() {
             let m = (head + MEMORY - 1 - k) % MEMORY;
-            let b = self.rho[m] * masked_dot(&self.y[m], &self.d, &self.free);
-            for i in 0..n {
-                if self.free[i] {
-                    self.d[i] += (self.alpha[m] - b) * self.s[m][i];
-                }
+            let b = self.rho[m] * dot(&self.y[m], &self.d);
+            let c = self.alpha[m] - b;
+            for ((d, s), f) in self.d.iter_mut().zip(&self.s[m]).zip(free) {
+                *d += c * s * f;
             }
         }
     }
@@ -214,6 +235,20 @@ mod tests {
         Lbfgsb::new(2).minimize(&mut x, &[-5.0, -5.0], &[0.5, 5.0], 500, 1e-8, rosenbrock);
         assert!((x[0] - 0.5).abs() < 1e-9, "{x:?}");
         assert!((x[1] - 0.25).abs() < 1e-3, "{x:?}");
+    }
+
+    #[test]
+    fn a_warm_start_reuses_the_curvature() {
+        let mut lbfgs = Lbfgsb::new(2);
+        let mut x = [-1.2, 1.0];
+        lbfgs.minimize(&mut x, &[-5.0, -5.0], &[5.0, 5.0], 500, 1e-8, rosenbrock);
+        let mut near = [x[0] + 1e-3, x[1] - 1e-3];
+        let warm = lbfgs.minimize(&mut near, &[-5.0, -5.0], &[5.0, 5.0], 500, 1e-8, rosenbrock);
+        lbfgs.forget();
+        let mut again = [x[0] + 1e-3, x[1] - 1e-3];
+        let cold = lbfgs.minimize(&mut again, &[-5.0, -5.0], &[5.0, 5.0], 500, 1e-8, rosenbrock);
+        assert!(warm.iterations < cold.iterations, "warm {warm:?} cold {cold:?}");
+        assert!((near[0] - 1.0).abs() < 1e-3 && (again[0] - 1.0).abs() < 1e-3, "{near:?} {again:?}");
     }
 
     #[test]

@@ -1,10 +1,12 @@
 //! The optimisation: options, per-frame bounds and the bounded quasi-Newton minimiser.
 
 mod bounds;
+mod escape;
 mod lbfgsb;
 mod options;
 
 pub(crate) use bounds::frame_bounds;
+pub(crate) use escape::Escape;
 pub use lbfgsb::{Lbfgsb, MinimizeReport};
 pub(crate) use options::validate_root_bounds;
 pub use options::{RootBound, RootBounds, SolveOptions};

@@ -16,8 +16,10 @@ pub struct SolveOptions {
     pub tolerance: f64,
     /// Seed of every random or noise source; same inputs and seed give bit-identical output.
     pub seed: u64,
-    /// Seeded random restarts tried when a solve ends pressed against a joint limit (a likely local
-    /// minimum); a restart is kept only if it lowers the cost. 0 disables them.
+    /// Seeded restarts per escape search: a frame that is stuck (converged on an unchanged request,
+    /// pressed on a joint limit or stalled) searches on its 1st, 2nd, 4th, 8th, … consecutive stuck
+    /// frame, over the full joint limits; a result at under half the cost is travelled to within
+    /// the velocity limits (see `solve/escape.rs`). 0 disables them.
     pub max_retries: usize,
     /// Collision margins and the proximity report distance.
     pub collision: CollisionSettings,
