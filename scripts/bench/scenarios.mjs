@@ -2,6 +2,7 @@
 // circle, in the solver's own config format (the lively runner translates it).
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { boxesNearPath } from './boxes.mjs';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 
@@ -14,18 +15,6 @@ export const ROBOTS = {
   panda_collision: { urdf: 'robots/panda/urdf/panda_collision.urdf', ee: 'panda_hand', ready: { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 }, livelyJoints: ['panda_joint1', 'panda_joint7'] },
   romeo: { urdf: 'robots/romeo/urdf/romeo.urdf', ee: 'r_wrist', ready: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 }, livelyJoints: ['HeadYaw', 'LShoulderPitch'] },
 };
-
-/** SplitMix64-like deterministic generator (32-bit math is enough here). */
-function rng(seed) {
-  let s = seed >>> 0;
-  return () => {
-    s = (s + 0x9e3779b9) >>> 0;
-    let z = s;
-    z = Math.imul(z ^ (z >>> 16), 0x85ebca6b) >>> 0;
-    z = Math.imul(z ^ (z >>> 13), 0xc2b2ae35) >>> 0;
-    return ((z ^ (z >>> 16)) >>> 0) / 4294967296;
-  };
-}
 
 const coreObjectives = (ee) => [
   { name: 'position', weight: 50, kind: 'PositionMatch', link: ee },
@@ -46,31 +35,6 @@ function circle(center, t) {
   return [center[0], center[1] + 0.05 * Math.cos(a), center[2] + 0.05 * Math.sin(a)];
 }
 
-/** Random boxes near the path, each ≥ 5 cm clear of it and clear of the robot at rest and ready. */
-function boxesNearPath(wasm, urdf, ready, center, count) {
-  const rand = rng(1234 + count);
-  const boxes = [];
-  const path = Array.from({ length: 64 }, (_, i) => circle(center, (i / 64) * 2));
-  const clearOfRobot = (box) =>
-    [{}, ready].every((joints) => {
-      const s = new wasm.Solver({ urdf, objectives: [], initialJoints: joints, shapes: [box], options: { collision: { reportDistance: 0.05 } } });
-      const ok = s.solve({ time: 0 }).proximity.every((p) => p.shape2 !== box.name || p.distance > 0.05);
-      s.free?.();
-      return ok;
-    });
-  for (let tries = 0; boxes.length < count && tries < 5000; tries++) {
-    const size = [0.03 + 0.05 * rand(), 0.03 + 0.05 * rand(), 0.03 + 0.05 * rand()];
-    const p = [center[0] - 0.15 + 0.5 * rand(), center[1] - 0.35 + 0.7 * rand(), center[2] - 0.3 + 0.6 * rand()];
-    const half = Math.hypot(...size) / 2;
-    const clear = path.every((q) => Math.hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]) - half >= 0.05 + 0.01);
-    if (!clear) continue;
-    const box = { name: `box${boxes.length}`, frame: 'world', pose: { translation: p, rotation: [0, 0, 0, 1] }, type: 'Box', size };
-    if (clearOfRobot(box)) boxes.push(box);
-  }
-  if (boxes.length < count) throw new Error(`could only place ${boxes.length} of ${count} boxes`);
-  return boxes;
-}
-
 /** Every row of the benchmark table. */
 export function buildScenarios(wasm, only) {
   const rows = [];
@@ -83,15 +47,15 @@ export function buildScenarios(wasm, only) {
     const objectives = coreObjectives(robot.ee);
     objectives[1].goal = { type: 'Rotation', value: pose.rotation };
     const config = { urdf, objectives, initialJoints: robot.ready, shapes: [], options: {} };
-    extra?.(config, robot, urdf, center);
     const frames = Array.from({ length: FRAMES }, (_, i) => ({ time: i / 60, target: circle(center, i / 60) }));
+    extra?.(config, robot, center, frames);
     rows.push({ robot: robotId, scenario, endEffector: robot.ee, config, frames });
   };
   for (const id of ['ur5', 'panda', 'romeo']) add(id, 'core');
   for (const n of [20, 60]) {
-    add('panda_collision', `collision-${n}`, (config, robot, urdf, center) => {
+    add('panda_collision', `collision-${n}`, (config, robot, center, frames) => {
+      config.shapes = boxesNearPath(wasm, config, frames, center, n);
       config.objectives.push({ name: 'avoid', weight: 20, kind: 'CollisionAvoidance' });
-      config.shapes = boxesNearPath(wasm, urdf, robot.ready, center, n);
     });
   }
   for (const id of ['ur5', 'panda']) {

@@ -1,5 +1,5 @@
 //! A collision body: one convex shape attached to a link or to the world, with a bounding sphere
-//! for the cheap broad phase.
+//! for the cheap broad phase, and its placement for one evaluation.
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::shape::SharedShape;
@@ -36,28 +36,15 @@ impl Body {
         Body { owner, local, shape, center: sphere.center, radius: sphere.radius }
     }
 
-    /// The owner's world pose (identity for world bodies, whose `local` is already the world pose).
+    /// Where the body is for kinematics `kin` (world bodies: where they always are).
     #[inline]
-    pub fn owner_pose<'k>(&self, kin: &'k Kinematics) -> Option<&'k Isometry3<f64>> {
+    pub fn place(&self, kin: &Kinematics) -> Placed {
         match self.owner {
-            Owner::Link(l) => Some(&kin.link_world[l]),
-            Owner::World(_) => None,
-        }
-    }
-
-    #[inline]
-    pub fn world_center(&self, kin: &Kinematics) -> Point3<f64> {
-        match self.owner_pose(kin) {
-            Some(p) => p * self.center,
-            None => self.center,
-        }
-    }
-
-    #[inline]
-    pub fn world_pose(&self, kin: &Kinematics) -> Isometry3<f64> {
-        match self.owner_pose(kin) {
-            Some(p) => p * self.local,
-            None => self.local,
+            Owner::Link(l) => {
+                let owner = &kin.link_world[l];
+                Placed { pose: owner * self.local, center: owner * self.center }
+            }
+            Owner::World(_) => Placed { pose: self.local, center: self.center },
         }
     }
 
@@ -69,7 +56,14 @@ impl Body {
     }
 }
 
-/// Signed distance and world closest points of two bodies if they are closer than `within`
+/// A body's world pose and bounding-sphere centre for one evaluation.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Placed {
+    pub pose: Isometry3<f64>,
+    pub center: Point3<f64>,
+}
+
+/// Signed distance and world closest points of two placed bodies if they are closer than `within`
 /// (bounding spheres first). `normal` is the unit normal on `a` pointing toward `b`.
 pub(crate) struct Closest {
     pub distance: f64,
@@ -79,12 +73,11 @@ pub(crate) struct Closest {
 }
 
 #[inline]
-pub(crate) fn closest(a: &Body, b: &Body, kin: &Kinematics, within: f64) -> Option<Closest> {
-    let gap = (a.world_center(kin) - b.world_center(kin)).norm() - a.radius - b.radius;
-    if gap >= within {
+pub(crate) fn closest(a: &Body, pa: &Placed, b: &Body, pb: &Placed, within: f64) -> Option<Closest> {
+    let reach = within + a.radius + b.radius;
+    if (pa.center - pb.center).norm_squared() >= reach * reach {
         return None;
     }
-    let (pa, pb) = (a.world_pose(kin), b.world_pose(kin));
-    let c = parry3d_f64::query::contact(&pa, a.shape.as_ref(), &pb, b.shape.as_ref(), within).ok()??;
+    let c = parry3d_f64::query::contact(&pa.pose, a.shape.as_ref(), &pb.pose, b.shape.as_ref(), within).ok()??;
     (c.dist < within).then(|| Closest { distance: c.dist, point_a: c.point1, point_b: c.point2, normal: c.normal1.into_inner() })
 }

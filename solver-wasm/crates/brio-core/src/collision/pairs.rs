@@ -5,7 +5,7 @@
 //! half of [`SAMPLES`] seeded random configurations within the joint limits (such pairs always
 //! touch by design, e.g. overlapping primitives around a joint). Everything else is checked.
 
-use super::body::{closest, Body};
+use super::body::{closest, Body, Placed};
 use crate::random::SplitMix64;
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 
@@ -65,8 +65,10 @@ pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u6
             *value = rng.range(lo, hi);
         }
         kin.update(model, &x);
+        let placed: Vec<Placed> = bodies.iter().map(|b| b.place(&kin)).collect();
         for (c, (_, list)) in candidates.iter().enumerate() {
-            if list.iter().any(|&(i, k)| closest(&bodies[i], &bodies[k], &kin, 1e-9).is_some_and(|p| p.distance <= 0.0)) {
+            let touch = |&(i, k): &(usize, usize)| closest(&bodies[i], &placed[i], &bodies[k], &placed[k], 1e-9).is_some_and(|p| p.distance <= 0.0);
+            if list.iter().any(touch) {
                 touching[c] += 1;
             }
         }

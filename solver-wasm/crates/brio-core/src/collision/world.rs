@@ -1,11 +1,15 @@
 //! The collision world: URDF primitives and user shapes as bodies, the checked pairs, the
 //! Collision Avoidance cost with its analytic gradient, and proximity reports.
 
-use nalgebra::Isometry3;
+use std::cell::RefCell;
+
+use nalgebra::{Isometry3, Vector3};
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry3d_f64::shape::SharedShape;
 
 use super::barrier::barrier;
-use super::body::{closest, Body, Owner};
+use super::body::{closest, Body, Closest, Owner, Placed};
 use super::pairs::self_collision_pairs;
 use super::settings::CollisionSettings;
 use super::shape::{parry_shape, pose_of, urdf_shape, ShapeSpec, ShapeUpdate, WORLD_FRAME};
@@ -27,6 +31,12 @@ struct UserShape {
 
 /// Every collision body and the pairs that are checked. Built once; changed only by
 /// [`CollisionWorld::apply`], which rebuilds exactly as construction does.
+///
+/// Per evaluation, every link body is placed once (world pose and bounding-sphere centre, kept in
+/// a reused scratch buffer); world bodies never move, so their placements and a bounding-volume
+/// tree over their AABBs are built with the world. A link body only meets the world bodies whose
+/// AABB overlaps its bounding sphere grown by the distance of interest, then bounding spheres,
+/// and only the survivors reach parry's exact contact query.
 #[derive(Clone, Default)]
 pub struct CollisionWorld {
     settings: CollisionSettings,
@@ -36,7 +46,11 @@ pub struct CollisionWorld {
     link_bodies: Vec<Body>,
     world_bodies: Vec<Body>,
     world_names: Vec<String>,
+    world_placed: Vec<Placed>,
+    world_tree: Bvh,
     self_pairs: Vec<(usize, usize)>,
+    /// Scratch: the link bodies' placements of the evaluation under way.
+    placed: RefCell<Vec<Placed>>,
 }
 
 impl std::fmt::Debug for CollisionWorld {
@@ -163,6 +177,39 @@ impl CollisionWorld {
         if links_changed {
             self.self_pairs = self_collision_pairs(model, &self.link_bodies, self.seed);
         }
+        let kin = Kinematics::new(model);
+        self.world_placed = self.world_bodies.iter().map(|b| b.place(&kin)).collect();
+        let boxes: Vec<Aabb> = self.world_bodies.iter().map(|b| b.shape.compute_aabb(&b.local)).collect();
+        self.world_tree = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
+        self.placed = RefCell::new(Vec::with_capacity(self.link_bodies.len()));
+    }
+
+    /// Calls `visit(a, b, closest)` for every checked self pair closer than `self_within` and every
+    /// link–world pair closer than `world_within`, at kinematics `kin`.
+    fn for_each_close(&self, kin: &Kinematics, self_within: f64, world_within: f64, mut visit: impl FnMut(&Body, &Body, Closest)) {
+        let mut placed = self.placed.borrow_mut();
+        placed.clear();
+        placed.extend(self.link_bodies.iter().map(|b| b.place(kin)));
+        for &(i, k) in &self.self_pairs {
+            let (a, b) = (&self.link_bodies[i], &self.link_bodies[k]);
+            if let Some(c) = closest(a, &placed[i], b, &placed[k], self_within) {
+                visit(a, b, c);
+            }
+        }
+        if self.world_bodies.is_empty() {
+            return;
+        }
+        for (a, pa) in self.link_bodies.iter().zip(placed.iter()) {
+            let r = Vector3::repeat(a.radius + world_within);
+            let reach = Aabb::new(pa.center - r, pa.center + r);
+            for w in self.world_tree.intersect_aabb(&reach) {
+                let w = w as usize;
+                let b = &self.world_bodies[w];
+                if let Some(c) = closest(a, pa, b, &self.world_placed[w], world_within) {
+                    visit(a, b, c);
+                }
+            }
+        }
     }
 
     pub fn settings(&self) -> &CollisionSettings {
@@ -179,9 +226,10 @@ impl CollisionWorld {
     /// normal n (a → b) changes d by `−n·δp_a`, moving b's by `+n·δp_b`.
     pub(crate) fn avoidance_cost(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let mut cost = 0.0;
-        let mut pair = |a: &Body, b: &Body, margin: f64| {
-            let Some(c) = closest(a, b, ctx.kin, margin) else { return };
-            let (phi, slope) = barrier(c.distance, margin);
+        let (self_margin, margin) = (self.settings.self_margin, self.settings.margin);
+        self.for_each_close(ctx.kin, self_margin, margin, |a, b, c| {
+            let m = if b.link().is_some() { self_margin } else { margin };
+            let (phi, slope) = barrier(c.distance, m);
             cost += phi;
             if scale != 0.0 {
                 if let Some(l) = a.link() {
@@ -191,15 +239,7 @@ impl CollisionWorld {
                     add_point_gradient(ctx.model, ctx.kin, l, &c.point_b, &(c.normal * slope), scale, grad);
                 }
             }
-        };
-        for &(i, k) in &self.self_pairs {
-            pair(&self.link_bodies[i], &self.link_bodies[k], self.settings.self_margin);
-        }
-        for a in &self.link_bodies {
-            for w in &self.world_bodies {
-                pair(a, w, self.settings.margin);
-            }
-        }
+        });
         cost
     }
 
@@ -212,8 +252,7 @@ impl CollisionWorld {
             Owner::Link(l) => model.links[l].name.clone(),
             Owner::World(w) => self.world_names[w].clone(),
         };
-        let mut record = |a: &Body, b: &Body| {
-            let Some(c) = closest(a, b, kin, within) else { return };
+        self.for_each_close(kin, within, within, |a, b, c| {
             let key = (a.owner, b.owner);
             let entry = Proximity { shape1: String::new(), shape2: String::new(), distance: c.distance, points: [c.point_a.into(), c.point_b.into()] };
             match out.iter_mut().find(|(k, _)| *k == key) {
@@ -221,15 +260,7 @@ impl CollisionWorld {
                 Some((_, p)) => *p = entry,
                 None => out.push((key, entry)),
             }
-        };
-        for &(i, k) in &self.self_pairs {
-            record(&self.link_bodies[i], &self.link_bodies[k]);
-        }
-        for a in &self.link_bodies {
-            for w in &self.world_bodies {
-                record(a, w);
-            }
-        }
+        });
         out.into_iter()
             .map(|((a, b), mut p)| {
                 p.shape1 = name(a);
