@@ -23,7 +23,12 @@ struct Frame {
 pub struct History {
     frames: Vec<Frame>,
     steps: Vec<f64>,
+    /// Changes with every change of the contents (unique across all histories; 0 = empty).
+    version: u64,
 }
+
+/// Source of history versions, so that no two contents ever share one.
+static NEXT_VERSION: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
 
 impl History {
     /// The `k`-th previous variable vector (0 = newest), if there is one.
@@ -54,11 +59,22 @@ impl History {
         self.frames.is_empty()
     }
 
+    /// Identifies the contents: objectives may cache what they derive from the history (e.g. the
+    /// past part of a stencil) and recompute only when this changes.
+    pub fn version(&self) -> u64 {
+        self.version
+    }
+
+    fn changed(&mut self) {
+        self.version = NEXT_VERSION.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    }
+
     /// Sets the step from the newest frame to the one about to be solved.
     pub(crate) fn set_current_step(&mut self, dt: f64) {
         if let Some(s) = self.steps.first_mut() {
             *s = dt.max(MIN_STEP);
         }
+        self.changed();
     }
 
     /// Records a solved frame (its variables and link positions) as the newest; the step to the
@@ -72,6 +88,7 @@ impl History {
         frame.links.extend_from_slice(links);
         self.frames.insert(0, frame);
         self.steps.insert(0, NOMINAL_STEP);
+        self.changed();
     }
 
     /// Appends an older frame (tests build histories oldest-last).
@@ -79,5 +96,6 @@ impl History {
     pub(crate) fn push_oldest(&mut self, x: Vec<f64>, links: Vec<Isometry3<f64>>, dt: f64) {
         self.frames.push(Frame { x, links });
         self.steps.push(dt.max(MIN_STEP));
+        self.changed();
     }
 }

@@ -27,7 +27,7 @@ pub use error::SolverError;
 pub use goals::{Goal, GoalType};
 pub use objectives::{EvalContext, Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};
 pub use robot::{
-    add_joint_gradient, add_point_gradient, add_rotation_gradient, CollisionGeometry, Joint, JointDrive, JointKind,
+    add_joint_gradient, add_point_gradient, add_point_gradients, add_rotation_gradient, CollisionGeometry, Joint, JointDrive, JointKind,
     JointInfo, Kinematics, Link, LinkCollision, RobotInfo, RobotModel, ROOT_VARS,
 };
 pub use solve::{Lbfgsb, MinimizeReport, RootBound, RootBounds, SolveOptions};

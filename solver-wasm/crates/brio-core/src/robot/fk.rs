@@ -54,16 +54,16 @@ impl Kinematics {
             let frame = self.link_world[j.parent_link] * j.origin;
             self.joint_frame_world[i] = frame;
             self.joint_axis_world[i] = frame.rotation * j.axis.into_inner();
-            let motion = match j.kind {
+            self.link_world[j.child_link] = match j.kind {
                 JointKind::Revolute | JointKind::Continuous => {
-                    Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(&j.axis, q))
+                    let turn = UnitQuaternion::from_axis_angle(&j.axis, q);
+                    Isometry3::from_parts(frame.translation, frame.rotation * turn)
                 }
                 JointKind::Prismatic => {
-                    Isometry3::from_parts(Translation3::from(j.axis.into_inner() * q), UnitQuaternion::identity())
+                    Isometry3::from_parts(Translation3::from(frame.translation.vector + frame.rotation * (j.axis.into_inner() * q)), frame.rotation)
                 }
-                JointKind::Fixed => Isometry3::identity(),
+                JointKind::Fixed => frame,
             };
-            self.link_world[j.child_link] = frame * motion;
         }
     }
 

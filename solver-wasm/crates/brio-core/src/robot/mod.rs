@@ -8,5 +8,5 @@ mod urdf;
 
 pub use fk::Kinematics;
 pub use info::{JointInfo, RobotInfo};
-pub use jacobian::{add_joint_gradient, add_point_gradient, add_rotation_gradient};
+pub use jacobian::{add_joint_gradient, add_point_gradient, add_point_gradients, add_rotation_gradient};
 pub use model::{CollisionGeometry, Joint, JointDrive, JointKind, Link, LinkCollision, RobotModel, ROOT_VARS};
