@@ -72,6 +72,39 @@ describe('the solver through wasm', () => {
     expect(d).not.toEqual(a);
   });
 
+  it('describes missing limits as null, never as ±Infinity (inspectUrdf and robotInfo)', async () => {
+    const { Solver, inspectUrdf } = await loadWasm();
+    const urdf = `<robot name="spin">
+      <link name="base"/><link name="wheel"/><link name="arm"/>
+      <joint name="spin" type="continuous"><parent link="base"/><child link="wheel"/><axis xyz="0 0 1"/></joint>
+      <joint name="lift" type="revolute"><parent link="wheel"/><child link="arm"/><axis xyz="0 1 0"/>
+        <limit lower="-1" upper="1.5" velocity="0" effort="1"/></joint>
+    </robot>`;
+    for (const info of [inspectUrdf(urdf), new Solver({ urdf, objectives: [] }).robotInfo()]) {
+      const spin = info.joints.find((j) => j.name === 'spin')!;
+      const lift = info.joints.find((j) => j.name === 'lift')!;
+      expect([spin.lower, spin.upper, spin.maxVelocity]).toEqual([null, null, null]);
+      expect([lift.lower, lift.upper, lift.maxVelocity]).toEqual([-1, 1.5, null]);
+      expect(JSON.stringify(info)).not.toMatch(/Infinity/);
+    }
+  });
+
+  it('prints huge and tiny numbers compactly in error messages', async () => {
+    const { Solver } = await loadWasm();
+    const message = (f: () => unknown) => {
+      try {
+        f();
+      } catch (e) {
+        return (e as Error).message;
+      }
+      throw new Error('expected an error');
+    };
+    const solver = new Solver(config());
+    solver.solve({ time: 1 });
+    expect(message(() => solver.solve({ time: 1, weights: { reach: -1e300 } }))).toBe("invalid number for weight of 'reach': -1e300 is negative");
+    expect(message(() => solver.solve({ time: 2.5e-9 }))).toBe("invalid number for time: 2.5e-9 is before the previous frame's time 1");
+  });
+
   it('returns frames, joints with mimics, origin, centre of mass, costs and a report', async () => {
     const { Solver } = await loadWasm();
     const s: SolverState = new Solver(config()).solve({ time: 0 });

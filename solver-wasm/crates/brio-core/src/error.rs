@@ -72,13 +72,38 @@ fn suggest(closest: &[String]) -> String {
     }
 }
 
+/// A number as error messages print it: compact whatever its size (`1e300`, not 301 digits;
+/// `2.5e-9`, not `0.0000000025`), plainly in between (`0.25`, `-3`, `12345.5`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = self.0;
+        if v.is_finite() && v != 0.0 && !(1e-4..1e9).contains(&v.abs()) {
+            write!(f, "{v:e}")
+        } else {
+            write!(f, "{v}")
+        }
+    }
+}
+
 /// Checks that `value` is finite, naming `field` in the error otherwise.
 pub(crate) fn finite(field: &str, value: f64) -> Result<f64, SolverError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(SolverError::InvalidNumber { field: field.to_string(), reason: format!("{value} is not a finite number") })
+        Err(SolverError::InvalidNumber { field: field.to_string(), reason: format!("{} is not a finite number", Num(value)) })
     }
+}
+
+/// Checks that `value` is finite and ≥ 0 (weights, amplitudes), naming `field` otherwise.
+pub(crate) fn non_negative(field: &str, value: f64) -> Result<f64, SolverError> {
+    finite(field, value)?;
+    if value < 0.0 {
+        return Err(SolverError::InvalidNumber { field: field.to_string(), reason: format!("{} is negative", Num(value)) });
+    }
+    Ok(value)
 }
 
 /// The `count` names in `candidates` closest to `name` (edit distance, then case-insensitive
@@ -127,6 +152,18 @@ mod tests {
         let e = SolverError::UnknownLink { name: "hnd".into(), closest: vec!["panda_hand".into()] };
         assert_eq!(e.to_string(), "unknown link 'hnd'; closest valid names: panda_hand");
         assert_eq!(e.kind(), "unknownLink");
+    }
+
+    #[test]
+    fn numbers_in_messages_stay_short() {
+        assert_eq!(Num(1e300).to_string(), "1e300");
+        assert_eq!(Num(-2.5e-9).to_string(), "-2.5e-9");
+        assert_eq!(Num(0.25).to_string(), "0.25");
+        assert_eq!(Num(-3.0).to_string(), "-3");
+        assert_eq!(Num(0.0).to_string(), "0");
+        assert_eq!(Num(f64::NEG_INFINITY).to_string(), "-inf");
+        let e = non_negative("weight of 'reach'", -1e300).unwrap_err();
+        assert_eq!(e.to_string(), "invalid number for weight of 'reach': -1e300 is negative");
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::error::finite;
+use crate::error::{finite, non_negative};
 use crate::SolverError;
 
 /// A goal, as sent by callers. Call [`Goal::validated`] before use.
@@ -82,13 +82,6 @@ fn finite3(field: &str, v: [f64; 3]) -> Result<Vector3<f64>, SolverError> {
     Ok(Vector3::from(v))
 }
 
-fn non_negative(field: &str, v: f64) -> Result<f64, SolverError> {
-    finite(field, v)?;
-    if v < 0.0 {
-        return Err(SolverError::InvalidNumber { field: field.to_string(), reason: format!("{v} is negative") });
-    }
-    Ok(v)
-}
 
 impl Goal {
     pub fn goal_type(&self) -> GoalType {

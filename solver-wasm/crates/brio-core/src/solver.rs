@@ -6,7 +6,7 @@ use serde::Deserialize;
 
 use crate::capture::capture_state;
 use crate::collision::{CollisionWorld, ShapeSpec, ShapeUpdate};
-use crate::error::finite;
+use crate::error::{finite, non_negative, Num};
 use crate::goals::Goal;
 use crate::objectives::{EvalContext, ObjectiveSpec, WeightedObjective};
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
@@ -80,11 +80,7 @@ pub struct Solver {
 const STALLED_COST: f64 = 1e-3;
 
 fn check_weight(name: &str, w: f64) -> Result<f64, SolverError> {
-    let w = finite(&format!("weight of '{name}'"), w)?;
-    if w < 0.0 {
-        return Err(SolverError::InvalidNumber { field: format!("weight of '{name}'"), reason: format!("{w} is negative") });
-    }
-    Ok(w)
+    non_negative(&format!("weight of '{name}'"), w)
 }
 
 impl Solver {
@@ -180,7 +176,7 @@ impl Solver {
             if time < last {
                 return Err(SolverError::InvalidNumber {
                     field: "time".into(),
-                    reason: format!("{time} is before the previous frame's time {last}"),
+                    reason: format!("{} is before the previous frame's time {}", Num(time), Num(last)),
                 });
             }
         }

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::finite;
+use crate::error::{finite, Num};
 use crate::SolverError;
 
 /// Distances in metres.
@@ -32,7 +32,7 @@ impl CollisionSettings {
         ] {
             finite(field, v)?;
             if v <= 0.0 {
-                return Err(SolverError::InvalidNumber { field: field.into(), reason: format!("{v} must be > 0") });
+                return Err(SolverError::InvalidNumber { field: field.into(), reason: format!("{} must be > 0", Num(v)) });
             }
         }
         Ok(*self)

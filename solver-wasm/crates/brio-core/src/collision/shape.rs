@@ -6,7 +6,7 @@ use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use parry3d_f64::shape::SharedShape;
 use serde::{Deserialize, Serialize};
 
-use crate::error::finite;
+use crate::error::{finite, Num};
 use crate::goals::unit_quaternion;
 use crate::robot::CollisionGeometry;
 use crate::state::Transform;
@@ -54,7 +54,7 @@ fn size(shape: &str, what: &str, v: f64) -> Result<f64, SolverError> {
     let field = format!("{what} of shape '{shape}'");
     finite(&field, v)?;
     if v <= 0.0 {
-        return Err(SolverError::InvalidNumber { field, reason: format!("{v} must be > 0") });
+        return Err(SolverError::InvalidNumber { field, reason: format!("{} must be > 0", Num(v)) });
     }
     Ok(v)
 }

@@ -10,7 +10,7 @@ use super::joint_limits::JointLimits;
 use super::position_match::PositionMatch;
 use super::smoothness_macro::{SmoothnessMacro, SmoothnessParts};
 use super::{Objective, WeightedObjective};
-use crate::error::finite;
+use crate::error::{finite, non_negative, Num};
 use crate::goals::Goal;
 use crate::random::{hash_str, mix};
 use crate::robot::RobotModel;
@@ -108,7 +108,7 @@ fn frequency(name: &str, f: f64) -> Result<f64, SolverError> {
     let field = format!("frequency of '{name}'");
     let f = finite(&field, f)?;
     if f <= 0.0 {
-        return Err(SolverError::InvalidNumber { field, reason: format!("{f} must be > 0 (cycles per second)") });
+        return Err(SolverError::InvalidNumber { field, reason: format!("{} must be > 0 (cycles per second)", Num(f)) });
     }
     Ok(f)
 }
@@ -167,13 +167,7 @@ impl ObjectiveSpec {
         if self.name.trim().is_empty() {
             return Err(SolverError::invalid_input("an objective has an empty name"));
         }
-        let weight = finite(&format!("weight of '{}'", self.name), self.weight)?;
-        if weight < 0.0 {
-            return Err(SolverError::InvalidNumber {
-                field: format!("weight of '{}'", self.name),
-                reason: format!("{weight} is negative"),
-            });
-        }
+        let weight = non_negative(&format!("weight of '{}'", self.name), self.weight)?;
         let mut built = WeightedObjective { name: self.name.clone(), weight, objective: self.kind.build(model, &self.name, mix(seed ^ hash_str(&self.name)))? };
         if let Some(goal) = &self.goal {
             built.try_set_goal(goal)?;

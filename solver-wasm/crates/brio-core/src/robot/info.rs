@@ -13,14 +13,26 @@ pub struct JointInfo {
     pub kind: &'static str,
     pub parent: String,
     pub child: String,
-    /// Limits (±infinity for continuous joints; JSON turns them into null).
+    /// Position limits (radians or metres) and velocity limit; serialised as `null` when there is
+    /// none (a continuous joint's ±∞, a URDF without a velocity limit), never as ±∞.
+    #[serde(serialize_with = "finite_or_null")]
     pub lower: f64,
+    #[serde(serialize_with = "finite_or_null")]
     pub upper: f64,
+    #[serde(serialize_with = "finite_or_null")]
     pub max_velocity: f64,
     /// True for joints that are optimisation variables (movable, not mimic).
     pub actuated: bool,
     /// For mimic joints: the actuated joint they follow.
     pub mimics: Option<String>,
+}
+
+fn finite_or_null<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if v.is_finite() {
+        s.serialize_f64(*v)
+    } else {
+        s.serialize_none()
+    }
 }
 
 /// The robot's name, links and joints.

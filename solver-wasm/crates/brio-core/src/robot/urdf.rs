@@ -5,6 +5,7 @@ use std::collections::HashMap;
 use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::model::{CollisionGeometry, Joint, JointDrive, JointKind, Link, LinkCollision, RobotModel, ROOT_VARS};
+use crate::error::Num;
 use crate::SolverError;
 
 /// Largest coordinate (metres) we accept in a URDF origin; anything larger is a typo or garbage.
@@ -17,7 +18,7 @@ fn bad(reason: impl Into<String>) -> SolverError {
 fn pose(what: &str, p: &urdf_rs::Pose) -> Result<Isometry3<f64>, SolverError> {
     for v in p.xyz.0.iter().chain(p.rpy.0.iter()) {
         if !v.is_finite() || v.abs() > MAX_COORDINATE {
-            return Err(bad(format!("{what} has an out-of-range origin value {v}")));
+            return Err(bad(format!("{what} has an out-of-range origin value {}", Num(*v))));
         }
     }
     let [x, y, z] = p.xyz.0;
@@ -29,7 +30,7 @@ fn positive(what: &str, v: f64) -> Result<f64, SolverError> {
     if v.is_finite() && v > 0.0 && v <= MAX_COORDINATE {
         Ok(v)
     } else {
-        Err(bad(format!("{what} must be a positive size, got {v}")))
+        Err(bad(format!("{what} must be a positive size, got {}", Num(v))))
     }
 }
 
@@ -143,7 +144,7 @@ impl RobotModel {
                 _ => {
                     let (lo, hi) = (j.limit.lower, j.limit.upper);
                     if lo.is_nan() || hi.is_nan() || lo > hi {
-                        return Err(bad(format!("joint '{}' has limits [{lo}, {hi}]", j.name)));
+                        return Err(bad(format!("joint '{}' has limits [{}, {}]", j.name, Num(lo), Num(hi))));
                     }
                     (lo, hi)
                 }
