@@ -7,6 +7,8 @@ export const SHORTCUTS = [
   { keys: 'Delete / Backspace', does: 'Delete the selected state, property or transition' },
   { keys: 'Alt + ↑ / ↓', does: 'Move the focused property up or down' },
   { keys: 'Ctrl/⌘ + S', does: 'Save (Save as the first time)' },
+  { keys: 'Space', does: 'Play / pause (from the page or the 3D view)' },
+  { keys: '1 – 9', does: 'While playing: fire the active state\'s n-th event transition' },
   { keys: '?', does: 'This help' },
   { keys: 'Escape', does: 'Close a dialog, clear the selection' },
 ];
