@@ -1,4 +1,4 @@
-// Keyboard shortcuts, listed once: the help overlay shows this table and useShortcuts acts on it.
+// Keyboard shortcuts, listed once for the help overlay. useShortcuts (editing) and the playback controls (Space, 1–9) handle them.
 export const SHORTCUTS = [
   { keys: 'Ctrl/⌘ + Z', does: 'Undo' },
   { keys: 'Ctrl/⌘ + Shift + Z  or  Ctrl + Y', does: 'Redo' },
