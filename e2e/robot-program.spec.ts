@@ -1,0 +1,45 @@
+// The robot as part of the program: changing it re-validates the program's link names, and the
+// root bounds edited in the Robot dialog are saved in the program (bad values flagged, not saved).
+import { expect, test } from '@playwright/test';
+import { EditorPage } from './pages/EditorPage';
+import { RobotPage } from './pages/RobotPage';
+
+test('switching the Cobot program to UR5 flags the Panda links it names, and back clears them', async ({ page }) => {
+  const editor = new EditorPage(page);
+  const robot = new RobotPage(page);
+  await editor.open();
+  await robot.waitForRobot('panda');
+  await editor.fileMenu('Example: Cobot keyframes (Panda)');
+  const problems = page.getByRole('region', { name: 'Problems' });
+  await expect(problems).toContainText('none');
+
+  await robot.choosePreset('UR5');
+  await robot.waitForRobot('ur5');
+  await expect(problems).toContainText(/error/);
+  await expect(problems.getByRole('button').filter({ hasText: 'panda_hand' }).first()).toBeVisible();
+  await page.screenshot({ path: 'test-results/screenshots/robot-change-revalidates.png' });
+
+  await robot.choosePreset('Franka Panda');
+  await robot.waitForRobot('panda');
+  await expect(problems).toContainText('none');
+});
+
+test('root bounds edited in the Robot dialog are stored in the program; a negative delta is refused', async ({ page }) => {
+  const editor = new EditorPage(page);
+  const robot = new RobotPage(page);
+  await editor.open();
+  await robot.waitForRobot('panda');
+  await robot.openDialog();
+  const bounds = robot.dialog().getByRole('group', { name: 'Root bounds' });
+  await bounds.getByRole('textbox', { name: 'x delta' }).fill('0.2');
+  await bounds.getByRole('textbox', { name: 'yaw delta' }).fill('30');
+  await expect.poll(async () => ((await editor.autosaved()) as { rootBounds: { delta: number }[] } | null)?.rootBounds[0].delta).toBe(0.2);
+  const saved = (await editor.autosaved()) as { rootBounds: { delta: number }[] };
+  expect(saved.rootBounds[5].delta).toBeCloseTo((30 * Math.PI) / 180, 9);
+
+  await bounds.getByRole('textbox', { name: 'y delta' }).fill('-1');
+  await expect(robot.dialog().getByRole('alert')).toContainText('y delta must be 0 or more');
+  await expect(bounds.getByRole('textbox', { name: 'y delta' })).toHaveAttribute('aria-invalid', 'true');
+  const after = (await editor.autosaved()) as { rootBounds: { delta: number }[] };
+  expect(after.rootBounds[1].delta).toBe(0);
+});
