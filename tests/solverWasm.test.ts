@@ -114,5 +114,15 @@ describe('the solver through wasm', () => {
     expect(s.centerOfMass[2]).toBeGreaterThan(0.1);
     expect(s.costs.map((c) => c.name)).toEqual(objectives.map((o) => o.name));
     expect(typeof s.converged).toBe('boolean');
+    // The state is assembled on the JS side from one number buffer: same fields, in the Rust order.
+    expect(Object.keys(s)).toEqual(['time', 'jointValues', 'joints', 'origin', 'frames', 'proximity', 'centerOfMass', 'costs', 'totalCost', 'iterations', 'converged']);
+    expect(Object.keys(s.frames[0])).toEqual(['link', 'world', 'local']);
+    expect(s.jointValues).toHaveLength(new Solver(config()).jointNames().length);
+    expect(Number.isInteger(s.iterations)).toBe(true);
+    const wide = { collision: { reportDistance: 0.5 } };
+    const near = new Solver(config({ shapes: [box], options: wide })).solve({ time: 0 }).proximity.find((p) => p.shape2 === 'box');
+    expect(near).toBeDefined();
+    expect(Object.keys(near!)).toEqual(['shape1', 'shape2', 'distance', 'points']);
+    expect(near!.points.flat().every(Number.isFinite)).toBe(true);
   });
 });

@@ -8,6 +8,9 @@ use brio_core::{RobotInfo, RobotModel, SolveInput, SolverConfig, SolverError};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+mod state_js;
+use state_js::StateWriter;
+
 #[wasm_bindgen(start)]
 fn start() {
     console_error_panic_hook::set_once();
@@ -49,6 +52,7 @@ pub fn inspect_urdf(urdf: &str) -> Result<JsValue, JsValue> {
 #[wasm_bindgen]
 pub struct Solver {
     inner: brio_core::Solver,
+    state: StateWriter,
 }
 
 #[wasm_bindgen]
@@ -57,7 +61,7 @@ impl Solver {
     #[wasm_bindgen(constructor)]
     pub fn new(config: JsValue) -> Result<Solver, JsValue> {
         let config: SolverConfig = from_js("solver config", config)?;
-        Ok(Solver { inner: brio_core::Solver::new(&config).map_err(solver_error)? })
+        Ok(Solver { inner: brio_core::Solver::new(&config).map_err(solver_error)?, state: StateWriter::default() })
     }
 
     /// Actuated joint names, in the order of `State.jointValues`.
@@ -81,6 +85,6 @@ impl Solver {
     pub fn solve(&mut self, input: JsValue) -> Result<JsValue, JsValue> {
         let input: SolveInput = from_js("solve input", input)?;
         let state = self.inner.solve(&input).map_err(solver_error)?;
-        to_js(&state)
+        Ok(self.state.to_js(&state))
     }
 }

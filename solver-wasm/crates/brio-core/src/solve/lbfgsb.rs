@@ -8,7 +8,7 @@
 //! previous frame's curvature is a good model of this frame's, so the first step is already a
 //! quasi-Newton step (a direction that fails to descend drops the memory). [`Lbfgsb::forget`]
 //! starts from scratch. A solve stops when the projected gradient is below the tolerance, or when
-//! an accepted step lowers the cost by less than [`RELATIVE_DECREASE`] of its value (the
+//! two accepted steps in a row lower the cost by less than [`RELATIVE_DECREASE`] of its value (the
 //! remaining gain is far below anything visible, and real-time frames cannot afford it).
 
 /// Curvature pairs kept.
@@ -24,7 +24,10 @@ const FIRST_STEP: f64 = 0.1;
 const MAX_STEP: f64 = 1.0;
 /// Converged when a step lowers the cost by less than this fraction of it (or of 1e-9 when the
 /// cost is nearly 0, so exact matches are still polished to the tolerance).
-pub const RELATIVE_DECREASE: f64 = 1e-6;
+pub const RELATIVE_DECREASE: f64 = 1e-8;
+/// Consecutive negligible decreases that end a solve: one alone may be a poor step from curvature
+/// carried over from the previous frame, not the end of the descent.
+const SMALL_STEPS: usize = 2;
 
 /// What a minimisation did.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,6 +91,8 @@ impl Lbfgsb {
         let (mut stored, mut head) = (self.stored, self.head);
         let mut iterations = 0;
         let mut converged = false;
+        // Consecutive steps with a negligible decrease.
+        let mut small = 0;
         while iterations < max_iterations {
             let mut pg = 0.0f64;
             for i in 0..n {
@@ -155,8 +160,13 @@ impl Lbfgsb {
             let improvement = fx - f_new;
             fx = f_new;
             if improvement <= RELATIVE_DECREASE * fx.abs().max(1e-9) {
-                converged = true;
-                break;
+                small += 1;
+                if small >= SMALL_STEPS {
+                    converged = true;
+                    break;
+                }
+            } else {
+                small = 0;
             }
         }
         self.stored = stored;
