@@ -246,7 +246,7 @@ impl Solver {
         let stalled = report.iterations <= 1 && report.cost > STALLED_COST * weights;
         let stuck = !changed && report.converged && (stalled || at_joint_limit(model, &self.x, self.lbfgs.gradient()));
         let retries = self.options.max_retries;
-        report.iterations += self.escape.after_solve(stuck, &self.x, report.cost, retries, iterations, tolerance, &mut self.rng, &mut f);
+        report.iterations += self.escape.after_solve(stuck, &self.x, report.cost, weights, retries, iterations, tolerance, &mut self.rng, &mut f);
         report
     }
 

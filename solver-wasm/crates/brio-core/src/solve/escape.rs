@@ -9,8 +9,9 @@
 //! shapes resets the count. A search runs `max_retries` seeded restarts, uniform over the *full*
 //! joint limits and root bounds (a configuration one frame's velocity limits cannot reach is often
 //! the one that is needed), each a fresh minimisation of the same cost capped at
-//! `max_iterations`. A result costing less than [`BETTER`] × the current cost becomes the escape
-//! target.
+//! `max_iterations`. A result costing less than [`BETTER`] × the current cost, and lower by at
+//! least [`MIN_GAIN`] × the sum of the weights (so a nearly satisfied robot never wanders off for a
+//! negligible gain), becomes the escape target.
 //!
 //! The robot then travels there along a straight line in joint space, every joint arriving
 //! together and none faster than its velocity limit ([`Escape::travel`]). A travel step that would
@@ -22,6 +23,8 @@ use crate::random::SplitMix64;
 
 /// A restart result must cost less than this fraction of the current cost to be travelled to.
 pub(crate) const BETTER: f64 = 0.5;
+/// ... and be lower by at least this fraction of the sum of the weights.
+pub(crate) const MIN_GAIN: f64 = 1e-5;
 
 /// The state of the escape strategy, owned by the solver.
 #[derive(Debug, Clone)]
@@ -79,12 +82,13 @@ impl Escape {
 
     /// Records the outcome of a frame's regular solve; when it is stuck and the backoff allows,
     /// runs the seeded restarts and, if one is clearly better, starts an escape to it.
-    /// `f(x, grad)` is the frame's cost.
+    /// `f(x, grad)` is the frame's cost, `weights` the sum of the objectives' weights.
     pub fn after_solve(
         &mut self,
         stuck: bool,
         x: &[f64],
         cost: f64,
+        weights: f64,
         retries: usize,
         max_iterations: usize,
         tolerance: f64,
@@ -113,7 +117,8 @@ impl Escape {
             self.lbfgs.forget();
             let report = self.lbfgs.minimize(&mut self.trial, &self.lo, &self.hi, max_iterations, tolerance, &mut f);
             iterations += report.iterations;
-            if report.cost < BETTER * cost && best.as_ref().is_none_or(|(c, _)| report.cost < *c) {
+            let clearly_better = report.cost < BETTER * cost && cost - report.cost >= MIN_GAIN * weights;
+            if clearly_better && best.as_ref().is_none_or(|(c, _)| report.cost < *c) {
                 best = Some((report.cost, self.trial.clone()));
             }
         }
@@ -149,7 +154,7 @@ mod tests {
         let mut searched = Vec::new();
         for frame in 1..=20 {
             // A cost whose minimum is already where we are: no search finds anything better.
-            let it = e.after_solve(true, &[0.0], 0.0, 1, 10, 1e-9, &mut rng, |x, g| {
+            let it = e.after_solve(true, &[0.0], 0.0, 1.0, 1, 10, 1e-9, &mut rng, |x, g| {
                 g[0] = 2.0 * x[0];
                 x[0] * x[0]
             });
@@ -176,7 +181,7 @@ mod tests {
                 b
             }
         };
-        e.after_solve(true, &[-1.0], 1.0, 8, 50, 1e-9, &mut rng, f);
+        e.after_solve(true, &[-1.0], 1.0, 1.0, 8, 50, 1e-9, &mut rng, f);
         let target = e.target.clone().expect("a target");
         assert!((target[0] - 2.0).abs() < 1e-4, "{target:?}");
     }
