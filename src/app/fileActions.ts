@@ -1,5 +1,6 @@
 // New / Open / Save / Save as / Export / Import and the examples: what the file menu and the
 // drop zone do. Import never touches the open program when the file has problems.
+import { downloadText, fileStem } from '../playback/download';
 import { newProgram } from '../program/newProgram';
 import { parseProgram } from '../program/parseProgram';
 import type { Program } from '../program/types';
@@ -52,22 +53,13 @@ export function saveAs(name: string): void {
   ui().notify(`Saved as “${trimmed}”.`);
 }
 
-export function fileNameFor(program: Program): string {
-  const slug = program.name.trim().toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '') || 'program';
-  return `${slug}.brio.json`;
+function fileNameFor(program: Program): string {
+  return `${fileStem(program.name).toLowerCase()}.brio.json`;
 }
 
 export function exportProgram(): void {
   const program = useProgramStore.getState().program;
-  const blob = new Blob([`${JSON.stringify(program, null, 2)}\n`], { type: 'application/json' });
-  const url = URL.createObjectURL(blob);
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = fileNameFor(program);
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
+  downloadText(fileNameFor(program), `${JSON.stringify(program, null, 2)}\n`, 'application/json');
 }
 
 export function importText(text: string, fileName: string): boolean {
