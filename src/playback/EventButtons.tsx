@@ -1,20 +1,19 @@
 // The active state's event transitions as buttons (and number keys 1–9) to fire simulated events,
 // with each timed transition's countdown.
 import { useEffect, useMemo } from 'react';
-import { usePlaybackStore, useTimerRemaining } from '../store/playbackStore';
+import { selectIsRunning, usePlaybackStore, useTimerRemaining } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
 import { isTyping } from './PlaybackControls';
 
 export function EventButtons() {
   const activeStateId = usePlaybackStore((s) => s.activeStateId);
-  const mode = usePlaybackStore((s) => s.mode);
   const send = usePlaybackStore((s) => s.send);
   const transitions = useProgramStore((s) => s.program.transitions);
   const states = useProgramStore((s) => s.program.states);
   const outgoing = useMemo(() => transitions.filter((t) => t.from === activeStateId), [transitions, activeStateId]);
   const events = useMemo(() => [...new Set(outgoing.flatMap((t) => (t.trigger.type === 'event' ? [t.trigger.label] : [])))], [outgoing]);
   const timers = outgoing.filter((t) => t.trigger.type === 'timer');
-  const live = mode === 'playing' || mode === 'paused';
+  const live = usePlaybackStore(selectIsRunning);
 
   useEffect(() => {
     if (!live) return;

@@ -1,6 +1,6 @@
 // Play / Pause / Stop / Step and the speed, for the top bar's play-controls slot.
 import { useEffect } from 'react';
-import { usePlaybackStore } from '../store/playbackStore';
+import { selectIsRunning, usePlaybackStore } from '../store/playbackStore';
 import { PauseIcon, PlayIcon, StepIcon, StopIcon } from './icons';
 import './playback.css';
 
@@ -11,7 +11,7 @@ export function PlaybackControls() {
   const speed = usePlaybackStore((s) => s.speed);
   const send = usePlaybackStore((s) => s.send);
   const ready = mode !== 'loading';
-  const running = mode === 'playing' || mode === 'paused';
+  const running = usePlaybackStore(selectIsRunning);
 
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {

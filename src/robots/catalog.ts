@@ -18,7 +18,6 @@ export type RobotPreset = {
 };
 
 export const ROBOT_PRESETS: RobotPreset[] = catalogJson.robots as RobotPreset[];
-export const DEFAULT_ROBOT_ID = 'panda';
 
 export function findPreset(id: string): RobotPreset | undefined {
   return ROBOT_PRESETS.find((p) => p.id === id);

@@ -78,12 +78,11 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
 }));
 
 export const selectIsRunning = (s: PlaybackStore) => s.mode === 'playing' || s.mode === 'paused';
-export const selectActiveStateId = (s: PlaybackStore) => s.activeStateId;
 
 /** Seconds left on a timed transition of the active state (null if it is not counting), ~10 updates a second. */
 export function useTimerRemaining(transitionId: string): number | null {
   const timer = usePlaybackStore((s) => s.timers.find((t) => t.transitionId === transitionId) ?? null);
-  const running = usePlaybackStore((s) => s.mode === 'playing' || s.mode === 'paused');
+  const running = usePlaybackStore(selectIsRunning);
   const [now, setNow] = useState(() => liveStore.getState().playbackTime);
   useEffect(() => {
     if (!timer || !running) return;

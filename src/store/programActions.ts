@@ -1,6 +1,6 @@
 // What the editor's controls do: each action runs a pure edit on the current program, commits it
 // through the program store (undoable) and selects what it made. One place for the UI to call.
-import { addGroup, addProperty, findItem, moveItem, nudgeItem, removeItem, type Place } from '../program/itemEdits';
+import { addGroup, addProperty, moveItem, nudgeItem, removeItem, type Place } from '../program/itemEdits';
 import { addState, deleteStates, duplicateStates, findState, isRefusal, pasteStates } from '../program/stateEdits';
 import { addTransition, removeTransition } from '../program/transitionEdits';
 import type { ProgramState, StateKind, Transition } from '../program/types';
@@ -110,9 +110,4 @@ export function pasteClipboard(): void {
   const r = pasteStates(program(), clipboard.states, clipboard.transitions);
   apply(r.program);
   select({ kind: 'state', stateId: r.ids[0] });
-}
-
-/** The state an item is in, for selection after it moved. */
-export function stateOfItem(itemId: string): string | null {
-  return findItem(program(), itemId)?.state.id ?? null;
 }

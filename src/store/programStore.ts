@@ -68,6 +68,5 @@ export const useProgramStore = create<ProgramStore>()((set, get) => ({
   },
 }));
 
-export const selectProgram = (s: ProgramStore) => s.program;
 export const selectCanUndo = (s: ProgramStore) => s.past.length > 0;
 export const selectCanRedo = (s: ProgramStore) => s.future.length > 0;

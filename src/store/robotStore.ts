@@ -80,6 +80,3 @@ export const useRobotStore = create<RobotStoreState>()((set) => ({
   setShowCollision: (showCollision) => set({ showCollision }),
 }));
 
-export const selectMeshSummary = (s: RobotStoreState) => s.meshes;
-export const selectLinkShapes = (s: RobotStoreState) => s.linkShapes;
-export const selectRobotInfo = (s: RobotStoreState) => s.info;

@@ -62,8 +62,3 @@ export function fitLinkShapes(model: UrdfGeometryModel, link: UrdfLinkGeometry):
   }
   return shapes;
 }
-
-/** Fitted shapes for every link of the robot. */
-export function fitRobotShapes(model: UrdfGeometryModel): ShapeSpec[] {
-  return model.links.flatMap((l) => fitLinkShapes(model, l));
-}
