@@ -1,7 +1,8 @@
 // Reads the geometric parts of a URDF (link visuals, collisions, inertials; joint origins) with the
 // DOM's XML parser, for the viewer's fitted shapes and the collision-shape generator. Kinematic
 // truth (validation, FK) stays with the solver's own parser; this reader only looks.
-import type { Quat, Transform, Vec3 } from '../solver/types';
+import { eulerToQuat } from '../program/rotation';
+import type { Transform, Vec3 } from '../solver/types';
 
 export type UrdfGeometry =
   | { type: 'box'; size: Vec3 }
@@ -29,12 +30,6 @@ function tuple(s: string | null, fallback: Vec3): Vec3 {
   return v.length === 3 && v.every(Number.isFinite) ? [v[0], v[1], v[2]] : fallback;
 }
 
-/** URDF roll-pitch-yaw (fixed axes X, then Y, then Z) as a quaternion [x, y, z, w]. */
-export function rpyToQuat([r, p, y]: Vec3): Quat {
-  const [cr, sr, cp, sp, cy, sy] = [Math.cos(r / 2), Math.sin(r / 2), Math.cos(p / 2), Math.sin(p / 2), Math.cos(y / 2), Math.sin(y / 2)];
-  return [sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy];
-}
-
 function child(el: Element, tag: string): Element | null {
   for (const c of Array.from(el.children)) if (c.tagName === tag) return c;
   return null;
@@ -42,7 +37,7 @@ function child(el: Element, tag: string): Element | null {
 
 function origin(el: Element): Transform {
   const o = child(el, 'origin');
-  return { translation: tuple(o?.getAttribute('xyz') ?? null, [0, 0, 0]), rotation: rpyToQuat(tuple(o?.getAttribute('rpy') ?? null, [0, 0, 0])) };
+  return { translation: tuple(o?.getAttribute('xyz') ?? null, [0, 0, 0]), rotation: eulerToQuat(tuple(o?.getAttribute('rpy') ?? null, [0, 0, 0])) };
 }
 
 function num(el: Element | null, attr: string): number {
