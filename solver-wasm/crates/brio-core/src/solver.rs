@@ -11,7 +11,7 @@ use crate::goals::Goal;
 use crate::objectives::{EvalContext, ObjectiveSpec, WeightedObjective};
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::random::{mix, SplitMix64};
-use crate::solve::{frame_bounds, validate_root_bounds, Escape, Lbfgsb, MinimizeReport, RootBounds, SolveOptions};
+use crate::solve::{at_joint_limit, frame_bounds, total_cost, validate_root_bounds, Escape, Lbfgsb, MinimizeReport, RootBounds, SolveOptions};
 use crate::state::{History, State, NOMINAL_STEP};
 use crate::SolverError;
 
@@ -278,30 +278,4 @@ impl Solver {
         let ctx = EvalContext { model: &self.model, kin: &self.kin, x, history: &self.history, time, collision: &self.collision };
         self.collision.avoidance_cost(&ctx, 0.0, &mut [])
     }
-}
-
-/// True when some joint sits on one of its position limits with the gradient pushing outward.
-fn at_joint_limit(model: &RobotModel, x: &[f64], grad: &[f64]) -> bool {
-    (ROOT_VARS..x.len()).any(|v| {
-        let (lo, hi) = model.variable_limits(v);
-        (x[v] <= lo + 1e-9 && grad[v] > 0.0) || (x[v] >= hi - 1e-9 && grad[v] < 0.0)
-    })
-}
-
-/// `Σ wᵢ · costᵢ(x)` and its gradient, with forward kinematics computed once for all objectives.
-#[allow(clippy::too_many_arguments)]
-fn total_cost(
-    model: &RobotModel,
-    objectives: &[WeightedObjective],
-    history: &History,
-    collision: &CollisionWorld,
-    kin: &mut Kinematics,
-    time: f64,
-    x: &[f64],
-    grad: &mut [f64],
-) -> f64 {
-    kin.update(model, x);
-    grad.iter_mut().for_each(|g| *g = 0.0);
-    let ctx = EvalContext { model, kin, x, history, time, collision };
-    objectives.iter().filter(|o| o.weight > 0.0).map(|o| o.weight * o.objective.evaluate(&ctx, o.weight, grad)).sum()
 }

@@ -83,6 +83,7 @@ impl Escape {
     /// Records the outcome of a frame's regular solve; when it is stuck and the backoff allows,
     /// runs the seeded restarts and, if one is clearly better, starts an escape to it.
     /// `f(x, grad)` is the frame's cost, `weights` the sum of the objectives' weights.
+    #[allow(clippy::too_many_arguments)]
     pub fn after_solve(
         &mut self,
         stuck: bool,

@@ -4,9 +4,11 @@ mod bounds;
 mod escape;
 mod lbfgsb;
 mod options;
+mod total;
 
 pub(crate) use bounds::frame_bounds;
 pub(crate) use escape::Escape;
 pub use lbfgsb::{Lbfgsb, MinimizeReport};
 pub(crate) use options::validate_root_bounds;
+pub(crate) use total::{at_joint_limit, total_cost};
 pub use options::{RootBound, RootBounds, SolveOptions};
