@@ -125,10 +125,11 @@ export type CollisionSettings = {
 };
 
 /**
- * Defaults: maxIterations 100, tolerance 1e-6, seed 0. The seed drives every noise and sampling
- * source: the same inputs with the same seed give bit-identical states.
+ * Defaults: maxIterations 100, tolerance 1e-6, seed 0, maxRetries 1. The seed drives every noise and
+ * sampling source: the same inputs with the same seed give bit-identical states. `maxRetries`:
+ * seeded restarts per escape search when a solve is stuck on an unchanged request (0 disables).
  */
-export type SolveOptions = { maxIterations?: number; tolerance?: number; seed?: number; collision?: CollisionSettings };
+export type SolveOptions = { maxIterations?: number; tolerance?: number; seed?: number; maxRetries?: number; collision?: CollisionSettings };
 
 export type SolverConfig = {
   urdf: string;
