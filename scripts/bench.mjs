@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // `npm run bench [-- --json] [-- --only panda,collision-60] [-- --no-lively]`: times the solver per
-// frame from JavaScript on the built wasm package (boundary included), natively, and the
+// frame from JavaScript on the built wasm package (boundary included; median of one pass, p99 of
+// the per-frame minimum over three passes and of one pass), natively, and the
 // reference lively-tk 1.1.0 on the same URDF, objectives, targets and time stamps; prints a table.
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -25,12 +26,18 @@ await init({ module_or_path: readFileSync(new URL('../solver-wasm/pkg/brio_wasm_
 const native = buildNative();
 if (withLively) ensureLively();
 
+const PASSES = 3;
 const round = (v, d = 3) => (v === null || Number.isNaN(v) ? null : Number(v.toFixed(d)));
 const rows = [];
 for (const row of buildScenarios(wasm, only)) {
   log(`${row.robot} ${row.scenario}: wasm…`);
   runWasm(wasm, row); // warm the JIT once
-  const w = runWasm(wasm, row);
+  const passes = Array.from({ length: PASSES }, () => runWasm(wasm, row));
+  const w = passes[0];
+  if (passes.some((p) => JSON.stringify(p.positions) !== JSON.stringify(w.positions))) throw new Error(`${row.robot} ${row.scenario}: passes differ (not deterministic)`);
+  // The solver is deterministic, so every pass does the same work per frame; the per-frame
+  // minimum over the passes drops what other processes (2 shared cores) and GC pauses add.
+  const quiet = w.timesMs.map((_, i) => Math.min(...passes.map((p) => p.timesMs[i])));
   log('  native…');
   const n = runNative(native, row);
   const l = withLively ? (log('  lively-tk…'), runLively(row)) : null;
@@ -40,7 +47,8 @@ for (const row of buildScenarios(wasm, only)) {
     robot: row.robot,
     scenario: row.scenario,
     brio_wasm_median_ms: round(quantile(w.timesMs, 0.5)),
-    brio_wasm_p99_ms: round(quantile(w.timesMs, 0.99)),
+    brio_wasm_p99_ms: round(quantile(quiet, 0.99)),
+    brio_wasm_p99_single_pass_ms: round(quantile(w.timesMs, 0.99)),
     brio_native_median_ms: round(quantile(n.timesMs, 0.5)),
     lively_median_ms: l ? round(quantile(l.timesMs, 0.5)) : null,
     ratio: l ? round(quantile(l.timesMs, 0.5) / quantile(w.timesMs, 0.5), 1) : null,
