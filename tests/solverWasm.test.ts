@@ -117,7 +117,7 @@ describe('the solver through wasm', () => {
     // The state is assembled on the JS side from one number buffer: same fields, in the Rust order.
     expect(Object.keys(s)).toEqual(['time', 'jointValues', 'joints', 'origin', 'frames', 'proximity', 'centerOfMass', 'costs', 'totalCost', 'iterations', 'converged']);
     expect(Object.keys(s.frames[0])).toEqual(['link', 'world', 'local']);
-    expect(s.jointValues).toHaveLength(new Solver(config()).jointNames().length);
+    expect(s.jointValues).toHaveLength(new Solver(config()).robotInfo().jointNames.length);
     expect(Number.isInteger(s.iterations)).toBe(true);
     const wide = { collision: { reportDistance: 0.5 } };
     const near = new Solver(config({ shapes: [box], options: wide })).solve({ time: 0 }).proximity.find((p) => p.shape2 === 'box');
