@@ -26,14 +26,15 @@ export function checkNumber(text: string, rule: NumberRule = {}): { value: numbe
   return { value };
 }
 
-const show = (v: number) => String(Number(v.toFixed(6)));
+/** A number as an editable text: at most 6 decimals, no trailing zeros (0.02, not 0.020000). */
+export const formatNumber = (v: number) => String(Number(v.toFixed(6)));
 
 export function NumberField({ label, shortLabel, value, unit, scale = 1, step = 0.01, rule, onCommit }: Props) {
   const id = useId();
-  const [text, setText] = useState(show(value * scale));
+  const [text, setText] = useState(formatNumber(value * scale));
   const [error, setError] = useState<string | null>(null);
   useEffect(() => {
-    if (!error && Number(text) !== Number(show(value * scale))) setText(show(value * scale));
+    if (!error && Number(text) !== Number(formatNumber(value * scale))) setText(formatNumber(value * scale));
     // only follow outside changes (undo, another editor) while the field holds a valid value
     // eslint-disable-next-line react-hooks/exhaustive-deps
   }, [value, scale]);
@@ -50,7 +51,7 @@ export function NumberField({ label, shortLabel, value, unit, scale = 1, step = 
     <label className={`field number-field${error ? ' invalid' : ''}`} htmlFor={id}>
       <span className="field-label">{shortLabel ?? label}</span>
       <span className="field-input">
-        <input id={id} type="number" aria-label={shortLabel ? label : undefined} inputMode="decimal" step={step} value={text} aria-invalid={error ? true : undefined} aria-describedby={error ? `${id}-error` : undefined} onChange={(e) => change(e.target.value)} />
+        <input id={id} type="number" aria-label={shortLabel ? label : undefined} inputMode="decimal" step={step} value={text} title={text} aria-invalid={error ? true : undefined} aria-describedby={error ? `${id}-error` : undefined} onChange={(e) => change(e.target.value)} />
         {unit && <span className="unit" aria-hidden="true">{unit}</span>}
       </span>
       {error && <span id={`${id}-error`} className="field-error" role="alert">{label}: {error}</span>}

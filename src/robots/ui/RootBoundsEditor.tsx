@@ -1,13 +1,14 @@
 // The program's root bounds: base x, y, z (m) and roll, pitch, yaw (shown in degrees), each value ± delta.
 import { useState } from 'react';
+import { formatNumber } from '../../inspector/NumberField';
+import { DEG } from '../../program/rotation';
 import type { RootBound } from '../../solver/types';
 
 type Bounds = [RootBound, RootBound, RootBound, RootBound, RootBound, RootBound];
 const AXES = ['x', 'y', 'z', 'roll', 'pitch', 'yaw'] as const;
 const isAngle = (i: number) => i >= 3;
-const toShown = (v: number, i: number) => (isAngle(i) ? (v * 180) / Math.PI : v);
-const fromShown = (v: number, i: number) => (isAngle(i) ? (v * Math.PI) / 180 : v);
-const fmt = (v: number) => String(Math.round(v * 1e6) / 1e6);
+const toShown = (v: number, i: number) => (isAngle(i) ? v / DEG : v);
+const fromShown = (v: number, i: number) => (isAngle(i) ? v * DEG : v);
 
 export function RootBoundsEditor({ bounds, onChange }: { bounds: Bounds; onChange: (b: Bounds) => void }) {
   const [drafts, setDrafts] = useState<Record<string, string>>({});
@@ -48,7 +49,7 @@ function RootBoundRow(props: {
   onEdit: (i: number, field: 'value' | 'delta', text: string) => void;
 }) {
   const { axis, unit, index, bound, drafts, onEdit } = props;
-  const shown = (field: 'value' | 'delta') => drafts[`${index}.${field}`] ?? fmt(toShown(bound[field], index));
+  const shown = (field: 'value' | 'delta') => drafts[`${index}.${field}`] ?? formatNumber(toShown(bound[field], index));
   return (
     <>
       <label htmlFor={`rb-${axis}`}>{axis}</label>
