@@ -1,4 +1,5 @@
-// Three labelled numbers (x, y, z or roll, pitch, yaw) edited as one value.
+// Three labelled numbers (x, y, z or roll, pitch, yaw) edited as one value. The unit is said once,
+// in the legend, so each of the three narrow inputs keeps its whole width for the number.
 import type { Vec3 } from '../solver/types';
 import { NumberField, type NumberRule } from './NumberField';
 
@@ -16,14 +17,13 @@ type Props = {
 export function VectorField({ label, value, axes = ['x', 'y', 'z'], unit, scale, step, rule, onCommit }: Props) {
   return (
     <fieldset className="vector-field">
-      <legend>{label}</legend>
+      <legend>{label}{unit && <span className="unit" aria-hidden="true"> · {unit}</span>}</legend>
       {axes.map((axis, i) => (
         <NumberField
           key={axis}
           label={`${label} ${axis}`}
           shortLabel={axis}
           value={value[i]}
-          unit={unit}
           scale={scale}
           step={step}
           rule={rule}
