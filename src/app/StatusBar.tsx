@@ -1,13 +1,19 @@
 // One line: the robot, the worker's solve time and loop rate, frames seen, total cost, mesh
-// loading, and — when it happens — a solve that overran its budget or a playback problem.
+// loading, and — when it happens — a solve that overran its budget or a playback problem. It stays
+// one line: the messages share what is left and end in an ellipsis, the whole text in their title.
 import { useEffect, useState } from 'react';
-import { liveStore } from '../store/liveStore';
+import { liveStore, type LiveState } from '../store/liveStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useRobotStore } from '../store/robotStore';
 
 const SAMPLE_MS = 250;
 /** An overrun stays on the bar this long after the last one. */
 const OVERRUN_SHOWN_MS = 2000;
+
+function overrunText(o: NonNullable<LiveState['overrun']>): string {
+  const what = o.solveMs > o.budgetMs ? `solve ${o.solveMs.toFixed(1)} ms over the ${o.budgetMs.toFixed(1)} ms budget` : 'the solve loop fell behind';
+  return o.droppedSteps ? `${what}: ${o.droppedSteps} step${o.droppedSteps === 1 ? '' : 's'} skipped to keep time` : what;
+}
 
 export function StatusBar() {
   const [live, setLive] = useState(() => liveStore.getState());
@@ -25,7 +31,7 @@ export function StatusBar() {
     return () => clearInterval(id);
   }, []);
   const meshText = meshes.total === 0 ? 'meshes: —' : `meshes: ${meshes.loaded}/${meshes.total}${meshes.failed.length ? `, ${meshes.failed.length} failed` : ''}`;
-  const overrun = live.overrun && now - live.overrun.at < OVERRUN_SHOWN_MS ? live.overrun : null;
+  const overrun = live.overrun && now - live.overrun.at < OVERRUN_SHOWN_MS ? overrunText(live.overrun) : null;
   return (
     <footer className="status-bar" role="status" aria-label="Solver status" data-testid="status"
       data-frames={live.frame} data-mesh-failures={meshes.failed.length} data-meshes-done={meshes.done}>
@@ -35,14 +41,7 @@ export function StatusBar() {
       <span>{live.frame} frames</span>
       <span data-testid="total-cost">{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>
       <span className={meshes.failed.length ? 'warn' : ''} title={meshes.failed.join('\n')}>{meshText}</span>
-      {overrun && (
-        <span className="overrun" data-testid="overrun">
-          {overrun.solveMs > overrun.budgetMs
-            ? `solve ${overrun.solveMs.toFixed(1)} ms over the ${overrun.budgetMs.toFixed(1)} ms budget`
-            : 'the solve loop fell behind'}
-          {overrun.droppedSteps ? `: ${overrun.droppedSteps} step${overrun.droppedSteps === 1 ? '' : 's'} skipped to keep time` : ''}
-        </span>
-      )}
+      {overrun && <span className="overrun" data-testid="overrun" title={overrun}>{overrun}</span>}
       {problem && <span className="problem" role="alert" data-testid="playback-problem" title={problem}>{problem}</span>}
     </footer>
   );
