@@ -7,7 +7,7 @@ import { recordRunFrame, recordRunLog, type RecordingContext } from '../playback
 import type { Program } from '../program/types';
 import { useRobotLoader } from '../robots/useRobotLoader';
 import { SolverClient } from '../solver/SolverClient';
-import { liveStore, recordLoopFrame } from '../store/liveStore';
+import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore, type RobotStoreState } from '../store/robotStore';
@@ -30,12 +30,16 @@ export function useSolverLoop() {
     let recording: RecordingContext | null = null;
     let loadedProgram: Program | null = null;
     let loadedUrdf: string | null = null;
+    // The robot liveStore shows, and the robot of the program the worker runs: after a robot change
+    // whose program fails to load, the worker still solves the old one; its frames are not shown.
+    let shownUrdf: string | null = null;
+    let runningUrdf: string | null = null;
     let alive = true;
 
     client.onWorkerError = (e) => useRobotStore.getState().setError(e);
     client.onLoopError = (e) => playback.setProblem(`the solver stopped: ${e.message}`);
     client.onFrame = (frame) => {
-      if (!alive) return;
+      if (!alive || runningUrdf !== shownUrdf) return;
       recordLoopFrame(frame, performance.now());
       playback.applyStatus(frame.status);
       if (recording) playback.setRecordedFrames(recordRunFrame(frame, recording));
@@ -51,6 +55,10 @@ export function useSolverLoop() {
       const program = useProgramStore.getState().program;
       const robot = useRobotStore.getState();
       if (!robotMatches(program, robot) || (program === loadedProgram && robot.urdf === loadedUrdf)) return;
+      if (robot.urdf !== shownUrdf) {
+        shownUrdf = robot.urdf;
+        showRobotJoints(robot.info!.jointNames);
+      }
       let compiled;
       try {
         compiled = compileForRobot(program, { urdf: robot.urdf!, linkShapes: robot.linkShapes });
@@ -61,9 +69,11 @@ export function useSolverLoop() {
       const first = loadedUrdf !== robot.urdf;
       loadedProgram = program;
       loadedUrdf = robot.urdf;
-      client.loadProgram(robot.urdf!, compiled).then(
+      const urdf = robot.urdf;
+      client.loadProgram(urdf!, compiled).then(
         (loaded) => {
           if (!loaded || !alive) return;
+          runningUrdf = urdf;
           recording = { programName: program.name, robotName: robot.name, jointNames: loaded.robot.jointNames, program: compiled };
           liveStore.setState({ jointNames: loaded.robot.jointNames });
           playback.applyStatus(loaded.status);

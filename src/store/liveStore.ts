@@ -43,6 +43,12 @@ export const liveStore = createStore<LiveState>(() => ({
 const SMOOTHING = 0.1;
 const arrivals: number[] = [];
 
+/** A new robot is shown: its joints (at zero, no history) until its program's frames arrive. */
+export function showRobotJoints(jointNames: string[]) {
+  liveStore.getState().joints.clear(jointNames.length);
+  liveStore.setState({ jointNames, jointValues: jointNames.map(() => 0), lastState: null, playbackTime: null });
+}
+
 /** Records one frame from the worker's loop. */
 export function recordLoopFrame(frame: LoopFrame, now: number) {
   const s = liveStore.getState();
