@@ -101,7 +101,7 @@ describe('the solver through wasm', () => {
     };
     const solver = new Solver(config());
     solver.solve({ time: 1 });
-    expect(message(() => solver.solve({ time: 1, weights: { reach: -1e300 } }))).toBe("invalid number for weight of 'reach': -1e300 is negative");
+    expect(message(() => solver.solve({ time: 1, weights: { reach: -1e300 } }))).toBe("invalid number for weight of 'reach': -1e+300 is negative");
     expect(message(() => solver.solve({ time: 2.5e-9 }))).toBe("invalid number for time: 2.5e-9 is before the previous frame's time 1");
   });
 

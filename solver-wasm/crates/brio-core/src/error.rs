@@ -72,8 +72,9 @@ fn suggest(closest: &[String]) -> String {
     }
 }
 
-/// A number as error messages print it: compact whatever its size (`1e300`, not 301 digits;
-/// `2.5e-9`, not `0.0000000025`), plainly in between (`0.25`, `-3`, `12345.5`).
+/// A number as error messages print it, the way JavaScript prints numbers: compact whatever its
+/// size (`1e+300`, not 301 digits; `2.5e-9`, not `0.0000000025`), plainly in between (`0.25`,
+/// `-3`, `12345.5`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Num(pub f64);
 
@@ -81,7 +82,11 @@ impl std::fmt::Display for Num {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let v = self.0;
         if v.is_finite() && v != 0.0 && !(1e-4..1e9).contains(&v.abs()) {
-            write!(f, "{v:e}")
+            let text = format!("{v:e}");
+            match text.split_once('e') {
+                Some((mantissa, exponent)) if !exponent.starts_with('-') => write!(f, "{mantissa}e+{exponent}"),
+                _ => f.write_str(&text),
+            }
         } else {
             write!(f, "{v}")
         }
@@ -156,14 +161,14 @@ mod tests {
 
     #[test]
     fn numbers_in_messages_stay_short() {
-        assert_eq!(Num(1e300).to_string(), "1e300");
+        assert_eq!(Num(1e300).to_string(), "1e+300");
         assert_eq!(Num(-2.5e-9).to_string(), "-2.5e-9");
         assert_eq!(Num(0.25).to_string(), "0.25");
         assert_eq!(Num(-3.0).to_string(), "-3");
         assert_eq!(Num(0.0).to_string(), "0");
         assert_eq!(Num(f64::NEG_INFINITY).to_string(), "-inf");
         let e = non_negative("weight of 'reach'", -1e300).unwrap_err();
-        assert_eq!(e.to_string(), "invalid number for weight of 'reach': -1e300 is negative");
+        assert_eq!(e.to_string(), "invalid number for weight of 'reach': -1e+300 is negative");
     }
 
     #[test]
