@@ -3,7 +3,7 @@
 import { Background, Controls, MarkerType, MiniMap, ReactFlow, useReactFlow, type Connection, type NodeChange } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { useEffect, useMemo, useState } from 'react';
-import { moveState } from '../program/stateEdits';
+import { KIND_LABEL, moveState } from '../program/stateEdits';
 import { addStateAt, addStateWithBehavior, connect } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
@@ -41,6 +41,8 @@ export function StateCanvas() {
         type: 'brioState',
         position: dragging[state.id] ?? state.position,
         data: { state },
+        // the focusable wrapper around StateNode (Tab reaches it); Enter / F2 handled by onCanvasKey
+        ariaLabel: `${state.name} (${KIND_LABEL[state.kind]}): Enter selects, F2 renames`,
         measured: sizes[state.id],
         selected: selection?.kind !== 'transition' && selection?.stateId === state.id,
       })),
@@ -55,6 +57,7 @@ export function StateCanvas() {
         target: t.to,
         type: 'transition',
         markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
+        focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
         selected: selection?.kind === 'transition' && selection.transitionId === t.id,
         data: { transition: t, fromName: names[t.from] ?? t.from, toName: names[t.to] ?? t.to },
       })),
@@ -94,8 +97,18 @@ export function StateCanvas() {
     else addStateAt(block.structure, position);
   };
 
+  /** A focused state (React Flow's node wrapper): Enter selects it, F2 starts the inline rename. */
+  const onCanvasKey = (e: React.KeyboardEvent) => {
+    const node = e.target as HTMLElement;
+    if (!node.classList?.contains('react-flow__node') || !node.dataset.id) return;
+    if (e.key === 'Enter') select({ kind: 'state', stateId: node.dataset.id });
+    else if (e.key === 'F2') node.querySelector('.state-name')?.dispatchEvent(new MouseEvent('dblclick', { bubbles: true }));
+    else return;
+    e.preventDefault();
+  };
+
   return (
-    <div className="state-canvas" role="region" aria-label="State machine" onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))} onDrop={onDrop}>
+    <div className="state-canvas" role="region" aria-label="State machine" onKeyDown={onCanvasKey} onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))} onDrop={onDrop}>
       <ReactFlow<StateNodeType, TransitionEdgeType>
         nodes={nodes}
         edges={edges}
