@@ -5,6 +5,8 @@ import { seriesColor } from './palette';
 import { useCanvasPainter } from './useCanvasPainter';
 
 const PAD = { left: 30, right: 6, top: 6, bottom: 14 };
+/** An axis value with two decimals; a tiny negative one reads 0.00, not -0.00. */
+const axisLabel = (v: number) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
 
 export function JointPlot() {
   const [names, setNames] = useState<string[]>([]);
@@ -34,7 +36,7 @@ export function JointPlot() {
       ctx.moveTo(PAD.left, y(v));
       ctx.lineTo(w - PAD.right, y(v));
       ctx.stroke();
-      ctx.fillText(v.toFixed(2), 2, y(v) + 3);
+      ctx.fillText(axisLabel(v), 2, y(v) + 3);
     }
     ctx.fillText(`last ${HISTORY_SECONDS} s · rad`, PAD.left, h - 3);
     ctx.lineWidth = 1.5;
