@@ -1,9 +1,11 @@
 //! Which link–link pairs are checked for self-collision.
 //!
 //! A pair is excluded when its links are rigidly joined (fixed joints merge links into one rigid
-//! group), adjacent (their groups are joined by one movable joint), or found touching in at least
-//! half of [`SAMPLES`] seeded random configurations within the joint limits (such pairs always
-//! touch by design, e.g. overlapping primitives around a joint). Everything else is checked.
+//! group), adjacent (their groups are joined by one movable joint), touching at the home pose
+//! (every joint at 0, clamped into its limits: coarse collision models such as the Panda's spheres
+//! or fitted capsules overlap there by design, and the robot would otherwise start "in collision"),
+//! or found touching in at least half of [`SAMPLES`] seeded random configurations within the joint
+//! limits (such pairs always touch, e.g. overlapping primitives around a joint). Everything else is checked.
 
 use super::body::{closest, Body, Placed};
 use crate::random::SplitMix64;
@@ -58,6 +60,19 @@ pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u6
     let mut rng = SplitMix64::new(seed ^ 0x5E1F_C011_1DE5);
     let mut kin = Kinematics::new(model);
     let mut x = vec![0.0; model.variable_count()];
+    let touching_at = |kin: &Kinematics, list: &[(usize, usize)]| {
+        let placed: Vec<(usize, Placed)> = list.iter().flat_map(|&(i, k)| [(i, bodies[i].place(kin)), (k, bodies[k].place(kin))]).collect();
+        list.iter().enumerate().any(|(n, &(i, k))| {
+            let (pi, pk) = (&placed[2 * n].1, &placed[2 * n + 1].1);
+            closest(&bodies[i], pi, &bodies[k], pk, 1e-9).is_some_and(|p| p.distance <= 0.0)
+        })
+    };
+    for v in ROOT_VARS..x.len() {
+        let (lo, hi) = model.variable_limits(v);
+        x[v] = 0.0f64.clamp(lo, hi);
+    }
+    kin.update(model, &x);
+    candidates.retain(|(_, list)| !touching_at(&kin, list));
     for _ in 0..SAMPLES {
         for (v, value) in x.iter_mut().enumerate().skip(ROOT_VARS) {
             let (lo, hi) = model.variable_limits(v);

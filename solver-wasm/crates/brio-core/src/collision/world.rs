@@ -43,12 +43,12 @@ pub struct CollisionWorld {
     seed: u64,
     urdf_bodies: Vec<Body>,
     user: Vec<UserShape>,
-    link_bodies: Vec<Body>,
+    pub(super) link_bodies: Vec<Body>,
     world_bodies: Vec<Body>,
     world_names: Vec<String>,
     world_placed: Vec<Placed>,
     world_tree: Bvh,
-    self_pairs: Vec<(usize, usize)>,
+    pub(super) self_pairs: Vec<(usize, usize)>,
     /// Scratch: the link bodies' placements of the evaluation under way.
     placed: RefCell<Vec<Placed>>,
 }
