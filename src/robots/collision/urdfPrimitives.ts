@@ -1,6 +1,7 @@
 // The robot's whole collision model as the solver sees it: the URDF's own primitive collisions
 // plus the generated link shapes (hulls of mesh collisions, fitted shapes).
 import { readUrdfGeometry } from '../urdfGeometry';
+import { solverLinkShapes } from './solverShapes';
 import type { ShapeSpec } from '../../solver/types';
 
 export function urdfPrimitiveShapes(urdf: string): ShapeSpec[] {
@@ -18,6 +19,7 @@ export function urdfPrimitiveShapes(urdf: string): ShapeSpec[] {
   return out;
 }
 
+/** The solver's whole collision model: the URDF's primitives plus its share of the link shapes. */
 export function robotCollisionShapes(urdf: string, linkShapes: ShapeSpec[]): ShapeSpec[] {
-  return [...urdfPrimitiveShapes(urdf), ...linkShapes];
+  return [...urdfPrimitiveShapes(urdf), ...solverLinkShapes(linkShapes)];
 }
