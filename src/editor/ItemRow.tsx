@@ -3,6 +3,7 @@
 import { useState } from 'react';
 import { BEHAVIORS, CATEGORY_STYLE } from '../program/behaviors';
 import type { PropertyItem } from '../program/types';
+import { formatWeight } from '../program/weights';
 import { nudgeSelectedItem } from '../store/programActions';
 import { useSelectionStore } from '../store/selectionStore';
 import { dropTarget, writeItem } from './itemDrag';
@@ -14,9 +15,9 @@ function target(p: PropertyItem): string {
   return [b.link, b.link1, b.link2, b.joint, b.joint1, b.joint2].filter((x) => typeof x === 'string').join(' ↔ ');
 }
 
-export function weightText(p: { muted?: boolean; weightOverride?: number | null }, weight: number): string {
+function weightText(p: { muted?: boolean; weightOverride?: number | null }, weight: number): string {
   if (p.muted) return 'muted';
-  return `${p.weightOverride != null ? '✎' : 'w'} ${weight >= 100 ? weight.toFixed(0) : weight.toFixed(1)}`;
+  return `${p.weightOverride != null ? '✎' : 'w'} ${formatWeight(weight)}`;
 }
 
 export function ItemRow({ property, stateId, groupId, index, weight }: Props) {

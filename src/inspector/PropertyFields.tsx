@@ -3,6 +3,7 @@
 import { BEHAVIORS, CATEGORY_STYLE } from '../program/behaviors';
 import { updateItem } from '../program/itemEdits';
 import type { PropertyItem } from '../program/types';
+import { formatWeight } from '../program/weights';
 import { deleteSelection, nudgeSelectedItem, robotNames } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore } from '../store/robotStore';
@@ -52,7 +53,7 @@ export function PropertyFields({ property, inferred }: Props) {
       {property.goal && <GoalEditor goal={property.goal} scalar={units.scalar} size={units.size} onCommit={(goal) => edit({ goal }, 'goal')} />}
       <fieldset className="weight-fields">
         <legend>Weight</legend>
-        <p className="hint" aria-label="Inferred weight">Inferred from its place: <strong>{inferred.toFixed(1)}</strong></p>
+        <p className="hint" aria-label="Inferred weight">Inferred from its place: <strong>{formatWeight(inferred)}</strong></p>
         <label className="field checkbox-field">
           <input type="checkbox" checked={property.weightOverride != null} onChange={(e) => edit({ weightOverride: e.target.checked ? Number(inferred.toFixed(1)) : null })} />
           <span>Override the weight</span>

@@ -1,6 +1,7 @@
 // Per-property costs of what the solver is doing now (objectives with a weight > 0), as bars:
 // a designer sees which property pulls hardest and which is satisfied.
 import { findItem } from '../program/itemEdits';
+import { formatWeight } from '../program/weights';
 import { liveStore } from '../store/liveStore';
 import { useProgramStore } from '../store/programStore';
 import { seriesColor } from './palette';
@@ -38,7 +39,7 @@ export function CostPlot() {
       ctx.fillStyle = seriesColor(i);
       ctx.fillRect(labelW, y + 3, Math.max(1, barW), ROW - 5);
       ctx.fillStyle = '#9ca3af';
-      ctx.fillText(`${formatCost(r.cost)} (w ${r.weight.toFixed(1)})`, labelW + barW + 4, y + 11);
+      ctx.fillText(`${formatCost(r.cost)} (w ${formatWeight(r.weight)})`, labelW + barW + 4, y + 11);
     });
   });
   return (

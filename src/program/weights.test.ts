@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { GroupItem, PropertyItem } from './types';
-import { inferWeights, inferredWeightsIgnoringOverrides } from './weights';
+import { formatWeight, inferWeights, inferredWeightsIgnoringOverrides } from './weights';
 
 const p = (id: string, extra: Partial<PropertyItem> = {}): PropertyItem => ({ type: 'property', id, name: id, behavior: { kind: 'JointLimits' }, ...extra });
 const g = (id: string, priority: GroupItem['priority'], items: PropertyItem[], muted = false): GroupItem => ({ type: 'group', id, name: id, priority, items, muted });
@@ -42,5 +42,14 @@ describe('inferWeights', () => {
     const w = inferredWeightsIgnoringOverrides([p('a', { muted: true }), p('b', { weightOverride: 3 })]);
     expect(w.a).toBeCloseTo(50);
     expect(w.b).toBeCloseTo(50 * Math.exp(-1 / 2));
+  });
+});
+
+describe('formatWeight', () => {
+  it('shows one decimal below 100 and none from 100 up', () => {
+    expect(formatWeight(38.94)).toBe('38.9');
+    expect(formatWeight(0)).toBe('0.0');
+    expect(formatWeight(250)).toBe('250');
+    expect(formatWeight(99.96)).toBe('100');
   });
 });

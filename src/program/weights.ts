@@ -56,3 +56,6 @@ export function inferredWeightsIgnoringOverrides(items: StateItem[]): Record<str
   );
   return inferWeights(bare);
 }
+
+/** A weight as shown (canvas rows, inspector, cost plot): one decimal, none from 100 up. */
+export const formatWeight = (w: number) => (Math.round(w * 10) / 10 >= 100 ? w.toFixed(0) : w.toFixed(1));
