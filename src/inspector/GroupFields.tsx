@@ -1,16 +1,14 @@
 // The inspector for a group: name, priority (scales its children's weights), mute.
-import { updateItem } from '../program/itemEdits';
 import { PRIORITIES, type GroupItem } from '../program/types';
 import { PRIORITY_FACTOR } from '../program/weights';
-import { deleteSelection, nudgeSelectedItem } from '../store/programActions';
-import { useProgramStore } from '../store/programStore';
+import { editItem } from '../store/programActions';
+import { ItemOrderButtons } from './ItemOrderButtons';
 import { TextField } from './TextField';
 
 const label = (p: string) => p[0].toUpperCase() + p.slice(1);
 
 export function GroupFields({ group }: { group: GroupItem }) {
-  const edit = (patch: Parameters<typeof updateItem>[2], key?: string) =>
-    useProgramStore.getState().apply(updateItem(useProgramStore.getState().program, group.id, patch), key && `${group.id}.${key}`);
+  const edit = (patch: Parameters<typeof editItem>[1], key?: string) => editItem(group.id, patch, key);
   return (
     <section className="inspector-section" aria-label={`Group ${group.name}`}>
       <header className="inspector-title">
@@ -32,11 +30,7 @@ export function GroupFields({ group }: { group: GroupItem }) {
         <input type="checkbox" checked={!!group.muted} onChange={(e) => edit({ muted: e.target.checked })} />
         <span>Mute the group</span>
       </label>
-      <div className="button-row">
-        <button type="button" onClick={() => nudgeSelectedItem(group.id, -1)}>Move up</button>
-        <button type="button" onClick={() => nudgeSelectedItem(group.id, 1)}>Move down</button>
-        <button type="button" className="danger" onClick={deleteSelection}>Delete group</button>
-      </div>
+      <ItemOrderButtons itemId={group.id} what="group" />
     </section>
   );
 }

@@ -1,14 +1,13 @@
 // The inspector for one Behavior Property: name, parameters (robot-fed pickers), goal, weight
 // (inferred, override, mute), order and delete.
 import { BEHAVIORS, CATEGORY_STYLE } from '../program/behaviors';
-import { updateItem } from '../program/itemEdits';
 import type { PropertyItem } from '../program/types';
 import { formatWeight } from '../program/weights';
-import { deleteSelection, nudgeSelectedItem, robotNames } from '../store/programActions';
-import { useProgramStore } from '../store/programStore';
+import { editItem, robotNames } from '../store/programActions';
 import { useRobotStore } from '../store/robotStore';
 import type { ObjectiveKind } from '../solver/types';
 import { GoalEditor } from './GoalEditor';
+import { ItemOrderButtons } from './ItemOrderButtons';
 import { NamePicker } from './NamePicker';
 import { NumberField } from './NumberField';
 import { TextField } from './TextField';
@@ -22,8 +21,7 @@ export function PropertyFields({ property, inferred }: Props) {
   const names = robotNames();
   const behavior = BEHAVIORS[property.behavior.kind];
   const params = property.behavior as unknown as Record<string, unknown>;
-  const edit = (patch: Parameters<typeof updateItem>[2], key?: string) =>
-    useProgramStore.getState().apply(updateItem(useProgramStore.getState().program, property.id, patch), key && `${property.id}.${key}`);
+  const edit = (patch: Parameters<typeof editItem>[1], key?: string) => editItem(property.id, patch, key);
   const setParam = (key: string, value: unknown, coalesce = false) => edit({ behavior: { ...property.behavior, [key]: value } as ObjectiveKind }, coalesce ? key : undefined);
   const units = goalUnits(property.behavior, info);
   const style = CATEGORY_STYLE[behavior.category];
@@ -64,11 +62,7 @@ export function PropertyFields({ property, inferred }: Props) {
           <span>Mute (weight 0)</span>
         </label>
       </fieldset>
-      <div className="button-row">
-        <button type="button" onClick={() => nudgeSelectedItem(property.id, -1)}>Move up</button>
-        <button type="button" onClick={() => nudgeSelectedItem(property.id, 1)}>Move down</button>
-        <button type="button" className="danger" onClick={deleteSelection}>Delete property</button>
-      </div>
+      <ItemOrderButtons itemId={property.id} what="property" />
     </section>
   );
 }

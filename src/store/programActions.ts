@@ -1,6 +1,6 @@
 // What the editor's controls do: each action runs a pure edit on the current program, commits it
 // through the program store (undoable) and selects what it made. One place for the UI to call.
-import { addGroup, addProperty, moveItem, nudgeItem, removeItem, type Place } from '../program/itemEdits';
+import { addGroup, addProperty, moveItem, nudgeItem, removeItem, updateItem, type Place } from '../program/itemEdits';
 import { addState, deleteStates, duplicateStates, findState, isRefusal, pasteStates } from '../program/stateEdits';
 import { addTransition, removeTransition } from '../program/transitionEdits';
 import type { ProgramState, StateKind, Transition } from '../program/types';
@@ -19,6 +19,11 @@ export function robotNames(): { links: string[]; joints: string[] } {
   const info = useRobotStore.getState().info;
   if (!info) return { links: [], joints: [] };
   return { links: info.links, joints: info.joints.filter((j) => j.kind !== 'fixed' && !j.mimics).map((j) => j.name) };
+}
+
+/** An inspector edit of a property or group; quick edits with the same `key` merge into one undo step. */
+export function editItem(itemId: string, patch: Parameters<typeof updateItem>[2], key?: string): void {
+  apply(updateItem(program(), itemId, patch), key && `${itemId}.${key}`);
 }
 
 export function addStateAt(kind: StateKind, position: { x: number; y: number }): string | null {
