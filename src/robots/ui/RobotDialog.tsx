@@ -1,6 +1,7 @@
 // Robot settings: pick a preset, bring your own URDF (file, folder or zip, or edit the text with
 // live validation), and set the root bounds. Every choice goes into the program.
 import { useEffect, useRef, useState } from 'react';
+import { useDialogFocus } from '../../app/useDialogFocus';
 import { useProgramStore } from '../../store/programStore';
 import { useRobotStore } from '../../store/robotStore';
 import { openRobotFiles } from '../openRobotFiles';
@@ -24,11 +25,8 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
   const folderInput = useRef<HTMLInputElement>(null);
   const current = 'preset' in program.robot ? program.robot.preset : null;
 
-  useEffect(() => {
-    const onKey = (e: KeyboardEvent) => e.key === 'Escape' && onClose();
-    window.addEventListener('keydown', onKey);
-    return () => window.removeEventListener('keydown', onKey);
-  }, [onClose]);
+  const dialog = useRef<HTMLDivElement>(null);
+  const onKeyDown = useDialogFocus(dialog, onClose, ['[role="radio"][aria-checked="true"]', '[role="radio"]']);
   useEffect(() => folderInput.current?.setAttribute('webkitdirectory', ''), []);
 
   const pickPreset = (id: string) => {
@@ -58,7 +56,7 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
 
   return (
     <div className="robot-dialog-backdrop" onMouseDown={(e) => e.target === e.currentTarget && onClose()}>
-      <div className="robot-dialog" role="dialog" aria-modal="true" aria-labelledby="robot-dialog-title">
+      <div ref={dialog} className="robot-dialog" role="dialog" aria-modal="true" aria-labelledby="robot-dialog-title" onKeyDown={onKeyDown}>
         <header>
           <h2 id="robot-dialog-title">Robot</h2>
           <span className="spacer" />
