@@ -1,4 +1,5 @@
-// A text input that commits as the user types (merged into one undo step) and refuses blank.
+// A text input that commits as the user types (merged into one undo step) and refuses blank; its
+// title holds the whole text where a narrow input cuts it off.
 import { useEffect, useId, useState } from 'react';
 
 type Props = { label: string; value: string; allowEmpty?: boolean; onCommit: (value: string) => void };
@@ -15,6 +16,7 @@ export function TextField({ label, value, allowEmpty = false, onCommit }: Props)
         id={id}
         type="text"
         value={text}
+        title={text}
         aria-invalid={blank || undefined}
         onChange={(e) => {
           setText(e.target.value);
