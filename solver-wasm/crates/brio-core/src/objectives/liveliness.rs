@@ -11,11 +11,11 @@
 use nalgebra::Vector3;
 
 use super::rotation::{from_rotation_vector, rotation_error};
-use super::{EvalContext, Objective};
+use super::{joint_target_cost, EvalContext, Objective};
 use crate::goals::{Goal, GoalType};
-use crate::loss::{joint_groove, spatial_groove};
+use crate::loss::spatial_groove;
 use crate::noise::TimeNoise;
-use crate::robot::{add_joint_gradient, add_point_gradient, add_rotation_gradient};
+use crate::robot::{add_point_gradient, add_rotation_gradient};
 
 fn increment3(noise: &[TimeNoise; 3], ctx: &EvalContext<'_>) -> Vector3<f64> {
     let dt = ctx.history.step(0);
@@ -112,10 +112,7 @@ impl Objective for JointLiveliness {
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some(prev) = ctx.history.previous(0) else { return 0.0 };
         let target = ctx.model.joint_value(self.joint, prev) + self.amplitude * self.noise.increment(ctx.time, ctx.history.step(0));
-        let e = ctx.kin.joint_values[self.joint] - target;
-        let (cost, slope) = joint_groove(e * e);
-        add_joint_gradient(ctx.model, self.joint, 2.0 * e * slope, scale, grad);
-        cost
+        joint_target_cost(ctx, self.joint, target, scale, grad)
     }
 
     fn goal_type(&self) -> Option<GoalType> {

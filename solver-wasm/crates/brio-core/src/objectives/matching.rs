@@ -3,10 +3,10 @@
 use nalgebra::UnitQuaternion;
 
 use super::rotation::rotation_error;
-use super::{EvalContext, Objective};
+use super::{joint_target_cost, EvalContext, Objective};
 use crate::goals::{unit_quaternion_unchecked, Goal, GoalType};
-use crate::loss::{joint_groove, spatial_groove};
-use crate::robot::{add_joint_gradient, add_point_gradient, add_rotation_gradient};
+use crate::loss::spatial_groove;
+use crate::robot::{add_point_gradient, add_rotation_gradient};
 
 /// `cost = groove_spatial(θ²)` where `θ` is the angle (rad) between the link's world orientation
 /// and the Rotation goal `[x, y, z, w]` (identity until a goal is set).
@@ -57,10 +57,7 @@ impl JointMatch {
 
 impl Objective for JointMatch {
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
-        let e = ctx.kin.joint_values[self.joint] - self.goal;
-        let (cost, slope) = joint_groove(e * e);
-        add_joint_gradient(ctx.model, self.joint, 2.0 * e * slope, scale, grad);
-        cost
+        joint_target_cost(ctx, self.joint, self.goal, scale, grad)
     }
 
     fn goal_type(&self) -> Option<GoalType> {

@@ -48,6 +48,15 @@ pub struct EvalContext<'a> {
     pub collision: &'a CollisionWorld,
 }
 
+/// `groove_joint(e²)` with `e = q_joint − target` (the target held fixed), adding
+/// `scale · ∂cost/∂x` through the joint's drive. Shared by Joint Match and Joint Liveliness.
+pub(crate) fn joint_target_cost(ctx: &EvalContext<'_>, joint: usize, target: f64, scale: f64, grad: &mut [f64]) -> f64 {
+    let e = ctx.kin.joint_values[joint] - target;
+    let (cost, slope) = crate::loss::joint_groove(e * e);
+    crate::robot::add_joint_gradient(ctx.model, joint, 2.0 * e * slope, scale, grad);
+    cost
+}
+
 /// One Behavior Property's cost function.
 pub trait Objective: std::fmt::Debug + Send {
     /// Returns the unweighted cost at `ctx` and adds `scale · ∂cost/∂x` into `grad`.

@@ -151,10 +151,9 @@ impl RobotModel {
             };
             let v = j.limit.velocity;
             let max_velocity = if v.is_finite() && v > 0.0 { v } else { f64::INFINITY };
-            let drive = if !kind.is_movable() {
+            // Fixed joints have no drive; mimics get theirs below, once every actuated joint has its variable.
+            let drive = if !kind.is_movable() || j.mimic.is_some() {
                 JointDrive::None
-            } else if j.mimic.is_some() {
-                JointDrive::None // resolved below, once every actuated joint has its variable
             } else {
                 actuated.push(new_i);
                 JointDrive::Variable { var: ROOT_VARS + actuated.len() - 1 }
