@@ -58,6 +58,24 @@ describe('the worker solve loop', () => {
     expect(replies.at(-1)).toMatchObject({ type: 'failed', id: 6, error: { message: expect.stringContaining('between 1 and 1000') } });
   });
 
+  it('stops solving the previous program when a new one is refused', async () => {
+    const { replies, frames, send } = start();
+    send({ type: 'loadProgram', id: 1, urdf: urdf(), program: pandaKeyframes() });
+    await wait(200);
+    expect(frames.length).toBeGreaterThan(0);
+    const bad = { ...pandaKeyframes(), objectives: [{ name: 'x', kind: 'PositionMatch' as const, link: 'no_such_link' }] };
+    send({ type: 'loadProgram', id: 2, urdf: urdf(), program: bad });
+    expect(replies[1]).toMatchObject({ type: 'failed', id: 2, error: { kind: 'unknownLink' } });
+    const before = frames.length;
+    await wait(200);
+    expect(frames.length).toBe(before);
+    send({ type: 'control', id: 3, command: { type: 'play' } });
+    expect(replies[2]).toMatchObject({ type: 'failed', error: { kind: 'noSolver' } });
+    // A good program loads again afterwards.
+    send({ type: 'loadProgram', id: 4, urdf: urdf(), program: pandaKeyframes() });
+    expect(replies[3]).toMatchObject({ type: 'programLoaded', id: 4 });
+  });
+
   it('reports commands before a program is loaded as errors', () => {
     const { replies, send } = start();
     send({ type: 'control', id: 1, command: { type: 'play' } });

@@ -68,7 +68,14 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock) {
   function handle(msg: ToSolver, postTo: Post): boolean {
     post = postTo;
     if (msg.type === 'loadProgram') {
-      const loaded = session ? session.load(msg.urdf, msg.program) : (session = new PlaybackSession((config) => new api.Solver(config), msg.urdf, msg.program)).robot();
+      let loaded;
+      try {
+        loaded = session ? session.load(msg.urdf, msg.program) : (session = new PlaybackSession((config) => new api.Solver(config), msg.urdf, msg.program)).robot();
+      } catch (e) {
+        // The open program is the refused one: stop solving the one before it (the caller reports why).
+        dispose();
+        throw e;
+      }
       loop.start();
       post({ type: 'programLoaded', id: msg.id, ...loaded, status: status(session) });
       return true;
