@@ -11,7 +11,7 @@
 use nalgebra::Vector3;
 
 use super::rotation::{from_rotation_vector, rotation_error};
-use super::{joint_target_cost, EvalContext, Objective};
+use super::{joint_target_cost, link_distance_cost, EvalContext, Objective};
 use crate::goals::{Goal, GoalType};
 use crate::loss::spatial_groove;
 use crate::noise::TimeNoise;
@@ -149,17 +149,7 @@ impl Objective for RelativeMotionLiveliness {
             return 0.0;
         };
         let target = (a - b).norm() + self.amplitude * self.noise.increment(ctx.time, h.step(0));
-        let (p1, p2) = (ctx.kin.link_position(self.link1), ctx.kin.link_position(self.link2));
-        let diff = p1 - p2;
-        let d = diff.norm();
-        let e = d - target;
-        let (cost, slope) = spatial_groove(e * e);
-        if d > 1e-12 {
-            let f = diff * (2.0 * e * slope / d);
-            add_point_gradient(ctx.model, ctx.kin, self.link1, &p1, &f, scale, grad);
-            add_point_gradient(ctx.model, ctx.kin, self.link2, &p2, &-f, scale, grad);
-        }
-        cost
+        link_distance_cost(ctx, self.link1, self.link2, target, scale, grad)
     }
 
     fn goal_type(&self) -> Option<GoalType> {

@@ -3,10 +3,10 @@
 use nalgebra::UnitQuaternion;
 
 use super::rotation::rotation_error;
-use super::{joint_target_cost, EvalContext, Objective};
+use super::{joint_target_cost, link_distance_cost, EvalContext, Objective};
 use crate::goals::{unit_quaternion_unchecked, Goal, GoalType};
 use crate::loss::spatial_groove;
-use crate::robot::{add_point_gradient, add_rotation_gradient};
+use crate::robot::add_rotation_gradient;
 
 /// `cost = groove_spatial(θ²)` where `θ` is the angle (rad) between the link's world orientation
 /// and the Rotation goal `[x, y, z, w]` (identity until a goal is set).
@@ -88,17 +88,7 @@ impl DistanceMatch {
 
 impl Objective for DistanceMatch {
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
-        let (p1, p2) = (ctx.kin.link_position(self.link1), ctx.kin.link_position(self.link2));
-        let diff = p1 - p2;
-        let d = diff.norm();
-        let e = d - self.goal;
-        let (cost, slope) = spatial_groove(e * e);
-        if d > 1e-12 {
-            let f = diff * (2.0 * e * slope / d);
-            add_point_gradient(ctx.model, ctx.kin, self.link1, &p1, &f, scale, grad);
-            add_point_gradient(ctx.model, ctx.kin, self.link2, &p2, &-f, scale, grad);
-        }
-        cost
+        link_distance_cost(ctx, self.link1, self.link2, self.goal, scale, grad)
     }
 
     fn goal_type(&self) -> Option<GoalType> {

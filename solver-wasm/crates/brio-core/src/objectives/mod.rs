@@ -57,6 +57,23 @@ pub(crate) fn joint_target_cost(ctx: &EvalContext<'_>, joint: usize, target: f64
     cost
 }
 
+/// `groove_spatial((d − target)²)` with `d = ‖p₁ − p₂‖` the distance between two link origins
+/// (the target held fixed), adding its gradient through both links. Shared by Distance Match and
+/// Relative Motion Liveliness.
+pub(crate) fn link_distance_cost(ctx: &EvalContext<'_>, link1: usize, link2: usize, target: f64, scale: f64, grad: &mut [f64]) -> f64 {
+    let (p1, p2) = (ctx.kin.link_position(link1), ctx.kin.link_position(link2));
+    let diff = p1 - p2;
+    let d = diff.norm();
+    let e = d - target;
+    let (cost, slope) = crate::loss::spatial_groove(e * e);
+    if d > 1e-12 {
+        let f = diff * (2.0 * e * slope / d);
+        crate::robot::add_point_gradient(ctx.model, ctx.kin, link1, &p1, &f, scale, grad);
+        crate::robot::add_point_gradient(ctx.model, ctx.kin, link2, &p2, &-f, scale, grad);
+    }
+    cost
+}
+
 /// One Behavior Property's cost function.
 pub trait Objective: std::fmt::Debug + Send {
     /// Returns the unweighted cost at `ctx` and adds `scale · ∂cost/∂x` into `grad`.
