@@ -1,7 +1,7 @@
 // A new user builds a two-state program with the mouse, exports it, reloads (autosave), imports
 // the export back, and tries a broken file. Every control is found by its role and accessible name.
 import { writeFileSync, mkdirSync } from 'node:fs';
-import { expect, test } from '@playwright/test';
+import { expect, test } from './test';
 import { EditorPage } from './pages/EditorPage';
 
 test.use({ viewport: { width: 1440, height: 860 } });

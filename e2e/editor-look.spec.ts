@@ -1,5 +1,5 @@
 // Opens the shipped examples and the help overlay, and saves screenshots of the editor to look at.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './test';
 import { EditorPage } from './pages/EditorPage';
 
 test.use({ viewport: { width: 1440, height: 860 } });

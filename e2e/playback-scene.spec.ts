@@ -1,7 +1,7 @@
 // The simulator's editing and export, end to end in real Chromium with the real solver: drag a
 // goal gizmo and the hand follows; an obstacle in the robot's path is avoided; a run exports.
 import { readFileSync } from 'node:fs';
-import { expect, test } from '@playwright/test';
+import { expect, test } from './test';
 import { PlaybackPage } from './pages/PlaybackPage';
 
 type Vec3 = [number, number, number];

@@ -1,5 +1,5 @@
 // Playback end to end in real Chromium: the real worker loop and wasm solver on the shipped examples.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './test';
 import { PlaybackPage } from './pages/PlaybackPage';
 
 test('Kiosk: play, fire "person approaches", the active state changes and the head turns', async ({ page }) => {

@@ -1,5 +1,5 @@
 // The thin slice end to end: real wasm solver in the worker, real Panda meshes, real Chromium.
-import { expect, test } from '@playwright/test';
+import { expect, test } from './test';
 import { StudioPage } from './pages/StudioPage';
 
 test('the Panda is solved in the worker every frame, and moves when a program plays', async ({ page }) => {

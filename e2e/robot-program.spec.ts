@@ -1,6 +1,6 @@
 // The robot as part of the program: changing it re-validates the program's link names, and the
 // root bounds edited in the Robot dialog are saved in the program (bad values flagged, not saved).
-import { expect, test } from '@playwright/test';
+import { expect, test } from './test';
 import { EditorPage } from './pages/EditorPage';
 import { RobotPage } from './pages/RobotPage';
 

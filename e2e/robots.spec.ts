@@ -2,7 +2,7 @@
 // drawn lit and whole (a screenshot each); the URDF editor's live validation; a zip with a
 // missing mesh; the collision view.
 import { readFileSync } from 'node:fs';
-import { expect, test } from '@playwright/test';
+import { expect, test } from './test';
 import { zipSync } from 'fflate';
 import catalog from '../robots/catalog.json' with { type: 'json' };
 import { RobotPage } from './pages/RobotPage';

@@ -1,9 +1,9 @@
 // The robot in the scene: built from the loaded URDF, posed every frame from the live store.
 import { useFrame } from '@react-three/fiber';
-import { useEffect, useMemo, useRef } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import { liveStore } from '../store/liveStore';
 import { useRobotStore } from '../store/robotStore';
-import { buildRobot } from './buildRobot';
+import { buildRobot, type BuiltRobot } from './buildRobot';
 import { CollisionModel } from './CollisionModel';
 import { FitCameraToRobot } from './FitCameraToRobot';
 
@@ -14,16 +14,23 @@ export function RobotView() {
   const linkShapes = useRobotStore((s) => s.linkShapes);
   const showCollision = useRobotStore((s) => s.showCollision);
   const setMeshes = useRobotStore((s) => s.setMeshes);
-  const built = useMemo(() => {
-    if (!urdf || !resolveMesh) return null;
+  // Built in an effect, not during render: building reports mesh progress to the robot store at once.
+  const [built, setBuilt] = useState<BuiltRobot | null>(null);
+  useEffect(() => {
+    if (!urdf || !resolveMesh) return setBuilt(null);
+    let robot: BuiltRobot | null = null;
+    let current = true; // a disposed build's late mesh loads no longer report
     try {
-      return buildRobot(urdf, resolveMesh, setMeshes, visuals === 'primitives' ? { primitiveVisuals: linkShapes } : {});
+      robot = buildRobot(urdf, resolveMesh, (r) => current && setMeshes(r), visuals === 'primitives' ? { primitiveVisuals: linkShapes } : {});
     } catch (e) {
       console.warn('the viewer could not parse the URDF', e);
-      return null;
     }
+    setBuilt(robot);
+    return () => {
+      current = false;
+      robot?.dispose();
+    };
   }, [urdf, resolveMesh, visuals, linkShapes, setMeshes]);
-  useEffect(() => () => built?.dispose(), [built]);
 
   const shownFrame = useRef(-1);
   useFrame(() => {
