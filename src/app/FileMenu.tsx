@@ -6,6 +6,7 @@ import { EXAMPLES, exportProgram, importFile, newDocument, openExample, saveDocu
 export function FileMenu() {
   const [open, setOpen] = useState(false);
   const menu = useRef<HTMLDivElement>(null);
+  const button = useRef<HTMLButtonElement>(null);
   const fileInput = useRef<HTMLInputElement>(null);
   const openDialog = useUiStore((s) => s.openDialog);
 
@@ -30,7 +31,7 @@ export function FileMenu() {
 
   return (
     <div className="menu-wrap">
-      <button type="button" aria-haspopup="menu" aria-expanded={open} onClick={() => setOpen((o) => !o)}>File ▾</button>
+      <button ref={button} type="button" aria-haspopup="menu" aria-expanded={open} onClick={() => setOpen((o) => !o)}>File ▾</button>
       {open && (
         <div
           ref={menu}
@@ -40,7 +41,7 @@ export function FileMenu() {
           onKeyDown={(e) => {
             const all = Array.from(menu.current?.querySelectorAll<HTMLElement>('[role="menuitem"]') ?? []);
             const at = all.indexOf(document.activeElement as HTMLElement);
-            if (e.key === 'Escape') setOpen(false);
+            if (e.key === 'Escape') (e.stopPropagation(), setOpen(false), button.current?.focus());
             if (e.key === 'ArrowDown' || e.key === 'ArrowUp') (e.preventDefault(), all[(at + (e.key === 'ArrowDown' ? 1 : all.length - 1)) % all.length]?.focus());
           }}
         >

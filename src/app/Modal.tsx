@@ -10,7 +10,7 @@ export function Modal({ title, onClose, children, wide }: Props) {
   const onKeyDown = useDialogFocus(ref, onClose);
   return (
     <div className="modal-backdrop" onMouseDown={(e) => e.target === e.currentTarget && onClose()}>
-      <div ref={ref} className={`modal${wide ? ' wide' : ''}`} role="dialog" aria-modal="true" aria-labelledby={id} onKeyDown={onKeyDown}>
+      <div ref={ref} className={`modal${wide ? ' wide' : ''}`} role="dialog" tabIndex={-1} aria-modal="true" aria-labelledby={id} onKeyDown={onKeyDown}>
         <header className="modal-header">
           <h2 id={id}>{title}</h2>
           <button type="button" className="modal-close icon-button" aria-label="Close" onClick={onClose}>✕</button>

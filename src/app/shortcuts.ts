@@ -6,6 +6,7 @@ export const SHORTCUTS = [
   { keys: 'Ctrl/⌘ + D', does: 'Duplicate the selected state' },
   { keys: 'Delete / Backspace', does: 'Delete the selected state, property or transition' },
   { keys: 'Alt + ↑ / ↓', does: 'Move the focused property up or down' },
+  { keys: 'Shift + L', does: 'Arrange the states automatically (one undo step)' },
   { keys: 'Enter / F2', does: 'On a focused state (Tab to it): select it / rename it' },
   { keys: 'Ctrl/⌘ + S', does: 'Save (Save as the first time)' },
   { keys: 'Space', does: 'Play / pause (from the page or the 3D view)' },

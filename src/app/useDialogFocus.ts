@@ -8,13 +8,9 @@ const FOCUSABLE = 'button:not(:disabled), input:not(:disabled):not([hidden]), se
 export function useDialogFocus(ref: RefObject<HTMLElement | null>, onClose: () => void, initial = ['input, select, button:not(.modal-close)']) {
   useEffect(() => {
     const previous = document.activeElement as HTMLElement | null;
-    for (const selector of initial) {
-      const target = ref.current?.querySelector<HTMLElement>(selector);
-      if (target) {
-        target.focus();
-        break;
-      }
-    }
+    // a dialog with nothing to fill in (Help) takes the focus on its first control, at worst itself
+    const target = [...initial, FOCUSABLE].map((selector) => ref.current?.querySelector<HTMLElement>(selector)).find(Boolean) ?? ref.current;
+    target?.focus();
     return () => previous?.focus?.();
     // eslint-disable-next-line react-hooks/exhaustive-deps -- once per opening
   }, []);

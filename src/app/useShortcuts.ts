@@ -1,6 +1,7 @@
 // The editor's keyboard shortcuts (listed in shortcuts.ts). Ignored while typing in a field,
 // except undo/redo which then stay the field's own.
 import { useEffect } from 'react';
+import { arrangeStates } from '../editor/canvasView';
 import { copySelection, deleteSelection, duplicateSelection, pasteClipboard } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
@@ -28,6 +29,7 @@ export function useShortcuts() {
       if (mod && key === 'd') return e.preventDefault(), duplicateSelection();
       if (e.key === 'Delete' || e.key === 'Backspace') return e.preventDefault(), deleteSelection();
       if (e.key === '?') return ui.openDialog('help');
+      if (!mod && !e.altKey && e.shiftKey && key === 'l') return e.preventDefault(), arrangeStates();
       if (e.key === 'Escape') return useSelectionStore.getState().select(null);
     };
     window.addEventListener('keydown', onKey);

@@ -1,18 +1,24 @@
 // The state-machine canvas (React Flow), driven by the program store: states as nodes, transitions
 // as edges. Drag between handles to connect, drop blocks from the picker, move states.
-import { Background, Controls, MarkerType, MiniMap, ReactFlow, useReactFlow, type Connection, type NodeChange } from '@xyflow/react';
+import { Background, Controls, MarkerType, MiniMap, ReactFlow, useReactFlow, useStore, type Connection, type NodeChange } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { useEffect, useMemo, useState } from 'react';
+import { transitionLabel } from '../program/layout';
 import { KIND_LABEL, moveState } from '../program/stateEdits';
-import { addStateAt, addStateWithBehavior, connect } from '../store/programActions';
+import { connect } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 import { hasBlock, readBlock } from './blockDrag';
+import { CanvasToolbar } from './CanvasToolbar';
+import { addBehaviorStateInView, addStateInView, registerCanvasView } from './canvasView';
+import { edgeLanes } from './edgeRoute';
 import { StateNode, type StateNodeType } from './StateNode';
 import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
 
 const nodeTypes = { brioState: StateNode };
+/** Fitting never zooms past 100 %: node text stays its own size, never blown up. */
+const FIT = { padding: 0.08, maxZoom: 1 };
 const edgeTypes = { transition: TransitionEdge };
 const minimapColor = (n: { data: unknown }) => {
   const kind = (n.data as StateNodeType['data']).state.kind;
@@ -28,11 +34,25 @@ export function StateCanvas() {
   const [sizes, setSizes] = useState<Record<string, { width: number; height: number }>>({});
   const flow = useReactFlow();
   const loads = useProgramStore((s) => s.loads);
+  const [paneWidth, paneHeight] = [useStore((s) => s.width), useStore((s) => s.height)];
   useEffect(() => {
     // a newly opened program: fit it once React Flow has measured the new nodes
-    const t = setTimeout(() => void flow.fitView({ padding: 0.15, duration: 200 }), 60);
+    const t = setTimeout(() => void flow.fitView(FIT), 60);
     return () => clearTimeout(t);
   }, [loads, flow]);
+  useEffect(
+    () =>
+      registerCanvasView({
+        visible: () => {
+          const { x, y, zoom } = flow.getViewport();
+          return { x: -x / zoom, y: -y / zoom, width: paneWidth / zoom, height: paneHeight / zoom };
+        },
+        sizes: () => Object.fromEntries(flow.getNodes().flatMap((n) => (n.measured?.width && n.measured.height ? [[n.id, { width: n.measured.width, height: n.measured.height }]] : []))),
+        center: (r) => void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: flow.getZoom(), duration: 200 }),
+        fit: () => void flow.fitView({ ...FIT, duration: 200 }),
+      }),
+    [flow, paneWidth, paneHeight],
+  );
 
   const nodes: StateNodeType[] = useMemo(
     () =>
@@ -49,9 +69,9 @@ export function StateCanvas() {
     [program.states, dragging, selection, sizes],
   );
   const names = useMemo(() => Object.fromEntries(program.states.map((s) => [s.id, s.name])), [program.states]);
-  const edges: TransitionEdgeType[] = useMemo(
-    () =>
-      program.transitions.map((t) => ({
+  const edges: TransitionEdgeType[] = useMemo(() => {
+    const lanes = edgeLanes(program.transitions, transitionLabel);
+    return program.transitions.map((t) => ({
         id: t.id,
         source: t.from,
         target: t.to,
@@ -59,10 +79,9 @@ export function StateCanvas() {
         markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
         focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
         selected: selection?.kind === 'transition' && selection.transitionId === t.id,
-        data: { transition: t, fromName: names[t.from] ?? t.from, toName: names[t.to] ?? t.to },
-      })),
-    [program.transitions, selection, names],
-  );
+        data: { transition: t, fromName: names[t.from] ?? t.from, toName: names[t.to] ?? t.to, lane: lanes[t.id] },
+      }));
+  }, [program.transitions, selection, names]);
 
   const onNodesChange = (changes: NodeChange<StateNodeType>[]) => {
     const measured: Record<string, { width: number; height: number }> = {};
@@ -92,9 +111,10 @@ export function StateCanvas() {
     if (!block) return;
     e.preventDefault();
     const position = flow.screenToFlowPosition({ x: e.clientX, y: e.clientY });
-    if (block.type === 'behavior') addStateWithBehavior(block.kind, position);
+    // the new state is centred on the drop point, or moved to the nearest spot free of other states
+    if (block.type === 'behavior') addBehaviorStateInView(block.kind, position);
     else if (block.structure === 'group') useUiStore.getState().notify('Drop a group into a state.', 'error');
-    else addStateAt(block.structure, position);
+    else addStateInView(block.structure, position);
   };
 
   /** A focused state (React Flow's node wrapper): Enter selects it, F2 starts the inline rename. */
@@ -123,14 +143,15 @@ export function StateCanvas() {
         zoomOnDoubleClick={false}
         autoPanOnNodeFocus={false}
         fitView
-        fitViewOptions={{ padding: 0.15 }}
+        fitViewOptions={FIT}
         minZoom={0.2}
         proOptions={{ hideAttribution: true }}
         colorMode="dark"
       >
         <Background gap={24} />
         <MiniMap pannable zoomable ariaLabel="State machine minimap" nodeColor={minimapColor} style={{ width: 150, height: 96 }} bgColor="#151a24" maskColor="rgba(10, 12, 18, 0.55)" />
-        <Controls aria-label="Zoom and fit controls" />
+        <Controls aria-label="Zoom and fit controls" fitViewOptions={FIT} />
+        <CanvasToolbar />
       </ReactFlow>
     </div>
   );

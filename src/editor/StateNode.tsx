@@ -40,7 +40,8 @@ function InlineName({ state }: { state: ProgramState }) {
   return (
     <span
       className="state-name nodrag"
-      title="Double-click to rename"
+      title={state.name}
+      aria-description="Double-click to rename"
       onDoubleClick={() => (setText(state.name), setEditing(true))}
     >
       {state.name}

@@ -1,33 +1,42 @@
-// A transition on the canvas: an arrow with a label button saying its trigger and blend.
-import { BaseEdge, EdgeLabelRenderer, getBezierPath, type Edge, type EdgeProps } from '@xyflow/react';
+// A transition on the canvas: an arrow from border to border of its states (edgeRoute: transitions
+// between the same two states bent apart), with a label button saying its trigger and blend.
+import { BaseEdge, EdgeLabelRenderer, useInternalNode, type Edge, type EdgeProps, type InternalNode } from '@xyflow/react';
+import { estimateLabelWidth, LABEL_HEIGHT, transitionLabel, triggerLabel } from '../program/layout';
 import type { Transition } from '../program/types';
 import { useTimerRemaining } from '../store/playbackStore';
 import { useSelectionStore } from '../store/selectionStore';
+import { routeEdge, type Lane, type Rect } from './edgeRoute';
 
-export type TransitionEdgeType = Edge<{ transition: Transition; fromName: string; toName: string }, 'transition'>;
+export type TransitionEdgeType = Edge<{ transition: Transition; fromName: string; toName: string; lane: Lane }, 'transition'>;
 
-export function triggerLabel(t: Transition): string {
-  return t.trigger.type === 'event' ? `on “${t.trigger.label}”` : `after ${t.trigger.seconds} s`;
+function rectOf(node: InternalNode | undefined): Rect | null {
+  if (!node) return null;
+  const { x, y } = node.internals.positionAbsolute;
+  return { x, y, width: node.measured.width ?? 0, height: node.measured.height ?? 0 };
 }
 
-export function TransitionEdge({ id, sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition, markerEnd, data, selected }: EdgeProps<TransitionEdgeType>) {
-  const [path, labelX, labelY] = getBezierPath({ sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition });
+export function TransitionEdge({ id, source, target, markerEnd, data, selected }: EdgeProps<TransitionEdgeType>) {
+  const from = rectOf(useInternalNode(source));
+  const to = rectOf(useInternalNode(target));
   const select = useSelectionStore((s) => s.select);
   const remaining = useTimerRemaining(id);
-  if (!data) return null;
+  if (!data || !from || !to) return null;
   const t = data.transition;
+  const route = routeEdge(from, to, data.lane, { width: estimateLabelWidth(data.lane.widestLabel), height: LABEL_HEIGHT });
+  const spoken = `Transition ${data.fromName} to ${data.toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`;
   return (
     <>
-      <BaseEdge id={id} path={path} markerEnd={markerEnd} className={selected ? 'edge-selected' : undefined} />
+      <BaseEdge id={id} path={route.path} markerEnd={markerEnd} className={selected ? 'edge-selected' : undefined} />
       <EdgeLabelRenderer>
         <button
           type="button"
           className={`edge-label nodrag nopan trigger-${t.trigger.type}${selected ? ' selected' : ''}`}
-          style={{ transform: `translate(-50%, -50%) translate(${labelX}px, ${labelY}px)` }}
-          aria-label={`Transition ${data.fromName} to ${data.toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`}
+          style={{ transform: `translate(-50%, -50%) translate(${route.labelX}px, ${route.labelY}px)` }}
+          aria-label={spoken}
+          title={transitionLabel(t)}
           onClick={() => select({ kind: 'transition', transitionId: t.id })}
         >
-          {triggerLabel(t)}
+          <span className="edge-trigger">{triggerLabel(t)}</span>
           <span className="edge-blend"> · {t.blend} s</span>
           {remaining !== null && <span className="edge-countdown" data-testid={`countdown-${t.id}`}> · fires in {remaining.toFixed(1)} s</span>}
         </button>

@@ -31,7 +31,7 @@ export function PropertyFields({ property, inferred }: Props) {
       <header className="inspector-title">
         <span className="category-chip" style={{ background: style.color }} aria-hidden="true">{style.icon}</span>
         <div>
-          <h2>{behavior.label}</h2>
+          <h2 title={behavior.label}>{behavior.label}</h2>
           <p className="hint">{behavior.category} · {behavior.description}</p>
         </div>
       </header>

@@ -13,7 +13,7 @@ export function StateFields({ state, program }: { state: ProgramState; program: 
       <section className="inspector-section" aria-label={`State ${state.name}`}>
         <header className="inspector-title">
           <div>
-            <h2>{state.name}</h2>
+            <h2 title={state.name}>{state.name}</h2>
             <p className="hint">{KIND_LABEL[state.kind]}{state.kind === 'state' ? ` · ${state.items.length} item${state.items.length === 1 ? '' : 's'}` : ''}</p>
           </div>
         </header>

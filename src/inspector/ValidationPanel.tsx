@@ -30,10 +30,10 @@ export function ValidationPanel() {
       <ul>
         {issues.map((issue, i) => (
           <li key={i}>
-            <button type="button" className={`issue ${issue.severity}`} onClick={() => select(selectionFor(issue.target))}>
+            <button type="button" className={`issue ${issue.severity}`} title={issue.message} onClick={() => select(selectionFor(issue.target))}>
               <span className="issue-icon" aria-hidden="true">{issue.severity === 'error' ? '✖' : '▲'}</span>
               <span className="visually-hidden">{issue.severity}: </span>
-              {issue.message}
+              <span className="issue-text">{issue.message}</span>
             </button>
           </li>
         ))}

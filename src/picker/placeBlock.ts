@@ -1,20 +1,15 @@
 // Using a block without dragging (click or Enter): where it goes follows the selection.
 import type { Block } from '../editor/blockDrag';
+import { addStateInView } from '../editor/canvasView';
 import { findItem } from '../program/itemEdits';
-import { addBehaviorAt, addGroupAt, addStateAt } from '../store/programActions';
+import { addBehaviorAt, addGroupAt } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 
-/** A free spot right of the rightmost state. */
-function freeSpot(): { x: number; y: number } {
-  const states = useProgramStore.getState().program.states;
-  const x = Math.max(0, ...states.map((s) => s.position.x)) + 260;
-  return { x, y: 80 + (states.length % 3) * 60 };
-}
-
 export function placeBlock(block: Block): void {
-  if (block.type === 'structure' && block.structure !== 'group') return void addStateAt(block.structure, freeSpot());
+  // a state goes beside the selected state or in the middle of the view, free of others, and is shown
+  if (block.type === 'structure' && block.structure !== 'group') return void addStateInView(block.structure);
   const sel = useSelectionStore.getState().selection;
   const stateId = sel && sel.kind !== 'transition' ? sel.stateId : null;
   if (!stateId) return useUiStore.getState().notify('Select a state first (or drag the block onto one).', 'error');

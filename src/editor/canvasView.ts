@@ -1,0 +1,71 @@
+// The state canvas's view for the controls outside it (block picker, shortcuts, the canvas toolbar):
+// the mounted canvas registers what it shows; new states are placed in view and shown, the
+// automatic layout is applied and fitted.
+import { autoLayout, estimateStateSize, placeStates, type Point, type Size } from '../program/layout';
+import type { ProgramState, StateKind } from '../program/types';
+import { addStateAt, addStateWithBehavior } from '../store/programActions';
+import { useProgramStore } from '../store/programStore';
+import { useSelectionStore } from '../store/selectionStore';
+import type { ObjectiveKindName } from '../solver/types';
+import type { Rect } from './edgeRoute';
+import { contains, freeSpot, preferredCenter } from './placement';
+
+export type CanvasView = {
+  /** The part of the canvas on screen, in canvas coordinates. */
+  visible: () => Rect;
+  /** The measured size of each state on screen. */
+  sizes: () => Record<string, Size>;
+  /** Pans (zoom kept) so `rect` is in the middle of the view. */
+  center: (rect: Rect) => void;
+  fit: () => void;
+};
+
+let view: CanvasView | null = null;
+
+/** The canvas registers itself while mounted (returns the unregister). */
+export function registerCanvasView(v: CanvasView): () => void {
+  view = v;
+  return () => void (view === v && (view = null));
+}
+
+const rectOf = (s: ProgramState, sizes: Record<string, Size>): Rect => ({ ...s.position, ...(sizes[s.id] ?? estimateStateSize(s)) });
+
+/** A free spot for a new state: near `near` (its centre), else right of the selected state, else the middle of the view. */
+function spotFor(kind: StateKind, near?: Point): { at: Point; size: Size } {
+  const { states } = useProgramStore.getState().program;
+  const sizes = view?.sizes() ?? {};
+  const size = estimateStateSize({ id: '', name: '', kind, position: { x: 0, y: 0 }, items: [] });
+  const sel = useSelectionStore.getState().selection;
+  const selected = sel && sel.kind !== 'transition' ? states.find((s) => s.id === sel.stateId) : undefined;
+  const visible = view?.visible() ?? { x: 0, y: 0, width: 800, height: 600 };
+  const center = near ?? preferredCenter(visible, selected ? rectOf(selected, sizes) : null, size);
+  return { at: freeSpot(states.map((s) => rectOf(s, sizes)), size, center), size };
+}
+
+/** Brings a new state into view when it is not wholly on screen. */
+function reveal(at: Point, size: Size): void {
+  if (view && !contains(view.visible(), { ...at, ...size })) view.center({ ...at, ...size });
+}
+
+/** Adds a state (or Power On / Off) where the designer is looking, free of other states, and shows it. */
+export function addStateInView(kind: StateKind, near?: Point): string | null {
+  const { at, size } = spotFor(kind, near);
+  const id = addStateAt(kind, at);
+  if (id) reveal(at, size);
+  return id;
+}
+
+/** A behaviour dropped on empty canvas: a new state holding it, at the free spot nearest the drop. */
+export function addBehaviorStateInView(kind: ObjectiveKindName, near: Point): void {
+  const { at, size } = spotFor('state', near);
+  addStateWithBehavior(kind, at);
+  reveal(at, size);
+}
+
+/** The automatic layout (dagre), as one undoable edit, then the view fitted to it. */
+export function arrangeStates(): void {
+  const store = useProgramStore.getState();
+  const visible = view?.visible() ?? { x: 0, y: 0, width: 800, height: 600 };
+  const { positions } = autoLayout(store.program, view?.sizes() ?? {}, visible);
+  if (store.apply(placeStates(store.program, positions))) setTimeout(() => view?.fit(), 0);
+}

@@ -1,0 +1,64 @@
+import { describe, expect, it } from 'vitest';
+import type { Transition } from '../program/types';
+import { borderPoint, edgeLanes, laneSpacing, routeEdge, type Rect } from './edgeRoute';
+
+const tr = (id: string, from: string, to: string, label = 'x'): Transition => ({ id, from, to, trigger: { type: 'event', label }, blend: 1 });
+const label = { width: 150, height: 22 };
+/** Axis-aligned boxes of `size` centred on two points overlap? */
+const labelsOverlap = (a: { labelX: number; labelY: number }, b: { labelX: number; labelY: number }) =>
+  Math.abs(a.labelX - b.labelX) < label.width && Math.abs(a.labelY - b.labelY) < label.height;
+
+describe('edgeLanes', () => {
+  it('gives opposite transitions between the same states two lanes, others one', () => {
+    const lanes = edgeLanes([tr('a', 'idle', 'greet', 'person approaches'), tr('b', 'greet', 'idle'), tr('c', 'on', 'idle')], (t) => (t.trigger.type === 'event' ? t.trigger.label : ''));
+    expect(lanes.a).toEqual({ index: 0, count: 2, forward: false, widestLabel: 'person approaches' });
+    expect(lanes.b).toEqual({ index: 1, count: 2, forward: true, widestLabel: 'person approaches' });
+    expect(lanes.c).toMatchObject({ index: 0, count: 1 });
+  });
+});
+
+describe('borderPoint', () => {
+  const r: Rect = { x: 0, y: 0, width: 200, height: 100 };
+  it('leaves by the side facing the point', () => {
+    expect(borderPoint(r, { x: 500, y: 50 })).toEqual({ x: 200, y: 50 });
+    expect(borderPoint(r, { x: 100, y: -300 })).toEqual({ x: 100, y: 0 });
+    expect(borderPoint(r, { x: 100, y: 400 }, 2)).toEqual({ x: 100, y: 102 });
+    expect(borderPoint(r, { x: 100, y: 50 })).toEqual({ x: 100, y: 50 });
+  });
+});
+
+describe('laneSpacing', () => {
+  it('across a horizontal line a label height is enough, across a vertical one it takes the width', () => {
+    expect(laneSpacing({ x: 0, y: 1 }, label, 8)).toBe(30);
+    expect(laneSpacing({ x: 1, y: 0 }, label, 8)).toBe(158);
+    expect(laneSpacing({ x: Math.SQRT1_2, y: Math.SQRT1_2 }, label, 0)).toBeCloseTo(22 * Math.SQRT2);
+  });
+});
+
+describe('routeEdge', () => {
+  const idle: Rect = { x: 0, y: 0, width: 220, height: 140 };
+  const one = { index: 0, count: 1, forward: true, widestLabel: '' };
+
+  it('a lone transition is a straight line between the facing borders', () => {
+    const r = routeEdge(idle, { x: 400, y: 0, width: 220, height: 140 }, one, label);
+    expect(r.path).toBe('M 220,70 L 398,70');
+    expect([r.labelX, r.labelY]).toEqual([309, 70]);
+  });
+
+  it.each([
+    ['side by side', { x: 400, y: 20, width: 220, height: 180 }],
+    ['one above the other', { x: 40, y: 320, width: 220, height: 180 }],
+    ['diagonal', { x: 380, y: 300, width: 220, height: 180 }],
+  ])('opposite transitions (%s) bend to either side and their labels do not overlap', (_, greet) => {
+    const lanes = edgeLanes([tr('go', 'idle', 'greet'), tr('back', 'greet', 'idle')], () => '');
+    const go = routeEdge(idle, greet, lanes.go, label);
+    const back = routeEdge(greet, idle, lanes.back, label);
+    expect(go.path).toMatch(/ Q /);
+    expect(back.path).toMatch(/ Q /);
+    expect(labelsOverlap(go, back)).toBe(false);
+    // each still runs from its own source's border to its own target's border
+    const within = (p: { x: number; y: number }, r: Rect, gap: number) => p.x >= r.x - gap - 1e-9 && p.x <= r.x + r.width + gap + 1e-9 && p.y >= r.y - gap - 1e-9 && p.y <= r.y + r.height + gap + 1e-9;
+    expect(within(go.source, idle, 0) && within(go.target, greet, 2)).toBe(true);
+    expect(within(back.source, greet, 0) && within(back.target, idle, 2)).toBe(true);
+  });
+});

@@ -1,0 +1,45 @@
+import { describe, expect, it } from 'vitest';
+import { contains, freeSpot, overlaps, preferredCenter } from './placement';
+
+const size = { width: 200, height: 80 };
+
+describe('freeSpot', () => {
+  it('centres the box on the wanted point when it is free', () => {
+    expect(freeSpot([], size, { x: 500, y: 300 })).toEqual({ x: 400, y: 260 });
+  });
+
+  it('moves off a state it would cover, to a nearby spot that keeps the gap', () => {
+    const state = { x: 380, y: 240, width: 240, height: 160 };
+    const at = freeSpot([state], size, { x: 500, y: 300 }, 40);
+    expect(overlaps({ ...at, ...size }, state, 40)).toBe(false);
+    expect(Math.hypot(at.x - 400, at.y - 260)).toBeLessThan(400);
+  });
+
+  it('finds room among many states, never on one of them', () => {
+    const row = Array.from({ length: 12 }, (_, i) => ({ x: i * 260, y: 0, width: 240, height: 200 }));
+    for (let i = 0; i < 10; i++) {
+      const at = freeSpot(row, size, { x: 600, y: 100 });
+      expect(row.some((r) => overlaps({ ...at, ...size }, r, 40))).toBe(false);
+      expect(Math.abs(at.y - 60)).toBeLessThan(400);
+      row.push({ ...at, ...size });
+    }
+  });
+});
+
+describe('preferredCenter', () => {
+  const visible = { x: -100, y: 50, width: 800, height: 600 };
+  it('is right of the selected state, else the middle of the view', () => {
+    expect(preferredCenter(visible, null, size)).toEqual({ x: 300, y: 350 });
+    expect(preferredCenter(visible, { x: 0, y: 0, width: 220, height: 100 }, size, 60)).toEqual({ x: 380, y: 40 });
+  });
+});
+
+describe('overlaps / contains', () => {
+  it('tells rectangles apart by their gap', () => {
+    const a = { x: 0, y: 0, width: 100, height: 100 };
+    expect(overlaps(a, { x: 120, y: 0, width: 10, height: 10 })).toBe(false);
+    expect(overlaps(a, { x: 120, y: 0, width: 10, height: 10 }, 30)).toBe(true);
+    expect(contains(a, { x: 10, y: 10, width: 20, height: 20 })).toBe(true);
+    expect(contains(a, { x: 90, y: 10, width: 20, height: 20 })).toBe(false);
+  });
+});

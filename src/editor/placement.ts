@@ -1,0 +1,42 @@
+// Where a new state goes on the canvas: the free spot nearest to where the designer is looking.
+// Pure (canvas coordinates; rectangles are top-left + size).
+import type { Point, Size } from '../program/layout';
+import type { Rect } from './edgeRoute';
+
+/** True when `a` and `b` overlap once `a` is grown by `gap` on every side. */
+export function overlaps(a: Rect, b: Rect, gap = 0): boolean {
+  return a.x - gap < b.x + b.width && b.x < a.x + a.width + gap && a.y - gap < b.y + b.height && b.y < a.y + a.height + gap;
+}
+
+/**
+ * The top-left corner, nearest to putting the box's centre on `center`, where a box of `size` keeps
+ * `gap` px from every rectangle of `occupied`. Searched on a `step` px grid, ring after ring.
+ */
+export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, step = 20): Point {
+  const origin = { x: Math.round(center.x - size.width / 2), y: Math.round(center.y - size.height / 2) };
+  const free = (p: Point) => !occupied.some((r) => overlaps({ ...p, ...size }, r, gap));
+  if (free(origin)) return origin;
+  for (let ring = 1; ring < 400; ring++) {
+    let best: Point | null = null;
+    let bestDistance = Infinity;
+    for (let i = -ring; i <= ring; i++) {
+      for (const [dx, dy] of [[i, -ring], [i, ring], [-ring, i], [ring, i]]) {
+        const p = { x: origin.x + dx * step, y: origin.y + dy * step };
+        const d = Math.hypot(dx, dy);
+        if (d < bestDistance && free(p)) (best = p), (bestDistance = d);
+      }
+    }
+    if (best) return best;
+  }
+  return origin;
+}
+
+/** Where a new state is meant to go: right of the selected state when there is one, else the middle of the view. */
+export function preferredCenter(visible: Rect, selected: Rect | null, size: Size, gap = 60): Point {
+  if (selected) return { x: selected.x + selected.width + gap + size.width / 2, y: selected.y + size.height / 2 };
+  return { x: visible.x + visible.width / 2, y: visible.y + visible.height / 2 };
+}
+
+/** True when `inner` lies wholly inside `outer`. */
+export const contains = (outer: Rect, inner: Rect) =>
+  inner.x >= outer.x && inner.y >= outer.y && inner.x + inner.width <= outer.x + outer.width && inner.y + inner.height <= outer.y + outer.height;
