@@ -1,6 +1,11 @@
 // Page object for the editor (block picker, state canvas, inspector, top bar), by accessible names.
 import { expect, type Locator, type Page } from '@playwright/test';
 
+export type Box = { name: string; x: number; y: number; width: number; height: number };
+
+/** Two on-screen boxes overlap (touching edges do not count). */
+export const boxesOverlap = (a: Box, b: Box) => a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+
 export class EditorPage {
   constructor(readonly page: Page) {}
 
@@ -28,6 +33,38 @@ export class EditorPage {
   /** A state node on the canvas ("State Wave", "Power On Power On"). */
   state(name: string): Locator {
     return this.canvas().getByRole('group', { name: new RegExp(`^(State|Power On|Power Off) ${name}$`) });
+  }
+
+  /** The canvas's zoom (React Flow's viewport scale). */
+  zoom(): Promise<number> {
+    return this.canvas().locator('.react-flow__viewport').evaluate((el) => new DOMMatrixReadOnly(getComputedStyle(el).transform).a);
+  }
+
+  /** Waits until the view stops moving (fit and pan animations done). */
+  async settle() {
+    const viewport = this.canvas().locator('.react-flow__viewport');
+    let last = '';
+    await expect.poll(async () => {
+      const now = await viewport.evaluate((el) => getComputedStyle(el).transform);
+      const still = now === last;
+      last = now;
+      return still;
+    }, { intervals: [150, 150, 150, 250, 250, 500] }).toBe(true);
+  }
+
+  /** On-screen boxes of the state nodes and of the transition labels. */
+  boxes(): Promise<{ nodes: Box[]; labels: Box[]; pane: Box }> {
+    return this.canvas().evaluate((root) => {
+      const box = (el: Element, name: string) => {
+        const r = el.getBoundingClientRect();
+        return { name, x: r.x, y: r.y, width: r.width, height: r.height };
+      };
+      return {
+        nodes: [...root.querySelectorAll('.react-flow__node')].map((n) => box(n, n.getAttribute('aria-label') ?? '')),
+        labels: [...root.querySelectorAll('.edge-label')].map((n) => box(n, n.getAttribute('aria-label') ?? '')),
+        pane: box(root, 'pane'),
+      };
+    });
   }
 
   async screenshot(name: string) {

@@ -40,7 +40,7 @@ export function App() {
             {
               id: 'sim',
               label: 'simulator',
-              initial: 4,
+              initial: 3.4,
               min: 260,
               node: (
                 <div className="sim-column">
@@ -53,9 +53,9 @@ export function App() {
                 </div>
               ),
             },
-            { id: 'picker', label: 'block picker', initial: 1.6, min: 180, node: <BlockPicker /> },
-            { id: 'canvas', label: 'state canvas', initial: 4.4, min: 320, node: <ReactFlowProvider><StateCanvas /></ReactFlowProvider> },
-            { id: 'inspector', label: 'inspector', initial: 2.4, min: 250, node: <Inspector /> },
+            { id: 'picker', label: 'block picker', initial: 1.5, min: 160, node: <BlockPicker /> },
+            { id: 'canvas', label: 'state canvas', initial: 5, min: 320, node: <ReactFlowProvider><StateCanvas /></ReactFlowProvider> },
+            { id: 'inspector', label: 'inspector', initial: 2.3, min: 230, node: <Inspector /> },
           ]}
         />
       </main>

@@ -29,7 +29,7 @@ export function GroupRow({ group, stateId, index, weights }: Props) {
         }}
         {...dropTarget({ stateId, groupId: group.id }, setOverInto)}
       >
-        <span aria-hidden="true">▣</span> {group.name} <span className={`priority priority-${group.priority}`}>{group.priority}</span>
+        <span aria-hidden="true">▣</span> <span className="group-name" title={group.name}>{group.name}</span> <span className={`priority priority-${group.priority}`}>{group.priority}</span>
       </button>
       <ul className="group-items">
         {group.items.length === 0 && <li className="hint drop-hint">Drop properties here</li>}

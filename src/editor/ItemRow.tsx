@@ -36,6 +36,7 @@ export function ItemRow({ property, stateId, groupId, index, weight }: Props) {
         aria-pressed={selected}
         aria-label={`${property.name}, ${BEHAVIORS[property.behavior.kind].label}${on ? ` on ${on}` : ''}, ${weightText(property, weight)}`}
         aria-keyshortcuts="Alt+ArrowUp Alt+ArrowDown"
+        title={on ? `${property.name} · ${on}` : property.name}
         onDragStart={(e) => (e.stopPropagation(), writeItem(e, property.id))}
         onClick={(e) => (e.stopPropagation(), select({ kind: 'item', stateId, itemId: property.id }))}
         onKeyDown={(e) => {

@@ -1,6 +1,6 @@
 // The state-machine canvas (React Flow), driven by the program store: states as nodes, transitions
 // as edges. Drag between handles to connect, drop blocks from the picker, move states.
-import { Background, Controls, MarkerType, MiniMap, ReactFlow, useReactFlow, useStore, type Connection, type NodeChange } from '@xyflow/react';
+import { Background, Controls, MarkerType, ReactFlow, useReactFlow, useStore, type Connection, type FitViewOptions, type NodeChange } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { useEffect, useMemo, useState } from 'react';
 import { transitionLabel } from '../program/layout';
@@ -10,20 +10,17 @@ import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 import { hasBlock, readBlock } from './blockDrag';
-import { CanvasToolbar } from './CanvasToolbar';
+import { ArrangeButton } from './ArrangeButton';
 import { addBehaviorStateInView, addStateInView, registerCanvasView } from './canvasView';
 import { edgeLanes } from './edgeRoute';
+import { OverviewMap } from './OverviewMap';
 import { StateNode, type StateNodeType } from './StateNode';
 import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
 
 const nodeTypes = { brioState: StateNode };
-/** Fitting never zooms past 100 %: node text stays its own size, never blown up. */
-const FIT = { padding: 0.08, maxZoom: 1 };
+/** Fitting never zooms past 100 % (node text at its own size) and keeps clear of the zoom bar at the bottom. */
+const FIT: FitViewOptions = { padding: { top: '16px', left: '16px', right: '16px', bottom: '52px' }, maxZoom: 1 };
 const edgeTypes = { transition: TransitionEdge };
-const minimapColor = (n: { data: unknown }) => {
-  const kind = (n.data as StateNodeType['data']).state.kind;
-  return kind === 'powerOn' ? '#22c55e' : kind === 'powerOff' ? '#ef4444' : '#f59e0b';
-};
 
 export function StateCanvas() {
   const program = useProgramStore((s) => s.program);
@@ -149,9 +146,10 @@ export function StateCanvas() {
         colorMode="dark"
       >
         <Background gap={24} />
-        <MiniMap pannable zoomable ariaLabel="State machine minimap" nodeColor={minimapColor} style={{ width: 150, height: 96 }} bgColor="#151a24" maskColor="rgba(10, 12, 18, 0.55)" />
-        <Controls aria-label="Zoom and fit controls" fitViewOptions={FIT} />
-        <CanvasToolbar />
+        <OverviewMap />
+        <Controls aria-label="Zoom and fit controls" orientation="horizontal" fitViewOptions={FIT}>
+          <ArrangeButton />
+        </Controls>
       </ReactFlow>
     </div>
   );

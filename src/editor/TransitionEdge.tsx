@@ -6,6 +6,7 @@ import type { Transition } from '../program/types';
 import { useTimerRemaining } from '../store/playbackStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { routeEdge, type Lane, type Rect } from './edgeRoute';
+import { useOtherStateRects } from './useStateRects';
 
 export type TransitionEdgeType = Edge<{ transition: Transition; fromName: string; toName: string; lane: Lane }, 'transition'>;
 
@@ -18,11 +19,12 @@ function rectOf(node: InternalNode | undefined): Rect | null {
 export function TransitionEdge({ id, source, target, markerEnd, data, selected }: EdgeProps<TransitionEdgeType>) {
   const from = rectOf(useInternalNode(source));
   const to = rectOf(useInternalNode(target));
+  const others = useOtherStateRects(source, target);
   const select = useSelectionStore((s) => s.select);
   const remaining = useTimerRemaining(id);
   if (!data || !from || !to) return null;
   const t = data.transition;
-  const route = routeEdge(from, to, data.lane, { width: estimateLabelWidth(data.lane.widestLabel), height: LABEL_HEIGHT });
+  const route = routeEdge(from, to, data.lane, { width: estimateLabelWidth(data.lane.widestLabel), height: LABEL_HEIGHT }, others);
   const spoken = `Transition ${data.fromName} to ${data.toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`;
   return (
     <>

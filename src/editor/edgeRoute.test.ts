@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Transition } from '../program/types';
-import { borderPoint, edgeLanes, laneSpacing, routeEdge, type Rect } from './edgeRoute';
+import { borderPoint, edgeLanes, labelStep, routeEdge, type Rect } from './edgeRoute';
 
 const tr = (id: string, from: string, to: string, label = 'x'): Transition => ({ id, from, to, trigger: { type: 'event', label }, blend: 1 });
 const label = { width: 150, height: 22 };
@@ -27,11 +27,11 @@ describe('borderPoint', () => {
   });
 });
 
-describe('laneSpacing', () => {
-  it('across a horizontal line a label height is enough, across a vertical one it takes the width', () => {
-    expect(laneSpacing({ x: 0, y: 1 }, label, 8)).toBe(30);
-    expect(laneSpacing({ x: 1, y: 0 }, label, 8)).toBe(158);
-    expect(laneSpacing({ x: Math.SQRT1_2, y: Math.SQRT1_2 }, label, 0)).toBeCloseTo(22 * Math.SQRT2);
+describe('labelStep', () => {
+  it('is 0 across a horizontal line (the lanes are apart already), a label height along a vertical one', () => {
+    expect(labelStep({ x: 1, y: 0 }, { x: 0, y: 1 }, label, 30, 6)).toBe(0);
+    expect(Math.abs(labelStep({ x: 0, y: 1 }, { x: -1, y: 0 }, label, 30, 6))).toBe(28);
+    expect(Math.abs(labelStep({ x: Math.SQRT1_2, y: Math.SQRT1_2 }, { x: -Math.SQRT1_2, y: Math.SQRT1_2 }, label, 30, 6))).toBeCloseTo((28 - 30 * Math.SQRT1_2) / Math.SQRT1_2);
   });
 });
 
@@ -49,6 +49,9 @@ describe('routeEdge', () => {
     ['side by side', { x: 400, y: 20, width: 220, height: 180 }],
     ['one above the other', { x: 40, y: 320, width: 220, height: 180 }],
     ['diagonal', { x: 380, y: 300, width: 220, height: 180 }],
+    ['steep', { x: 100, y: 240, width: 260, height: 200 }],
+    ['close together', { x: 0, y: 200, width: 220, height: 180 }],
+    ['wide apart, shallow', { x: 900, y: 120, width: 220, height: 180 }],
   ])('opposite transitions (%s) bend to either side and their labels do not overlap', (_, greet) => {
     const lanes = edgeLanes([tr('go', 'idle', 'greet'), tr('back', 'greet', 'idle')], () => '');
     const go = routeEdge(idle, greet, lanes.go, label);
@@ -60,5 +63,25 @@ describe('routeEdge', () => {
     const within = (p: { x: number; y: number }, r: Rect, gap: number) => p.x >= r.x - gap - 1e-9 && p.x <= r.x + r.width + gap + 1e-9 && p.y >= r.y - gap - 1e-9 && p.y <= r.y + r.height + gap + 1e-9;
     expect(within(go.source, idle, 0) && within(go.target, greet, 2)).toBe(true);
     expect(within(back.source, greet, 0) && within(back.target, idle, 2)).toBe(true);
+  });
+});
+
+describe('routeEdge around other states', () => {
+  const top: Rect = { x: 0, y: 0, width: 220, height: 140 };
+  const middle: Rect = { x: 0, y: 240, width: 220, height: 140 };
+  const bottom: Rect = { x: 0, y: 480, width: 220, height: 140 };
+  const one = { index: 0, count: 1, forward: true, widestLabel: '' };
+
+  it('a transition that would run through another state bends round it', () => {
+    const plain = routeEdge(bottom, top, one, label);
+    expect(plain.path).toMatch(/ L /);
+    const round = routeEdge(bottom, top, one, label, [middle]);
+    expect(round.path).toMatch(/ Q /);
+    // its label is beside the state in the way, not on it
+    expect(round.labelX < middle.x || round.labelX > middle.x + middle.width).toBe(true);
+  });
+
+  it('stays straight when nothing is in the way', () => {
+    expect(routeEdge(top, middle, one, label, [bottom]).path).toMatch(/ L /);
   });
 });

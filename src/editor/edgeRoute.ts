@@ -46,42 +46,89 @@ export function borderPoint(r: Rect, p: Point, gap = 0): Point {
   return { x: c.x + dx * s, y: c.y + dy * s };
 }
 
+/** Px between the middles of neighbouring lanes' curves, across the line joining their states. */
+export const LANE_GAP = 30;
+
 /**
- * The distance between neighbouring lanes, measured across the line joining the two states, so that
- * two labels of `label` size centred one lane apart do not overlap (plus a margin): across a
- * horizontal line a label's height is enough, across a vertical one it takes its width.
+ * How far apart along the line joining two states (`dir`, unit; `normal` across it) the labels of
+ * neighbouring lanes go, so that two labels of `label` size, `across` px apart across the line, do
+ * not overlap (with `margin`): 0 across a horizontal line (the lanes are far enough apart already);
+ * across a steep one the labels step along it, one above the other. Signed in the pair's frame.
  */
-export function laneSpacing(normal: Point, label: { width: number; height: number }, margin = 8): number {
-  const byX = Math.abs(normal.x) < 1e-6 ? Infinity : label.width / Math.abs(normal.x);
-  const byY = Math.abs(normal.y) < 1e-6 ? Infinity : label.height / Math.abs(normal.y);
-  return Math.min(byX, byY) + margin;
+export function labelStep(dir: Point, normal: Point, label: { width: number; height: number }, across = LANE_GAP, margin = 6): number {
+  const needX = label.width + margin;
+  const needY = label.height + margin;
+  if (Math.abs(across * normal.x) >= needX || Math.abs(across * normal.y) >= needY) return 0;
+  const byY = Math.abs(dir.y) < 1e-6 ? Infinity : (needY - Math.abs(across * normal.y)) / Math.abs(dir.y);
+  const byX = Math.abs(dir.x) < 1e-6 ? Infinity : (needX - Math.abs(across * normal.x)) / Math.abs(dir.x);
+  // step the way that adds to the separation the lanes already have
+  return byY <= byX ? byY * (normal.y * dir.y < 0 ? -1 : 1) : byX * (normal.x * dir.x < 0 ? -1 : 1);
 }
 
 export type Route = { path: string; labelX: number; labelY: number; source: Point; target: Point };
 
+const dot = (a: Point, b: Point) => a.x * b.x + a.y * b.y;
+
+const bezier = (s: Point, c: Point, e: Point, t: number): Point => {
+  const u = 1 - t;
+  return { x: u * u * s.x + 2 * u * t * c.x + t * t * e.x, y: u * u * s.y + 2 * u * t * c.y + t * t * e.y };
+};
+
+/** True when the curve (straight when `control` is null) passes through one of `obstacles` (grown by `gap`). */
+function crosses(source: Point, control: Point | null, target: Point, obstacles: Rect[], gap = 6): boolean {
+  const c = control ?? { x: (source.x + target.x) / 2, y: (source.y + target.y) / 2 };
+  for (let i = 1; i < 24; i++) {
+    const p = bezier(source, c, target, i / 24);
+    if (obstacles.some((r) => p.x > r.x - gap && p.x < r.x + r.width + gap && p.y > r.y - gap && p.y < r.y + r.height + gap)) return true;
+  }
+  return false;
+}
+
+/** Extra bends tried, in px off the line, when the plain route runs through another state. */
+const DETOURS = [1, -1, 2, -2, 3, -3, 4, -4, 6, -6, 8, -8].map((k) => k * 40);
+
 /**
  * The route of one transition from `from` to `to`. With one lane it is a straight line between the
- * facing borders; with more, a quadratic curve whose middle sits `offset` px off that line (its
- * control point twice as far), lanes centred on the line.
+ * facing borders, its label in the middle; with more, a quadratic curve whose middle sits its lane's
+ * offset off that line (control point twice as far), lanes centred on the line, each label on its
+ * curve, stepped along the line as `labelStep` says. When that runs through one of `obstacles` (the
+ * other states), it bends further out, the nearest way round that clears them.
  */
-export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: number; height: number }): Route {
+export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: number; height: number }, obstacles: Rect[] = []): Route {
   const a = center(from);
   const b = center(to);
   // the pair's own frame, so both directions agree which side is which
   const [p, q] = lane.forward ? [a, b] : [b, a];
   const len = Math.hypot(q.x - p.x, q.y - p.y) || 1;
-  const normal = { x: -(q.y - p.y) / len, y: (q.x - p.x) / len };
-  const offset = lane.count > 1 ? (lane.index - (lane.count - 1) / 2) * laneSpacing(normal, label) : 0;
+  const dir = { x: (q.x - p.x) / len, y: (q.y - p.y) / len };
+  const normal = { x: -dir.y, y: dir.x };
+  const k = lane.count > 1 ? lane.index - (lane.count - 1) / 2 : 0;
   const mid = { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
-  const control = { x: mid.x + normal.x * offset * 2, y: mid.y + normal.y * offset * 2 };
-  const aim = offset === 0 ? [b, a] : [control, control];
-  const source = borderPoint(from, aim[0]);
-  const target = borderPoint(to, aim[1], 2); // 2 px short, so the arrow head touches the border
-  if (offset === 0) {
-    return { path: `M ${source.x},${source.y} L ${target.x},${target.y}`, labelX: (source.x + target.x) / 2, labelY: (source.y + target.y) / 2, source, target };
+  const shape = (offset: number) => {
+    if (offset === 0) return { source: borderPoint(from, b), control: null, target: borderPoint(to, a, 2) }; // 2 px short: the arrow head touches the border
+    const control = { x: mid.x + normal.x * offset * 2, y: mid.y + normal.y * offset * 2 };
+    return { source: borderPoint(from, control), control, target: borderPoint(to, control, 2) };
+  };
+  let offset = k * LANE_GAP;
+  let route = shape(offset);
+  if (obstacles.length > 0 && crosses(route.source, route.control, route.target, obstacles)) {
+    for (const extra of DETOURS) {
+      // lanes of a pair detour together, on their own side when they have one
+      const candidate = shape(offset + (k < 0 ? -extra : extra));
+      if (!crosses(candidate.source, candidate.control, candidate.target, obstacles)) {
+        (offset = offset + (k < 0 ? -extra : extra)), (route = candidate);
+        break;
+      }
+    }
   }
-  // the curve's middle (t = ½) is where the label goes
-  const labelX = 0.25 * source.x + 0.5 * control.x + 0.25 * target.x;
-  const labelY = 0.25 * source.y + 0.5 * control.y + 0.25 * target.y;
-  return { path: `M ${source.x},${source.y} Q ${control.x},${control.y} ${target.x},${target.y}`, labelX, labelY, source, target };
+  const { source, control, target } = route;
+  if (!control) return { path: `M ${source.x},${source.y} L ${target.x},${target.y}`, labelX: (source.x + target.x) / 2, labelY: (source.y + target.y) / 2, source, target };
+  // the label where the curve is k steps along the line from the middle of the gap between the two
+  // states (the curve's along-line coordinate is linear in t: its control point sits over the middle)
+  const along = (pt: Point) => dot({ x: pt.x - mid.x, y: pt.y - mid.y }, dir);
+  const [s0, s1] = [along(source), along(target)];
+  const want = k * labelStep(dir, normal, label);
+  const t = Math.min(0.85, Math.max(0.15, s1 === s0 ? 0.5 : 0.5 + want / (s1 - s0)));
+  const at = bezier(source, control, target, t);
+  return { path: `M ${source.x},${source.y} Q ${control.x},${control.y} ${target.x},${target.y}`, labelX: at.x, labelY: at.y, source, target };
 }

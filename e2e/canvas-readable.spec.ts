@@ -1,0 +1,85 @@
+// Issue 9, point 3: a canvas a designer can read. The examples open fitted with node text at least
+// 11 px on screen at 1440×860, no two transition labels overlap (Idle ⇄ Greeting are bent apart) nor
+// sit on a state, and "Arrange" lays a program out automatically as one undoable edit. Saves the
+// canvases as screenshots (into docs/ with BRIO_DOCS_SCREENSHOTS=1).
+import { readFileSync } from 'node:fs';
+import { expect, test } from './test';
+import { boxesOverlap, EditorPage, type Box } from './pages/EditorPage';
+
+test.use({ viewport: { width: 1440, height: 860 } });
+
+const EXAMPLES = [
+  { title: 'Kiosk (Pepper)', first: 'Idle', shot: 'kiosk-canvas' },
+  { title: 'Cobot keyframes (Panda)', first: 'Above pick', shot: 'cobot-canvas' },
+];
+const shotPath = (name: string) => (process.env.BRIO_DOCS_SCREENSHOTS === '1' ? `docs/${name}.png` : `test-results/screenshots/${name}.png`);
+
+const overlapping = (boxes: Box[], others: Box[] = boxes) =>
+  boxes.flatMap((a, i) => others.filter((b, j) => (boxes === others ? j > i : true) && boxesOverlap(a, b)).map((b) => `${a.name} ⟷ ${b.name}`));
+
+for (const example of EXAMPLES) {
+  test(`${example.title} opens fitted, node text ≥ 11 px, labels apart`, async ({ page }) => {
+    const editor = new EditorPage(page);
+    await editor.open();
+    await editor.fileMenu(`Example: ${example.title}`);
+    await expect(editor.state(example.first)).toBeVisible();
+    await editor.settle();
+
+    // every piece of text in a state, at its on-screen size
+    const sizes = await editor.canvas().locator('.state-node').evaluateAll((nodes) => {
+      const zoom = new DOMMatrixReadOnly(getComputedStyle(document.querySelector('.react-flow__viewport')!).transform).a;
+      return nodes.flatMap((n) =>
+        [...n.querySelectorAll('.state-name, .item-name, .group-name, .item-weight, .priority, .state-summary')].map((el) => ({ text: el.textContent, px: parseFloat(getComputedStyle(el).fontSize) * zoom })),
+      );
+    });
+    expect(sizes.length).toBeGreaterThan(6);
+    for (const s of sizes) expect(s.px, `“${s.text}” on screen`).toBeGreaterThanOrEqual(11);
+
+    const { nodes, labels, pane } = await editor.boxes();
+    // all of it in view
+    for (const b of [...nodes, ...labels]) {
+      expect(b.x, b.name).toBeGreaterThanOrEqual(pane.x);
+      expect(b.y, b.name).toBeGreaterThanOrEqual(pane.y);
+      expect(b.x + b.width, b.name).toBeLessThanOrEqual(pane.x + pane.width);
+      expect(b.y + b.height, b.name).toBeLessThanOrEqual(pane.y + pane.height);
+    }
+    expect(labels.length).toBeGreaterThanOrEqual(4);
+    expect(overlapping(labels), 'labels on labels').toEqual([]);
+    expect(overlapping(labels, nodes), 'labels on states').toEqual([]);
+    expect(overlapping(nodes), 'states on states').toEqual([]);
+    await editor.canvas().screenshot({ path: shotPath(example.shot) });
+  });
+}
+
+test('Arrange lays out a tangled program in one undoable step (button and Shift+L)', async ({ page }) => {
+  const editor = new EditorPage(page);
+  await editor.open();
+  // the Kiosk with every state piled on one spot
+  const kiosk = JSON.parse(readFileSync('public/examples/kiosk.brio.json', 'utf8'));
+  kiosk.name = 'Piled up';
+  kiosk.states = kiosk.states.map((s: { position: unknown }) => ({ ...s, position: { x: 100, y: 100 } }));
+  await page.getByLabel('Import a program file').setInputFiles({ name: 'piled.brio.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(kiosk)) });
+  await expect(editor.state('Greeting')).toBeVisible();
+  await editor.settle();
+  expect(overlapping((await editor.boxes()).nodes).length).toBeGreaterThan(0);
+
+  const arrange = editor.canvas().getByRole('button', { name: 'Arrange states' });
+  await expect(arrange).toHaveAttribute('aria-keyshortcuts', 'Shift+L');
+  await arrange.click();
+  await editor.settle();
+  const after = await editor.boxes();
+  expect(overlapping(after.nodes)).toEqual([]);
+  expect(overlapping(after.labels)).toEqual([]);
+  const positions = (p: unknown) => (p as { states: { position: unknown }[] }).states.map((s) => s.position);
+  await expect.poll(async () => new Set(positions(await editor.autosaved()).map((p) => JSON.stringify(p))).size).toBe(4);
+
+  // one undo step back to the pile
+  await page.getByRole('button', { name: 'Undo' }).click();
+  await expect.poll(async () => new Set(positions(await editor.autosaved()).map((p) => JSON.stringify(p))).size).toBe(1);
+
+  // the shortcut does the same, from anywhere but a text field
+  await editor.canvas().click({ position: { x: 30, y: 200 } });
+  await page.keyboard.press('Shift+L');
+  await expect.poll(async () => new Set(positions(await editor.autosaved()).map((p) => JSON.stringify(p))).size).toBe(4);
+  await expect(page.getByRole('button', { name: 'Redo' })).toBeDisabled();
+});
