@@ -28,26 +28,26 @@ test('states added with the State block (click and Enter) land in view, free of 
   await expect(editor.state('Greeting')).toBeVisible();
   await editor.settle();
 
-  // nothing selected: the middle of the view
-  await editor.canvas().locator('.react-flow__pane').click({ position: { x: 20, y: 20 } });
-  await editor.block('State').click();
-  await expectInViewAndApart(editor, 'State');
-
-  // with the keyboard, again and again: each one on screen, none on another
-  for (let i = 2; i <= 6; i++) {
-    await editor.canvas().locator('.react-flow__pane').click({ position: { x: 20, y: 20 } });
-    await editor.block('State').focus();
-    await page.keyboard.press('Enter');
-    await expectInViewAndApart(editor, `State ${i}`);
-  }
-
   // a selected state: the new one goes beside it
   await editor.state('Idle').click();
   const idle = (await editor.boxes()).nodes.find((n) => n.name.startsWith('Idle ('))!;
   await editor.block('State').click();
-  const added = await expectInViewAndApart(editor, 'State 7');
+  const beside = await expectInViewAndApart(editor, 'State');
   const zoom = await editor.zoom();
-  expect(Math.hypot(added.x - idle.x, added.y - idle.y) / zoom, 'canvas px from Idle').toBeLessThan(700);
+  expect(Math.hypot(beside.x - idle.x, beside.y - idle.y) / zoom, 'canvas px from Idle').toBeLessThan(700);
+
+  // nothing selected: the middle of the view, with the mouse or the keyboard, again and again:
+  // each one on screen, none on another
+  for (let i = 2; i <= 7; i++) {
+    await page.keyboard.press('Escape'); // clears the selection
+    await expect(editor.inspector()).toContainText('Select a state');
+    if (i % 2) await editor.block('State').click();
+    else {
+      await editor.block('State').focus();
+      await page.keyboard.press('Enter');
+    }
+    await expectInViewAndApart(editor, `State ${i}`);
+  }
   expect(stateNames(await editor.autosaved())).toContain('State 7');
 });
 

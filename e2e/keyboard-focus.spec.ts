@@ -37,7 +37,7 @@ test('a state reached with Tab shows a visible focus ring', async ({ page }) => 
   await editor.open();
   await editor.fileMenu('Example: Kiosk (Pepper)');
   await expect(editor.state('Idle')).toBeVisible();
-  await page.getByRole('textbox', { name: 'Search blocks' }).focus();
+  await page.getByRole('searchbox', { name: 'Search blocks' }).focus();
   let onNode = false;
   for (let i = 0; i < 120 && !onNode; i++) {
     await page.keyboard.press('Tab');
