@@ -1,10 +1,13 @@
 // Issue 9, point 3: a canvas a designer can read. The examples open fitted with node text at least
 // 11 px on screen at 1440×860, no two transition labels overlap (Idle ⇄ Greeting are bent apart) nor
 // sit on a state, and "Arrange" lays a program out automatically as one undoable edit. Saves the
-// canvases as screenshots (into docs/ with BRIO_DOCS_SCREENSHOTS=1).
+// canvases and the studio (the README's) as screenshots: into docs/ with BRIO_DOCS_SCREENSHOTS=1,
+// else test-results/screenshots/.
 import { readFileSync } from 'node:fs';
+import type { Page } from '@playwright/test';
 import { expect, test } from './test';
 import { boxesOverlap, EditorPage, type Box } from './pages/EditorPage';
+import { StudioPage } from './pages/StudioPage';
 
 test.use({ viewport: { width: 1440, height: 860 } });
 
@@ -13,6 +16,12 @@ const EXAMPLES = [
   { title: 'Cobot keyframes (Panda)', first: 'Above pick', shot: 'cobot-canvas' },
 ];
 const shotPath = (name: string) => (process.env.BRIO_DOCS_SCREENSHOTS === '1' ? `docs/${name}.png` : `test-results/screenshots/${name}.png`);
+
+/** The "Opened the … example." notice would sit on the canvas in a screenshot. */
+async function dismissNotice(page: Page) {
+  const dismiss = page.getByRole('button', { name: 'Dismiss notice' });
+  if (await dismiss.isVisible()) await dismiss.click();
+}
 
 const overlapping = (boxes: Box[], others: Box[] = boxes) =>
   boxes.flatMap((a, i) => others.filter((b, j) => (boxes === others ? j > i : true) && boxesOverlap(a, b)).map((b) => `${a.name} ⟷ ${b.name}`));
@@ -47,6 +56,7 @@ for (const example of EXAMPLES) {
     expect(overlapping(labels), 'labels on labels').toEqual([]);
     expect(overlapping(labels, nodes), 'labels on states').toEqual([]);
     expect(overlapping(nodes), 'states on states').toEqual([]);
+    await dismissNotice(page);
     await editor.canvas().screenshot({ path: shotPath(example.shot) });
   });
 }
@@ -82,4 +92,19 @@ test('Arrange lays out a tangled program in one undoable step (button and Shift+
   await page.keyboard.press('Shift+L');
   await expect.poll(async () => new Set(positions(await editor.autosaved()).map((p) => JSON.stringify(p))).size).toBe(4);
   await expect(page.getByRole('button', { name: 'Redo' })).toBeDisabled();
+});
+
+test('the studio with the Cobot example (the README screenshot)', async ({ page }) => {
+  const editor = new EditorPage(page);
+  const studio = new StudioPage(page);
+  await studio.open();
+  await editor.fileMenu('Example: Cobot keyframes (Panda)');
+  await expect(editor.state('Above pick')).toBeVisible();
+  await studio.waitForMeshes();
+  await editor.state('Above pick').getByRole('button', { name: /^Gripper position/ }).click();
+  await expect(editor.inspector().getByRole('heading', { name: 'Position Match' })).toBeVisible();
+  await dismissNotice(page);
+  await studio.waitForFrames(60);
+  await editor.settle();
+  await page.screenshot({ path: shotPath('screenshot') });
 });
