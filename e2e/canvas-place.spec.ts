@@ -22,6 +22,7 @@ async function expectInViewAndApart(editor: EditorPage, name: string) {
 }
 
 test('states added with the State block (click and Enter) land in view, free of the others', async ({ page }) => {
+  test.setTimeout(120_000); // seven additions, each waiting for the view to settle
   const editor = new EditorPage(page);
   await editor.open();
   await editor.fileMenu('Example: Kiosk (Pepper)');
@@ -85,4 +86,15 @@ test('a behaviour dropped beside a state makes a new state that does not sit on 
   const name = stateNames(await editor.autosaved()).find((n) => !['Power On', 'Idle', 'Greeting', 'Power Off'].includes(n))!;
   await expectInViewAndApart(editor, name);
   await expect(editor.state(name).getByRole('button', { name: /^Joint Limits/ })).toBeVisible();
+});
+
+test('a behaviour dropped on a state’s header goes into that state', async ({ page }) => {
+  const editor = new EditorPage(page);
+  await editor.open();
+  await editor.fileMenu('Example: Kiosk (Pepper)');
+  await expect(editor.state('Idle')).toBeVisible();
+  await editor.settle();
+  await editor.block('Joint Limits').dragTo(editor.state('Idle').locator('.state-header'));
+  await expect(editor.state('Idle').getByRole('button', { name: /^Joint Limits/ })).toBeVisible();
+  expect(stateNames(await editor.autosaved())).toHaveLength(4);
 });

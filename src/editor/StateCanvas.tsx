@@ -13,6 +13,7 @@ import { hasBlock, readBlock } from './blockDrag';
 import { ArrangeButton } from './ArrangeButton';
 import { addBehaviorStateInView, addStateInView, registerCanvasView } from './canvasView';
 import { edgeLanes } from './edgeRoute';
+import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
 import { StateNode, type StateNodeType } from './StateNode';
 import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
@@ -104,6 +105,9 @@ export function StateCanvas() {
   };
 
   const onDrop = (e: React.DragEvent) => {
+    // on a state (its header or border, outside its item list): into that state, at the end
+    const onState = (e.target as HTMLElement).closest<HTMLElement>('.react-flow__node')?.dataset.id;
+    if (onState && dropAt(e, { stateId: onState, groupId: null })) return void e.preventDefault();
     const block = readBlock(e);
     if (!block) return;
     e.preventDefault();
