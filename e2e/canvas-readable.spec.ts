@@ -20,7 +20,9 @@ const shotPath = (name: string) => (process.env.BRIO_DOCS_SCREENSHOTS === '1' ? 
 /** The "Opened the … example." notice would sit on the canvas in a screenshot. */
 async function dismissNotice(page: Page) {
   const dismiss = page.getByRole('button', { name: 'Dismiss notice' });
-  if (await dismiss.isVisible()) await dismiss.click();
+  // it also fades by itself after 4 s: either way it is gone
+  await dismiss.click({ timeout: 2000 }).catch(() => undefined);
+  await expect(dismiss).toBeHidden();
 }
 
 const overlapping = (boxes: Box[], others: Box[] = boxes) =>
