@@ -9,8 +9,9 @@ export function overlaps(a: Rect, b: Rect, gap = 0): boolean {
 }
 
 /**
- * The top-left corner, nearest to putting the box's centre on `center`, where a box of `size` keeps
- * `gap` px from every rectangle of `occupied`. Searched on a `step` px grid, ring after ring.
+ * A top-left corner near putting the box's centre on `center` where a box of `size` keeps `gap` px
+ * from every rectangle of `occupied`: searched on a `step` px grid, square ring after ring outwards,
+ * the closest free point of the first ring that has one.
  */
 export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, step = 20): Point {
   const origin = { x: Math.round(center.x - size.width / 2), y: Math.round(center.y - size.height / 2) };

@@ -73,7 +73,7 @@ export function extent(program: Program, sizes: Record<string, Size>, positions:
 /** The zoom at which a box of `content` fits in `viewport`. */
 export const fitZoom = (content: Size, viewport: Size) => Math.min(viewport.width / Math.max(1, content.width), viewport.height / Math.max(1, content.height));
 
-/** The layout (left-to-right or top-to-bottom) that fits `viewport` at the larger zoom; ties go left-to-right. */
+/** The layout (left-to-right or top-to-bottom) that fits `viewport` at the larger zoom; top-to-bottom only when clearly (5 %) larger. */
 export function autoLayout(program: Program, sizes: Record<string, Size>, viewport: Size): { direction: Direction; positions: Record<string, Point> } {
   const lr = layeredPositions(program, sizes, 'LR');
   const tb = layeredPositions(program, sizes, 'TB');
