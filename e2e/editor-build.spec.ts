@@ -11,6 +11,10 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   mkdirSync('test-results/downloads', { recursive: true });
   const editor = new EditorPage(page);
   await editor.open();
+  // A first visit opens the welcome example (the Cobot keyframes on the Panda); New starts from scratch.
+  await expect(editor.state('Above pick')).toBeVisible();
+  await editor.fileMenu('New');
+  await expect(editor.state('Above pick')).toHaveCount(0);
   await expect(editor.state('Power On')).toBeVisible();
   await expect(page.getByRole('button', { name: /^Robot: Franka Panda/ })).toBeVisible({ timeout: 30_000 });
 

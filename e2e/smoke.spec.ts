@@ -15,6 +15,9 @@ test('smoke: the studio loads with the Panda, plays an example and takes an even
   await expect(studio.status()).toHaveAttribute('data-mesh-failures', '0');
   await studio.waitForFrames(5);
   expect(await studio.canvasCoverage()).toBeGreaterThan(0.05);
+  // a first visit opens the welcome example on the default robot, undo has nothing to take back
+  await expect(pb.canvas().getByRole('group', { name: 'State Above pick' })).toBeVisible();
+  await expect(page.getByRole('button', { name: 'Undo' })).toBeDisabled();
 
   await pb.openExample('Kiosk (Pepper)');
   await expect(studio.status()).toContainText('Pepper', { timeout: 30_000 });

@@ -7,6 +7,7 @@ import { RobotOverlay } from '../robots/ui/RobotOverlay';
 import { Simulator } from '../sim/Simulator';
 import { restoreAutosave, startAutosave } from '../store/autosave';
 import { Dialogs } from './Dialogs';
+import { openWelcomeExample } from './fileActions';
 import { ErrorBanner } from './ErrorBanner';
 import { Notice } from './Notice';
 import { SplitPanes } from './SplitPanes';
@@ -19,10 +20,10 @@ import { useShortcuts } from './useShortcuts';
 import { useSolverLoop } from './useSolverLoop';
 
 let persistence: (() => void) | null = null;
-/** Restores the autosaved program before the first render, then autosaves every change. */
+/** Restores the autosaved program (or opens the welcome example on a first visit) before the first render, then autosaves every change. */
 function startPersistence() {
   if (persistence) return;
-  restoreAutosave(localStorage);
+  if (!restoreAutosave(localStorage)) void openWelcomeExample();
   persistence = startAutosave(localStorage);
 }
 

@@ -81,14 +81,33 @@ export async function importFile(file: File): Promise<boolean> {
   }
 }
 
-export async function openExample(file: string): Promise<void> {
+/** Fetches and parses a shipped example; shows what is wrong when it cannot. */
+async function loadExample(file: string): Promise<Program | null> {
   try {
     const res = await fetch(`${import.meta.env.BASE_URL}examples/${file}`);
     if (!res.ok) throw new Error(`HTTP ${res.status}`);
     const parsed = parseProgram(await res.text());
-    if (!parsed.ok) return ui().openDialog({ kind: 'importErrors', fileName: file, issues: parsed.issues });
-    open(parsed.program, null, `Opened the ${parsed.program.name} example.`);
+    if (parsed.ok) return parsed.program;
+    ui().openDialog({ kind: 'importErrors', fileName: file, issues: parsed.issues });
   } catch (e) {
     ui().notify(`Could not load the example ${file}: ${(e as Error).message}`, 'error');
   }
+  return null;
+}
+
+export async function openExample(file: string): Promise<void> {
+  const program = await loadExample(file);
+  if (program) open(program, null, `Opened the ${program.name} example.`);
+}
+
+/** The example a first visit (nothing autosaved) starts with; not undoable, as a restored autosave. */
+export const WELCOME_EXAMPLE = 'cobot.brio.json';
+
+/** First visit: open the welcome example, unless the designer has already changed the program. */
+export async function openWelcomeExample(): Promise<void> {
+  const before = useProgramStore.getState().program;
+  const program = await loadExample(WELCOME_EXAMPLE);
+  if (!program || useProgramStore.getState().program !== before) return;
+  useProgramStore.setState((s) => ({ program, docName: null, past: [], future: [], loads: s.loads + 1 }));
+  ui().notify(`Welcome! This is the ${program.name} example: press Play to run it. File → New starts an empty program.`);
 }

@@ -3,12 +3,16 @@ import { readAutosave, writeAutosave, type KeyValueStorage } from './programLibr
 import { useProgramStore } from './programStore';
 import { useUiStore } from './uiStore';
 
-/** Restores the last session's program (not undoable: it is where this session starts). */
-export function restoreAutosave(storage: KeyValueStorage): void {
+/**
+ * Restores the last session's program (not undoable: it is where this session starts). Returns false
+ * on a first visit (nothing was ever autosaved), true when there was something, readable or not.
+ */
+export function restoreAutosave(storage: KeyValueStorage): boolean {
   const { save, issues } = readAutosave(storage);
   if (save) useProgramStore.setState((s) => ({ program: save.program, docName: save.docName, past: [], future: [], loads: s.loads + 1 }));
   if (issues.length > 0)
     useUiStore.getState().notify(`The autosaved program could not be read (${issues[0].path}: ${issues[0].message}); it is kept aside and a new program was started.`, 'error');
+  return save !== null || issues.length > 0;
 }
 
 /** Writes the program on every change; returns the unsubscribe function. */
