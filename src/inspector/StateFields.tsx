@@ -3,6 +3,7 @@ import { KIND_LABEL, renameState, setCollapsed } from '../program/stateEdits';
 import type { Program, ProgramState } from '../program/types';
 import { deleteSelection, duplicateSelection } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
+import { CapturePoseFields } from './CapturePoseFields';
 import { TextField } from './TextField';
 import { TransitionWidget } from './TransitionWidget';
 
@@ -25,6 +26,7 @@ export function StateFields({ state, program }: { state: ProgramState; program: 
           <button type="button" onClick={duplicateSelection}>Duplicate</button>
           {state.kind !== 'powerOn' && <button type="button" className="danger" onClick={deleteSelection}>Delete state</button>}
         </div>
+        {state.kind === 'state' && <CapturePoseFields state={state} />}
       </section>
       <TransitionWidget state={state} program={program} />
     </>

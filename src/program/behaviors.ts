@@ -1,6 +1,6 @@
 // The Behavior Property catalog: every objective kind the solver knows, grouped in the paper's six
 // categories, with what the editor needs to show and edit it. Pure data, no React.
-import type { Goal, GoalType, ObjectiveKind, ObjectiveKindName } from '../solver/types';
+import type { Goal, GoalType, ObjectiveKind, ObjectiveKindName, Transform } from '../solver/types';
 import { OBJECTIVE_GOAL_TYPES } from '../solver/types';
 
 export const CATEGORIES = ['Basic', 'Bounding', 'Matching', 'Mirroring', 'Liveliness', 'Force'] as const;
@@ -91,43 +91,74 @@ export function behaviorsIn(category: Category): BehaviorInfo[] {
 
 const IDENTITY: [number, number, number, number] = [0, 0, 0, 1];
 
-/** A goal to start from: zero offsets, small amplitudes, a pose in front of the robot. */
-export function defaultGoal(kind: ObjectiveKindName): Goal | undefined {
+/** Where the robot is now: the pose of the property's link and the value of its joint, when known. */
+export type CurrentPose = { link?: Transform | null; joint?: number | null };
+
+/**
+ * A goal to start from. Goals that name a place or a value the robot already has (Position and
+ * Orientation Match and Bounding, Joint Match and Bounding) start where the link or joint is now,
+ * so a new property costs ~0 before any edit; otherwise zero offsets, small amplitudes, a pose in
+ * front of the robot.
+ */
+export function defaultGoal(kind: ObjectiveKindName, now: CurrentPose = {}): Goal | undefined {
+  const at = now.link ?? null;
+  const value = now.joint ?? 0;
   switch (BEHAVIORS[kind].goalType) {
     case null:
       return undefined;
     case 'Translation':
-      return { type: 'Translation', value: kind === 'PositionMirroring' ? [0, 0, 0] : [0.4, 0, 0.5] };
+      if (kind === 'PositionMirroring') return { type: 'Translation', value: [0, 0, 0] };
+      return { type: 'Translation', value: at ? [...at.translation] : [0.4, 0, 0.5] };
     case 'Rotation':
-      return { type: 'Rotation', value: IDENTITY };
+      return { type: 'Rotation', value: kind === 'OrientationMatch' && at ? [...at.rotation] : IDENTITY };
     case 'Scalar':
       if (kind === 'DistanceMatch') return { type: 'Scalar', value: 0.2 };
       if (kind === 'JointLiveliness' || kind === 'RelativeMotionLiveliness') return { type: 'Scalar', value: 0.1 };
-      return { type: 'Scalar', value: 0 };
+      return { type: 'Scalar', value: kind === 'JointMatch' ? value : 0 };
     case 'Size':
       return { type: 'Size', value: kind === 'OrientationLiveliness' ? [0.1, 0.1, 0.1] : [0.03, 0.03, 0.03] };
     case 'Ellipse':
-      return { type: 'Ellipse', translation: [0.4, 0, 0.5], rotation: IDENTITY, size: [0.2, 0.2, 0.2] };
+      return { type: 'Ellipse', translation: at ? [...at.translation] : [0.4, 0, 0.5], rotation: IDENTITY, size: [0.2, 0.2, 0.2] };
     case 'RotationRange':
-      return { type: 'RotationRange', rotation: IDENTITY, delta: 0.5 };
+      return { type: 'RotationRange', rotation: at ? [...at.rotation] : IDENTITY, delta: 0.5 };
     case 'ScalarRange':
-      return { type: 'ScalarRange', value: 0, delta: 0.5 };
+      return { type: 'ScalarRange', value, delta: 0.5 };
   }
 }
 
+/** What a new property is filled from: the robot's names, its end effector and, when solved, its pose. */
+export type RobotNames = {
+  links: string[];
+  joints: string[];
+  /** The link a single-link property targets (the catalog's end effector; else the last link). */
+  endEffector?: string;
+  poseOf?: (link: string) => Transform | null;
+  jointValue?: (joint: string) => number | null;
+};
+
 /**
- * A fresh ObjectiveKind for `kind`, its parameters filled from the robot's names (the last link for
- * a single link, first and last for a pair; the first actuated joints), frequency 0.5 Hz, all parts on.
+ * A fresh ObjectiveKind for `kind`, its parameters filled from the robot's names (the end effector
+ * for a single link, the first link and the end effector for a pair; the first actuated joints),
+ * frequency 0.5 Hz, all parts on.
  */
-export function defaultBehavior(kind: ObjectiveKindName, names: { links: string[]; joints: string[] } = { links: [], joints: [] }): ObjectiveKind {
+export function defaultBehavior(kind: ObjectiveKindName, names: RobotNames = { links: [], joints: [] }): ObjectiveKind {
   const out: Record<string, unknown> = { kind };
   const first = names.links[0] ?? '';
-  const last = names.links[names.links.length - 1] ?? '';
+  const tip = names.endEffector && names.links.includes(names.endEffector) ? names.endEffector : (names.links[names.links.length - 1] ?? '');
   const pick: Record<BehaviorParam['key'], unknown> = {
-    link: last, link1: first, link2: last,
+    link: tip, link1: first, link2: tip,
     joint: names.joints[0] ?? '', joint1: names.joints[0] ?? '', joint2: names.joints[1] ?? names.joints[0] ?? '',
     frequency: 0.5, joints: true, origin: true, links: true,
   };
   for (const p of BEHAVIORS[kind].params) out[p.key] = pick[p.key];
   return out as ObjectiveKind;
+}
+
+/** A new property's behaviour and goal: the goal starts at the current pose of the chosen link or joint. */
+export function newBehavior(kind: ObjectiveKindName, names: RobotNames = { links: [], joints: [] }): { behavior: ObjectiveKind; goal: Goal | undefined } {
+  const behavior = defaultBehavior(kind, names);
+  const params = behavior as unknown as Record<string, unknown>;
+  const link = typeof params.link === 'string' ? names.poseOf?.(params.link) : null;
+  const joint = typeof params.joint === 'string' ? names.jointValue?.(params.joint) : null;
+  return { behavior, goal: defaultGoal(kind, { link, joint }) };
 }

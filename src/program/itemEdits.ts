@@ -1,6 +1,6 @@
 // Pure edits of the properties and groups inside states.
 import type { ObjectiveKindName } from '../solver/types';
-import { BEHAVIORS, defaultBehavior, defaultGoal } from './behaviors';
+import { BEHAVIORS, newBehavior, type RobotNames } from './behaviors';
 import { newId } from './ids';
 import type { EditResult, Refusal } from './stateEdits';
 import type { GroupItem, Program, ProgramState, PropertyItem, StateItem } from './types';
@@ -53,9 +53,9 @@ function mapItems(program: Program, stateId: string, fn: (items: StateItem[]) =>
 }
 
 /** Adds a Behavior Property with robot-filled parameters and a default goal. Returns its id. */
-export function addProperty(program: Program, kind: ObjectiveKindName, place: Place, names?: { links: string[]; joints: string[] }): { program: Program; id: string } | Refusal {
-  const goal = defaultGoal(kind);
-  const property: PropertyItem = { type: 'property', id: newId('prop'), name: BEHAVIORS[kind].label, behavior: defaultBehavior(kind, names), ...(goal ? { goal } : {}) };
+export function addProperty(program: Program, kind: ObjectiveKindName, place: Place, names?: RobotNames): { program: Program; id: string } | Refusal {
+  const { behavior, goal } = newBehavior(kind, names);
+  const property: PropertyItem = { type: 'property', id: newId('prop'), name: BEHAVIORS[kind].label, behavior, ...(goal ? { goal } : {}) };
   const next = insertItem(program, property, place);
   return 'refused' in next ? next : { program: next, id: property.id };
 }

@@ -1,10 +1,13 @@
 // What the editor's controls do: each action runs a pure edit on the current program, commits it
 // through the program store (undoable) and selects what it made. One place for the UI to call.
+import { captureJointPose, captureLinkPose } from '../program/capturePose';
 import { addGroup, addProperty, moveItem, nudgeItem, removeItem, updateItem, type Place } from '../program/itemEdits';
 import { addState, deleteStates, duplicateStates, findState, isRefusal, pasteStates } from '../program/stateEdits';
 import { addTransition, removeTransition } from '../program/transitionEdits';
+import type { RobotNames } from '../program/behaviors';
 import type { ProgramState, StateKind, Transition } from '../program/types';
 import type { ObjectiveKindName } from '../solver/types';
+import { liveStore } from './liveStore';
 import { useProgramStore } from './programStore';
 import { useRobotStore } from './robotStore';
 import { useSelectionStore } from './selectionStore';
@@ -14,11 +17,21 @@ const program = () => useProgramStore.getState().program;
 const apply = (...args: Parameters<ReturnType<typeof useProgramStore.getState>['apply']>) => useProgramStore.getState().apply(...args);
 const select = (s: Parameters<ReturnType<typeof useSelectionStore.getState>['select']>[0]) => useSelectionStore.getState().select(s);
 
-/** Link names and movable joint names of the loaded robot (for filling new properties). */
-export function robotNames(): { links: string[]; joints: string[] } {
-  const info = useRobotStore.getState().info;
+/**
+ * Link names and movable joint names of the loaded robot, its end effector and its solved pose
+ * (for filling new properties: they target the end effector and start where the robot is).
+ */
+export function robotNames(): RobotNames {
+  const { info, endEffector } = useRobotStore.getState();
   if (!info) return { links: [], joints: [] };
-  return { links: info.links, joints: info.joints.filter((j) => j.kind !== 'fixed' && !j.mimics).map((j) => j.name) };
+  const state = liveStore.getState().lastState;
+  return {
+    links: info.links,
+    joints: info.joints.filter((j) => j.kind !== 'fixed' && !j.mimics).map((j) => j.name),
+    endEffector,
+    poseOf: (link) => state?.frames.find((f) => f.link === link)?.world ?? null,
+    jointValue: (joint) => state?.joints.find((j) => j.name === joint)?.value ?? null,
+  };
 }
 
 /** An inspector edit of a property or group; quick edits with the same `key` merge into one undo step. */
@@ -50,6 +63,23 @@ export function addStateWithBehavior(kind: ObjectiveKindName, position: { x: num
   if (isRefusal(r)) return void apply(r);
   apply(r.program);
   select({ kind: 'item', stateId: s.id, itemId: r.id });
+}
+
+/**
+ * "Use current pose": the robot's solved pose becomes goals of `stateId`, as one undoable edit:
+ * a Joint Match per actuated joint, or a Position and an Orientation Match of `link`.
+ */
+export function captureCurrentPose(stateId: string, what: { joints: true } | { link: string }): boolean {
+  const state = liveStore.getState().lastState;
+  let r;
+  if ('link' in what) r = captureLinkPose(program(), stateId, what.link, state?.frames.find((f) => f.link === what.link)?.world ?? null);
+  else {
+    const actuated = new Set(robotNames().joints);
+    r = captureJointPose(program(), stateId, state ? state.joints.filter((j) => actuated.has(j.name)) : []);
+  }
+  if (!apply(r)) return false;
+  useUiStore.getState().notify('Captured the current pose (Undo takes it back).');
+  return true;
 }
 
 export function addGroupAt(place: Place): void {
