@@ -1,8 +1,8 @@
-// One line: the robot, the worker's solve time and loop rate, frames seen, total cost, mesh
-// loading, and — when it happens — a solve that overran its budget or a playback problem. It stays
+// One line: the robot, the worker's solve time and loop rate, solved and drawn frames per second,
+// frames seen, total cost, mesh loading, and — when it happens — a solve that overran its budget or a playback problem. It stays
 // one line: the messages share what is left and end in an ellipsis, the whole text in their title.
 import { useEffect, useState } from 'react';
-import { liveStore, type LiveState } from '../store/liveStore';
+import { drawnPerSecond, liveStore, solvedPerSecond, type LiveState } from '../store/liveStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useRobotStore } from '../store/robotStore';
 
@@ -37,7 +37,9 @@ export function StatusBar() {
       data-frames={live.frame} data-mesh-failures={meshes.failed.length} data-meshes-done={meshes.done}>
       <span>{info ? `${name || info.name} · ${info.jointNames.length} joints` : 'loading robot…'}</span>
       <span data-testid="solve-ms">solve {live.solveMs.toFixed(2)} ms</span>
-      <span title="solver loop rate in the worker · frames received here per second">{rate} Hz · {live.framesPerSecond.toFixed(0)} fps</span>
+      <span title="the worker's solver loop rate · solved frames received in the last second · frames the simulator drew in the last second">
+        {rate} Hz · <span data-testid="solved-fps">{solvedPerSecond(now)} solved/s</span> · <span data-testid="drawn-fps">{drawnPerSecond(now)} fps drawn</span>
+      </span>
       <span>{live.frame} frames</span>
       <span data-testid="total-cost">{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>
       <span className={meshes.failed.length ? 'warn' : ''} title={meshes.failed.join('\n')}>{meshText}</span>

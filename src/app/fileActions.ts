@@ -5,7 +5,7 @@ import { newProgram } from '../program/newProgram';
 import { parseProgram } from '../program/parseProgram';
 import type { Program } from '../program/types';
 import { listLibrary, saveToLibrary } from '../store/programLibrary';
-import { useProgramStore } from '../store/programStore';
+import { selectDocumentName, useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 
@@ -53,13 +53,14 @@ export function saveAs(name: string): void {
   ui().notify(`Saved as “${trimmed}”.`);
 }
 
-function fileNameFor(program: Program): string {
-  return `${fileStem(program.name).toLowerCase()}.brio.json`;
+/** The export's file name: the name the program was saved under, else its own. */
+function exportFileName(name: string): string {
+  return `${fileStem(name).toLowerCase()}.brio.json`;
 }
 
 export function exportProgram(): void {
-  const program = useProgramStore.getState().program;
-  downloadText(fileNameFor(program), `${JSON.stringify(program, null, 2)}\n`, 'application/json');
+  const store = useProgramStore.getState();
+  downloadText(exportFileName(selectDocumentName(store)), `${JSON.stringify(store.program, null, 2)}\n`, 'application/json');
 }
 
 export function importText(text: string, fileName: string): boolean {

@@ -26,18 +26,28 @@ export function checkNumber(text: string, rule: NumberRule = {}): { value: numbe
   return { value };
 }
 
-/** A number as an editable text: at most 6 decimals, no trailing zeros (0.02, not 0.020000). */
-export const formatNumber = (v: number) => String(Number(v.toFixed(6)));
+/** A number as an editable text: at most `decimals` decimals, no trailing zeros (0.02, not 0.0200). */
+export const formatNumber = (v: number, decimals = 4) => String(Number(v.toFixed(decimals)));
+
+/** Decimals that serve a field: two finer than its step, 2 to 4 (metres to 0.1 mm, degrees to 0.01°). */
+export function decimalsFor(step: number): number {
+  const stepDecimals = Math.max(0, -Math.floor(Math.log10(step) + 1e-9));
+  return Math.min(4, Math.max(2, stepDecimals + 2));
+}
+
+/** The whole stored value, for the field's title (the field shows it rounded). */
+export const fullNumber = (v: number, unit?: string) => `${String(v)}${unit ? ` ${unit}` : ''}`;
 
 export function NumberField({ label, shortLabel, value, unit, scale = 1, step = 0.01, rule, onCommit }: Props) {
   const id = useId();
-  const [text, setText] = useState(formatNumber(value * scale));
+  const decimals = decimalsFor(step);
+  const [text, setText] = useState(formatNumber(value * scale, decimals));
   const [error, setError] = useState<string | null>(null);
   useEffect(() => {
-    if (!error && Number(text) !== Number(formatNumber(value * scale))) setText(formatNumber(value * scale));
+    if (!error && Number(text) !== Number(formatNumber(value * scale, decimals))) setText(formatNumber(value * scale, decimals));
     // only follow outside changes (undo, another editor) while the field holds a valid value
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [value, scale]);
+  }, [value, scale, decimals]);
 
   const change = (next: string) => {
     setText(next);
@@ -51,7 +61,7 @@ export function NumberField({ label, shortLabel, value, unit, scale = 1, step = 
     <label className={`field number-field${error ? ' invalid' : ''}`} htmlFor={id}>
       <span className="field-label">{shortLabel ?? label}</span>
       <span className="field-input">
-        <input id={id} type="number" aria-label={shortLabel ? label : undefined} inputMode="decimal" step={step} value={text} title={text} aria-invalid={error ? true : undefined} aria-describedby={error ? `${id}-error` : undefined} onChange={(e) => change(e.target.value)} />
+        <input id={id} type="number" aria-label={shortLabel ? label : undefined} inputMode="decimal" step={step} value={text} title={error ? text : fullNumber(value * scale, unit)} aria-invalid={error ? true : undefined} aria-describedby={error ? `${id}-error` : undefined} onChange={(e) => change(e.target.value)} />
         {unit && <span className="unit" aria-hidden="true">{unit}</span>}
       </span>
       {error && <span id={`${id}-error`} className="field-error" role="alert">{label}: {error}</span>}

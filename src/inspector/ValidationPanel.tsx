@@ -15,7 +15,8 @@ function selectionFor(target: IssueTarget): Selection {
 export function useProgramIssues(): ProgramIssue[] {
   const program = useProgramStore((s) => s.program);
   const info = useRobotStore((s) => s.info);
-  return useMemo(() => validateProgram(program, info), [program, info]);
+  const robotName = useRobotStore((s) => s.name);
+  return useMemo(() => validateProgram(program, info, robotName), [program, info, robotName]);
 }
 
 export function ValidationPanel() {

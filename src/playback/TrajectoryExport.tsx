@@ -1,6 +1,7 @@
 // Download what the robot did in the last run: joint values and base pose per frame, with the
 // active state and events, as CSV or JSON.
 import { usePlaybackStore } from '../store/playbackStore';
+import { selectDocumentName, useProgramStore } from '../store/programStore';
 import { downloadText, fileStem } from './download';
 import { currentTrajectory } from './runRecording';
 import { trajectoryToCsv, trajectoryToJson } from './trajectory';
@@ -10,7 +11,7 @@ export function TrajectoryExport() {
   const save = (kind: 'csv' | 'json') => {
     const t = currentTrajectory();
     if (!t) return;
-    const stem = `${fileStem(t.program)}-trajectory`;
+    const stem = `${fileStem(selectDocumentName(useProgramStore.getState()))}-trajectory`;
     if (kind === 'csv') downloadText(`${stem}.csv`, trajectoryToCsv(t), 'text/csv');
     else downloadText(`${stem}.json`, trajectoryToJson(t), 'application/json');
   };

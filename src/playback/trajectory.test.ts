@@ -20,6 +20,25 @@ describe('trajectory export', () => {
     expect(rec.result().log).toHaveLength(3);
   });
 
+  it('stamps an event at its log time, not in the next frame, with times rounded to the microsecond', () => {
+    const rec = new TrajectoryRecorder({ program: 'p', robot: 'r', seed: 1, jointNames: ['j'] }, (id) => ({ idle: 'Idle', greet: 'Greeting' })[id] ?? id);
+    const dt = 1 / 60;
+    let t = 0;
+    rec.add(t, 'idle', [{ time: 0, kind: 'start', stateId: 'idle' }], state([0]));
+    for (let k = 0; k < 60; k++) rec.add((t += dt), 'idle', [], state([0])); // t sums to 1.0000000000000007
+    expect(t).not.toBe(1);
+    // an event fired between frames, at the last frame's time, arrives with the next frame
+    const fired = { time: t, kind: 'transition', transitionId: 'x', from: 'idle', to: 'greet', trigger: { type: 'event', label: 'hello' } } as const;
+    rec.add((t += dt), 'greet', [fired], state([0.1]));
+    const csv = trajectoryToCsv(rec.result()).trim().split('\n');
+    expect(csv[61]).toBe('1,Idle,"""hello"": Idle → Greeting",0,0,0,0,0,0,1,0');
+    expect(csv[62]).toBe('1.016667,Greeting,,0,0,0,0,0,0,1,0.1');
+    expect(rec.result().log).toEqual([
+      { time: 0, kind: 'start', stateId: 'idle', stateName: 'Idle' },
+      { ...fired, time: 1, fromName: 'Idle', toName: 'Greeting' },
+    ]);
+  });
+
   it('reads an events file, naming the bad entry', () => {
     expect(parseEvents([{ t: 1, event: 'a' }])).toEqual([{ t: 1, event: 'a' }]);
     expect(() => parseEvents({})).toThrow('JSON list');

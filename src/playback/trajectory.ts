@@ -16,6 +16,9 @@ export type TrajectoryFrame = {
   joints: number[];
 };
 
+/** A log entry with the names of the states it names (the ids stay, for tools). */
+export type TrajectoryLogEntry = PlaybackLogEntry & { stateName?: string; fromName?: string; toName?: string };
+
 export type Trajectory = {
   format: typeof TRAJECTORY_FORMAT;
   version: 1;
@@ -24,7 +27,7 @@ export type Trajectory = {
   seed: number;
   jointNames: string[];
   frames: TrajectoryFrame[];
-  log: PlaybackLogEntry[];
+  log: TrajectoryLogEntry[];
 };
 
 /** One log entry as a short phrase (state ids resolved to names by `name`). */
@@ -41,9 +44,22 @@ export function describeEntry(e: PlaybackLogEntry, name: (stateId: string) => st
   }
 }
 
+/** Times as recorded: to the microsecond (a fixed-rate clock adds up to 1.0000000000000013). */
+export const roundTime = (t: number) => Math.round(t * 1e6) / 1e6;
+
+function named(e: PlaybackLogEntry, name: (stateId: string) => string): TrajectoryLogEntry {
+  const time = roundTime(e.time);
+  return e.kind === 'transition' ? { ...e, time, fromName: name(e.from), toName: name(e.to) } : { ...e, time, stateName: name(e.stateId) };
+}
+
+/**
+ * Records a run frame by frame. Each log entry is listed in the last frame at or before its time
+ * (an event fired between frames is stamped at the frame it happened after, not the next one), or
+ * in the frame being added when it happened after the last one.
+ */
 export class TrajectoryRecorder {
   private frames: TrajectoryFrame[] = [];
-  private log: PlaybackLogEntry[] = [];
+  private log: TrajectoryLogEntry[] = [];
 
   constructor(
     private readonly meta: { program: string; robot: string; seed: number; jointNames: string[] },
@@ -55,20 +71,25 @@ export class TrajectoryRecorder {
   }
 
   add(t: number, stateId: string, log: PlaybackLogEntry[], state: SolverState) {
-    this.log.push(...log);
+    const time = roundTime(t);
+    const last = this.frames.at(-1);
+    const earlier = last ? log.filter((e) => roundTime(e.time) <= last.t) : [];
+    this.addLog(earlier);
+    const now = log.filter((e) => !earlier.includes(e));
+    this.log.push(...now.map((e) => named(e, this.stateName)));
     this.frames.push({
-      t,
+      t: time,
       state: this.stateName(stateId),
-      events: log.map((e) => describeEntry(e, this.stateName)),
+      events: now.map((e) => describeEntry(e, this.stateName)),
       base: state.origin,
       joints: [...state.jointValues],
     });
   }
 
-  /** Log entries that arrived outside a frame (an event sent while paused) join the next frame's. */
+  /** Log entries that arrived outside a frame (an event sent while paused) join the last frame's. */
   addLog(log: PlaybackLogEntry[]) {
     const last = this.frames.at(-1);
-    this.log.push(...log);
+    this.log.push(...log.map((e) => named(e, this.stateName)));
     if (last) last.events.push(...log.map((e) => describeEntry(e, this.stateName)));
   }
 

@@ -31,6 +31,9 @@ describe('validateProgram', () => {
       expect.objectContaining({ code: 'unknownJoint', target: { kind: 'item', stateId: 'rest', itemId: 'rest-elbow' } }),
     ]);
     expect(validateProgram(p, null)).toEqual([]);
+    // a preset's name, not the URDF's internal one
+    expect(validateProgram(p, { ...panda, name: 'JulietteY20MP' }, 'Pepper')[0].message).toBe('“Hand” in Reach: Pepper has no link “tool0”');
+    expect(validateProgram(p, { ...panda, name: 'JulietteY20MP' })[0].message).toContain('JulietteY20MP has no link');
   });
 
   it('flags unreachable states (Power Off too), dead ends and empty states', () => {

@@ -48,7 +48,7 @@ function schemaIssues(program: Program): ProgramIssue[] {
   }));
 }
 
-function robotIssues(program: Program, robot: RobotInfo): ProgramIssue[] {
+function robotIssues(program: Program, robot: RobotInfo, robotName: string): ProgramIssue[] {
   const links = new Set(robot.links);
   const joints = new Set(robot.joints.filter((j) => j.kind !== 'fixed').map((j) => j.name));
   const out: ProgramIssue[] = [];
@@ -61,14 +61,14 @@ function robotIssues(program: Program, robot: RobotInfo): ProgramIssue[] {
         for (const param of BEHAVIORS[p.behavior.kind].params) {
           const value = params[param.key];
           if (param.type === 'link' && !links.has(String(value)))
-            out.push({ severity: 'error', code: 'unknownLink', message: `“${p.name}” in ${state.name}: ${robot.name} has no link “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+            out.push({ severity: 'error', code: 'unknownLink', message: `“${p.name}” in ${state.name}: ${robotName} has no link “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
           if (param.type === 'joint' && !joints.has(String(value)))
-            out.push({ severity: 'error', code: 'unknownJoint', message: `“${p.name}” in ${state.name}: ${robot.name} has no movable joint “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+            out.push({ severity: 'error', code: 'unknownJoint', message: `“${p.name}” in ${state.name}: ${robotName} has no movable joint “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
         }
       }
   for (const shape of program.environment)
     if (shape.frame !== 'world' && !links.has(shape.frame))
-      out.push({ severity: 'error', code: 'unknownLink', message: `shape “${shape.name}” is attached to “${shape.frame}”, which ${robot.name} lacks`, target: { kind: 'shape', name: shape.name } });
+      out.push({ severity: 'error', code: 'unknownLink', message: `shape “${shape.name}” is attached to “${shape.frame}”, which ${robotName} lacks`, target: { kind: 'shape', name: shape.name } });
   return out;
 }
 
@@ -115,7 +115,10 @@ export function sameTransition(a: Pick<Transition, 'from' | 'to' | 'trigger'>, b
   return a.trigger.type === 'event' ? a.trigger.label === (b.trigger as { label: string }).label : a.trigger.seconds === (b.trigger as { seconds: number }).seconds;
 }
 
-/** Every problem of `program`; link and joint names are checked when the robot is known. */
-export function validateProgram(program: Program, robot: RobotInfo | null): ProgramIssue[] {
-  return [...schemaIssues(program), ...(robot ? robotIssues(program, robot) : []), ...graphIssues(program)];
+/**
+ * Every problem of `program`; link and joint names are checked when the robot is known. Messages
+ * call the robot `robotName` (a preset's name, e.g. Pepper), else the URDF's own name.
+ */
+export function validateProgram(program: Program, robot: RobotInfo | null, robotName?: string): ProgramIssue[] {
+  return [...schemaIssues(program), ...(robot ? robotIssues(program, robot, robotName || robot.name) : []), ...graphIssues(program)];
 }

@@ -8,6 +8,7 @@ import { EnvironmentObjects } from './EnvironmentObjects';
 import { ExposeProjection } from './ExposeProjection';
 import { GoalGizmos } from './GoalGizmos';
 import { ProximityLines } from './ProximityLines';
+import { RenderRate } from './RenderRate';
 import { RobotView } from './RobotView';
 import { SceneToolbar } from './SceneToolbar';
 import { useSceneStore } from './sceneStore';
@@ -46,6 +47,7 @@ export function Simulator() {
         {showProximity && <ProximityLines />}
         <OrbitControls makeDefault target={[0.2, 0, 0.4]} />
         <ExposeProjection />
+        <RenderRate />
       </Canvas>
       <SceneToolbar />
       <EventButtons />

@@ -5,6 +5,7 @@ import { createStore } from 'zustand/vanilla';
 import { FrameHistory } from '../plots/frameHistory';
 import type { LoopFrame } from '../solver/protocol';
 import type { SolverState } from '../solver/types';
+import { RateCounter } from './rateCounter';
 
 /** Seconds of history kept for the plots (at 60 Hz). */
 export const HISTORY_SECONDS = 10;
@@ -41,7 +42,19 @@ export const liveStore = createStore<LiveState>(() => ({
 }));
 
 const SMOOTHING = 0.1;
-const arrivals: number[] = [];
+const arrivals = new RateCounter();
+const renders = new RateCounter();
+
+/** The simulator drew a frame (called from its render loop; kept out of the store's state). */
+export function recordRender(now: number) {
+  renders.tick(now);
+}
+
+/** Frames the simulator drew in the last second. */
+export const drawnPerSecond = (now: number) => renders.rate(now);
+
+/** Solved frames received from the worker in the last second (0 once they stop). */
+export const solvedPerSecond = (now: number) => arrivals.rate(now);
 
 /** A new robot is shown: its joints (at zero, no history) until its program's frames arrive. */
 export function showRobotJoints(jointNames: string[]) {
@@ -52,10 +65,7 @@ export function showRobotJoints(jointNames: string[]) {
 /** Records one frame from the worker's loop. */
 export function recordLoopFrame(frame: LoopFrame, now: number) {
   const s = liveStore.getState();
-  // Frames received over the last second (messages can arrive in bursts when the page is busy).
-  arrivals.push(now);
-  while (arrivals.length && arrivals[0] < now - 1000) arrivals.shift();
-  const fps = arrivals.length;
+  const fps = arrivals.tick(now);
   s.joints.push(frame.solverTime, frame.state.jointValues);
   liveStore.setState({
     frame: s.frame + 1,

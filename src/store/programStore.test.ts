@@ -2,7 +2,7 @@ import { beforeEach, describe, expect, it } from 'vitest';
 import { addProperty } from '../program/itemEdits';
 import { newProgram } from '../program/newProgram';
 import { addState, renameState } from '../program/stateEdits';
-import { COALESCE_MS, HISTORY_LIMIT, useProgramStore } from './programStore';
+import { COALESCE_MS, HISTORY_LIMIT, selectDocumentName, useProgramStore } from './programStore';
 import { useUiStore } from './uiStore';
 
 const store = () => useProgramStore.getState();
@@ -79,5 +79,13 @@ describe('program store: undo / redo', () => {
     store().undo();
     store().undo();
     expect(store().program.robot).toEqual({ preset: 'panda' });
+  });
+});
+
+describe('document name', () => {
+  it('is the name saved under, else the program’s own (export file names use it)', () => {
+    const program = newProgram();
+    expect(selectDocumentName({ docName: null, program })).toBe(program.name);
+    expect(selectDocumentName({ docName: 'Pick and place', program })).toBe('Pick and place');
   });
 });

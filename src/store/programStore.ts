@@ -30,6 +30,9 @@ export type ProgramStore = {
   redo: () => void;
 };
 
+/** What the open program is called: the name it was saved under, else its own name (file names use it). */
+export const selectDocumentName = (s: Pick<ProgramStore, 'docName' | 'program'>) => s.docName ?? s.program.name;
+
 export const useProgramStore = create<ProgramStore>()((set, get) => ({
   program: newProgram(),
   past: [],
