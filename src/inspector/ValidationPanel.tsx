@@ -1,6 +1,8 @@
 // Live problems of the program; clicking one selects its culprit.
 import { useMemo } from 'react';
+import { obstacleIssues } from '../program/obstacles';
 import { validateProgram, type IssueTarget, type ProgramIssue } from '../program/validate';
+import { useObstacleStore } from '../store/obstacleStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore } from '../store/robotStore';
 import { useSelectionStore, type Selection } from '../store/selectionStore';
@@ -16,7 +18,12 @@ export function useProgramIssues(): ProgramIssue[] {
   const program = useProgramStore((s) => s.program);
   const info = useRobotStore((s) => s.info);
   const robotName = useRobotStore((s) => s.name);
-  return useMemo(() => validateProgram(program, info, robotName), [program, info, robotName]);
+  const hits = useObstacleStore((s) => s.hits);
+  const atStart = useObstacleStore((s) => s.atStart);
+  return useMemo(
+    () => [...validateProgram(program, info, robotName), ...obstacleIssues(hits, robotName || info?.name || 'the robot', atStart)],
+    [program, info, robotName, hits, atStart],
+  );
 }
 
 export function ValidationPanel() {

@@ -15,7 +15,7 @@ export type IssueTarget =
 
 export type ProgramIssue = {
   severity: 'error' | 'warning';
-  code: 'invalidValue' | 'unknownLink' | 'unknownJoint' | 'unreachable' | 'deadEnd' | 'emptyState' | 'duplicateTransition' | 'ambiguousEvent' | 'leavesPowerOff' | 'reservedName';
+  code: 'invalidValue' | 'unknownLink' | 'unknownJoint' | 'unreachable' | 'deadEnd' | 'emptyState' | 'duplicateTransition' | 'ambiguousEvent' | 'leavesPowerOff' | 'reservedName' | 'obstacleIntersects';
   message: string;
   target: IssueTarget;
 };

@@ -1,5 +1,6 @@
-// Frames a newly loaded robot: once its meshes are in, the camera backs off along its current
-// direction until the robot's bounding sphere fits the view, and orbits around the robot's centre.
+// Frames a newly loaded robot and the scene around it: once its meshes are in, the camera backs off
+// along its current direction until the bounding sphere of the robot and the environment objects
+// (which keep their world coordinates across robot changes) fits the view, and orbits its centre.
 import { useThree } from '@react-three/fiber';
 import { useEffect } from 'react';
 import * as THREE from 'three';
@@ -11,10 +12,14 @@ export function FitCameraToRobot({ robot }: { robot: THREE.Object3D }) {
   const done = useRobotStore((s) => s.meshes.done);
   const camera = useThree((s) => s.camera) as THREE.PerspectiveCamera;
   const controls = useThree((s) => s.controls) as unknown as Controls | null;
+  const scene = useThree((s) => s.scene);
   useEffect(() => {
     if (!done || !controls) return;
     robot.updateMatrixWorld(true);
     const box = new THREE.Box3().setFromObject(robot);
+    // the obstacle meshes only (not a transform gizmo beside a selected one)
+    const obstacles = scene.getObjectByName('environment')?.children.filter((o) => o.name.startsWith('environment:')) ?? [];
+    if (!box.isEmpty()) for (const o of obstacles) box.union(new THREE.Box3().setFromObject(o));
     if (box.isEmpty()) return;
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const radius = Math.max(sphere.radius, 0.2);
@@ -29,6 +34,6 @@ export function FitCameraToRobot({ robot }: { robot: THREE.Object3D }) {
     camera.far = distance * 20;
     camera.updateProjectionMatrix();
     controls.update();
-  }, [done, robot, camera, controls]);
+  }, [done, robot, camera, controls, scene]);
   return null;
 }
