@@ -105,6 +105,11 @@ test('a run ends at Power Off and exports as CSV and JSON with one row per solve
   expect(json.frames.some((f: { events: string[] }) => f.events.includes('"stop": Pick → Power Off'))).toBe(true);
   expect(rows.some((r) => r.includes('""stop"": Pick → Power Off'))).toBe(true); // CSV doubles quotes inside a quoted cell
   expect(data.at(-1)![1]).toBe('Power Off');
+  // an event row is stamped at its log time; times are rounded; the log names the states
+  const stop = json.log.find((e: { kind: string; to?: string }) => e.to === 'power-off') as { time: number; fromName: string; toName: string };
+  expect(stop).toMatchObject({ fromName: 'Pick', toName: 'Power Off' });
+  expect(Number(data.find((r) => r[2].includes('stop'))![0])).toBe(stop.time);
+  expect(rows.slice(1).every((r) => /^\d+(\.\d{1,6})?,/.test(r))).toBe(true);
   await pb.showTab('Costs');
   await pb.screenshot('export-costs');
 });
