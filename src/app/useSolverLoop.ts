@@ -5,10 +5,10 @@ import { useEffect } from 'react';
 import { compileForRobot } from '../playback/compileForRobot';
 import { recordRunFrame, recordRunLog, type RecordingContext } from '../playback/runRecording';
 import type { Program } from '../program/types';
+import { useObstacleCheck } from '../robots/useObstacleCheck';
 import { useRobotLoader } from '../robots/useRobotLoader';
 import { SolverClient } from '../solver/SolverClient';
 import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
-import { checkObstacles, requestObstacleCheck } from '../store/obstacleStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore, type RobotStoreState } from '../store/robotStore';
@@ -24,6 +24,7 @@ function robotMatches(program: Program, robot: RobotStoreState): boolean {
 
 export function useSolverLoop() {
   useRobotLoader();
+  useObstacleCheck();
 
   useEffect(() => {
     const client = new SolverClient();
@@ -42,8 +43,6 @@ export function useSolverLoop() {
     client.onFrame = (frame) => {
       if (!alive || runningUrdf !== shownUrdf) return;
       recordLoopFrame(frame, performance.now());
-      if (frame.status.playback?.time === 0) requestObstacleCheck('start'); // a run's first frame, at Power On
-      if (loadedProgram) checkObstacles(frame.state, loadedProgram.environment);
       playback.applyStatus(frame.status);
       if (recording) playback.setRecordedFrames(recordRunFrame(frame, recording));
     };
@@ -70,7 +69,6 @@ export function useSolverLoop() {
         return;
       }
       const first = loadedUrdf !== robot.urdf;
-      const obstaclesMoved = program.environment !== loadedProgram?.environment;
       loadedProgram = program;
       loadedUrdf = robot.urdf;
       const urdf = robot.urdf;
@@ -78,7 +76,6 @@ export function useSolverLoop() {
         (loaded) => {
           if (!loaded || !alive) return;
           runningUrdf = urdf;
-          if (first || obstaclesMoved) requestObstacleCheck(first ? 'start' : 'now');
           recording = { programName: program.name, robotName: robot.name, jointNames: loaded.robot.jointNames, program: compiled };
           liveStore.setState({ jointNames: loaded.robot.jointNames });
           playback.applyStatus(loaded.status);

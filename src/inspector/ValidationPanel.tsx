@@ -19,10 +19,9 @@ export function useProgramIssues(): ProgramIssue[] {
   const info = useRobotStore((s) => s.info);
   const robotName = useRobotStore((s) => s.name);
   const hits = useObstacleStore((s) => s.hits);
-  const atStart = useObstacleStore((s) => s.atStart);
   return useMemo(
-    () => [...validateProgram(program, info, robotName), ...obstacleIssues(hits, robotName || info?.name || 'the robot', atStart)],
-    [program, info, robotName, hits, atStart],
+    () => [...validateProgram(program, info, robotName), ...obstacleIssues(hits, robotName || info?.name || 'the robot')],
+    [program, info, robotName, hits],
   );
 }
 

@@ -10,9 +10,9 @@ describe('obstacles intersecting the robot', () => {
     const proximity = [near('Tibia', 'counter', -0.04), near('KneePitch', 'counter', -0.12), near('Head', 'shelf', 0.03), near('Tibia', 'KneePitch', -0.2), near('tray', 'Hand', -0.01)];
     const hits = obstacleHits([box('shelf'), box('counter'), box('tray', 'Hand')], proximity);
     expect(hits).toEqual([{ obstacle: 'counter', link: 'KneePitch', depth: 0.12 }]);
-    expect(obstacleIssues(hits, 'Pepper', true)).toEqual([
+    expect(obstacleIssues(hits, 'Pepper')).toEqual([
       { severity: 'warning', code: 'obstacleIntersects', target: { kind: 'shape', name: 'counter' }, message: 'obstacle “counter” intersects Pepper (KneePitch, 12.0 cm deep) at its start pose: move the obstacle or the robot' },
     ]);
-    expect(obstacleIssues([{ obstacle: 'post', link: 'tool0', depth: 0.004 }], 'UR5', false)[0].message).toBe('obstacle “post” intersects UR5 (tool0, 4 mm deep): move the obstacle or the robot');
+    expect(obstacleIssues([{ obstacle: 'post', link: 'tool0', depth: 0.004 }], 'UR5')[0].message).toBe('obstacle “post” intersects UR5 (tool0, 4 mm deep) at its start pose: move the obstacle or the robot');
   });
 });

@@ -1,7 +1,7 @@
 // Obstacles the robot is inside of, from the solver's proximity report (signed distances between
 // each link and each world shape): after a robot change, the program's obstacles keep their world
 // coordinates, so a counter placed for one robot can swallow another.
-import type { ShapeSpec, SolverState } from '../solver/types';
+import type { ShapeSpec, SolverConfig, SolverState } from '../solver/types';
 import type { ProgramIssue } from './validate';
 
 /** An obstacle intersecting a link: `depth` metres of penetration (> 0). */
@@ -23,14 +23,27 @@ export function obstacleHits(environment: ShapeSpec[], proximity: SolverState['p
   return out;
 }
 
+/**
+ * A solver that only measures: the robot at its start pose (no initial joints given, as when the
+ * studio loads a new robot), its collision shapes and the world obstacles, one zero-weight
+ * Collision Avoidance so nothing moves.
+ */
+export function startPoseConfig(urdf: string, linkShapes: ShapeSpec[], environment: ShapeSpec[]): SolverConfig {
+  return {
+    urdf,
+    objectives: [{ name: 'obstacle check', kind: 'CollisionAvoidance', weight: 0 }],
+    shapes: [...linkShapes, ...environment.filter((s) => s.frame === 'world')],
+  };
+}
+
 const depthText = (m: number) => (m >= 0.01 ? `${(m * 100).toFixed(1)} cm` : `${(m * 1000).toFixed(0)} mm`);
 
 /** One warning per intersecting obstacle, pointing at the obstacle. */
-export function obstacleIssues(hits: ObstacleHit[], robotName: string, atStart: boolean): ProgramIssue[] {
+export function obstacleIssues(hits: ObstacleHit[], robotName: string): ProgramIssue[] {
   return hits.map((h) => ({
     severity: 'warning',
     code: 'obstacleIntersects',
-    message: `obstacle “${h.obstacle}” intersects ${robotName} (${h.link}, ${depthText(h.depth)} deep)${atStart ? ' at its start pose' : ''}: move the obstacle or the robot`,
+    message: `obstacle “${h.obstacle}” intersects ${robotName} (${h.link}, ${depthText(h.depth)} deep) at its start pose: move the obstacle or the robot`,
     target: { kind: 'shape', name: h.obstacle },
   }));
 }
