@@ -14,11 +14,13 @@ const EDIT_SETTLE_MS = 300;
 
 export function useObstacleCheck() {
   const environment = useProgramStore((s) => s.program.environment);
+  const wanted = useProgramStore((s) => ('preset' in s.program.robot ? s.program.robot.preset : ''));
+  const presetId = useRobotStore((s) => s.presetId);
   const urdf = useRobotStore((s) => s.urdf);
   const linkShapes = useRobotStore((s) => s.linkShapes);
   const loading = useRobotStore((s) => s.loading);
   useEffect(() => {
-    if (!urdf || loading) return;
+    if (!urdf || loading || presetId !== wanted) return; // the program's robot is still loading
     if (!environment.some((s) => s.frame === 'world')) return void useObstacleStore.setState({ hits: [] });
     let current = true;
     const timer = setTimeout(() => {
@@ -31,5 +33,5 @@ export function useObstacleCheck() {
       current = false;
       clearTimeout(timer);
     };
-  }, [environment, urdf, linkShapes, loading]);
+  }, [environment, urdf, linkShapes, loading, presetId, wanted]);
 }
