@@ -5,6 +5,7 @@ import { useEffect } from 'react';
 import { compileForRobot } from '../playback/compileForRobot';
 import { recordRunFrame, recordRunLog, type RecordingContext } from '../playback/runRecording';
 import type { Program } from '../program/types';
+import { useObstacleCheck } from '../robots/useObstacleCheck';
 import { useRobotLoader } from '../robots/useRobotLoader';
 import { SolverClient } from '../solver/SolverClient';
 import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
@@ -23,6 +24,7 @@ function robotMatches(program: Program, robot: RobotStoreState): boolean {
 
 export function useSolverLoop() {
   useRobotLoader();
+  useObstacleCheck();
 
   useEffect(() => {
     const client = new SolverClient();

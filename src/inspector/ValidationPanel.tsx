@@ -1,6 +1,8 @@
 // Live problems of the program; clicking one selects its culprit.
 import { useMemo } from 'react';
+import { obstacleIssues } from '../program/obstacles';
 import { validateProgram, type IssueTarget, type ProgramIssue } from '../program/validate';
+import { useObstacleStore } from '../store/obstacleStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore } from '../store/robotStore';
 import { useSelectionStore, type Selection } from '../store/selectionStore';
@@ -15,7 +17,12 @@ function selectionFor(target: IssueTarget): Selection {
 export function useProgramIssues(): ProgramIssue[] {
   const program = useProgramStore((s) => s.program);
   const info = useRobotStore((s) => s.info);
-  return useMemo(() => validateProgram(program, info), [program, info]);
+  const robotName = useRobotStore((s) => s.name);
+  const hits = useObstacleStore((s) => s.hits);
+  return useMemo(
+    () => [...validateProgram(program, info, robotName), ...obstacleIssues(hits, robotName || info?.name || 'the robot')],
+    [program, info, robotName, hits],
+  );
 }
 
 export function ValidationPanel() {
