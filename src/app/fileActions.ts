@@ -5,7 +5,7 @@ import { newProgram } from '../program/newProgram';
 import { parseProgram } from '../program/parseProgram';
 import type { Program } from '../program/types';
 import { listLibrary, saveToLibrary } from '../store/programLibrary';
-import { useProgramStore } from '../store/programStore';
+import { selectDocumentName, useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 
@@ -53,13 +53,14 @@ export function saveAs(name: string): void {
   ui().notify(`Saved as “${trimmed}”.`);
 }
 
-function fileNameFor(program: Program): string {
-  return `${fileStem(program.name).toLowerCase()}.brio.json`;
+/** The export's file name: the name the program was saved under, else its own. */
+function exportFileName(name: string): string {
+  return `${fileStem(name).toLowerCase()}.brio.json`;
 }
 
 export function exportProgram(): void {
-  const program = useProgramStore.getState().program;
-  downloadText(fileNameFor(program), `${JSON.stringify(program, null, 2)}\n`, 'application/json');
+  const store = useProgramStore.getState();
+  downloadText(exportFileName(selectDocumentName(store)), `${JSON.stringify(store.program, null, 2)}\n`, 'application/json');
 }
 
 export function importText(text: string, fileName: string): boolean {
@@ -81,14 +82,33 @@ export async function importFile(file: File): Promise<boolean> {
   }
 }
 
-export async function openExample(file: string): Promise<void> {
+/** Fetches and parses a shipped example; shows what is wrong when it cannot. */
+async function loadExample(file: string): Promise<Program | null> {
   try {
     const res = await fetch(`${import.meta.env.BASE_URL}examples/${file}`);
     if (!res.ok) throw new Error(`HTTP ${res.status}`);
     const parsed = parseProgram(await res.text());
-    if (!parsed.ok) return ui().openDialog({ kind: 'importErrors', fileName: file, issues: parsed.issues });
-    open(parsed.program, null, `Opened the ${parsed.program.name} example.`);
+    if (parsed.ok) return parsed.program;
+    ui().openDialog({ kind: 'importErrors', fileName: file, issues: parsed.issues });
   } catch (e) {
     ui().notify(`Could not load the example ${file}: ${(e as Error).message}`, 'error');
   }
+  return null;
+}
+
+export async function openExample(file: string): Promise<void> {
+  const program = await loadExample(file);
+  if (program) open(program, null, `Opened the ${program.name} example.`);
+}
+
+/** The example a first visit (nothing autosaved) starts with; not undoable, as a restored autosave. */
+export const WELCOME_EXAMPLE = 'cobot.brio.json';
+
+/** First visit: open the welcome example, unless the designer has already changed the program. */
+export async function openWelcomeExample(): Promise<void> {
+  const before = useProgramStore.getState().program;
+  const program = await loadExample(WELCOME_EXAMPLE);
+  if (!program || useProgramStore.getState().program !== before) return;
+  useProgramStore.setState((s) => ({ program, docName: null, past: [], future: [], loads: s.loads + 1 }));
+  ui().notify(`Welcome! This is the ${program.name} example: press Play to run it. File → New starts an empty program.`);
 }
