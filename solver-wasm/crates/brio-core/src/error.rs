@@ -37,6 +37,9 @@ pub enum SolverError {
     /// A number that must be finite (goal, weight, time, bound) was NaN or infinite, or out of range.
     #[error("invalid number for {field}: {reason}")]
     InvalidNumber { field: String, reason: String },
+    /// An input beyond one of the limits of `crate::limits` (text size, nesting depth, counts).
+    #[error("{what} is too large: {size}, the limit is {limit}")]
+    TooLarge { what: String, size: usize, limit: usize },
     /// Any other malformed input, e.g. a zero quaternion or an unknown shape name.
     #[error("invalid input: {reason}")]
     InvalidInput { reason: String },
@@ -56,6 +59,7 @@ impl SolverError {
             SolverError::WrongGoalType { .. } => "wrongGoalType",
             SolverError::InvalidNumber { .. } => "invalidNumber",
             SolverError::InvalidInput { .. } => "invalidInput",
+            SolverError::TooLarge { .. } => "tooLarge",
         }
     }
 

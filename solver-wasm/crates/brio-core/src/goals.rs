@@ -4,7 +4,9 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::boundary::within;
 use crate::error::{finite, non_negative};
+use crate::limits::MAX_COORDINATE;
 use crate::SolverError;
 
 /// A goal, as sent by callers. Call [`Goal::validated`] before use.
@@ -58,8 +60,10 @@ pub fn unit_quaternion(field: &str, q: [f64; 4]) -> Result<UnitQuaternion<f64>, 
     for v in q {
         finite(field, v)?;
     }
-    let raw = Quaternion::new(q[3], q[0], q[1], q[2]);
-    if raw.norm() < 1e-9 {
+    // Scaled by its largest component first, so that huge components cannot overflow the norm.
+    let scale = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let raw = Quaternion::new(q[3], q[0], q[1], q[2]) / if scale > 0.0 { scale } else { 1.0 };
+    if scale < 1e-9 {
         return Err(SolverError::InvalidNumber { field: field.to_string(), reason: "the quaternion is zero".into() });
     }
     Ok(UnitQuaternion::from_quaternion(raw))
@@ -77,9 +81,20 @@ pub fn quaternion_xyzw(q: &UnitQuaternion<f64>) -> [f64; 4] {
 
 fn finite3(field: &str, v: [f64; 3]) -> Result<Vector3<f64>, SolverError> {
     for c in v {
-        finite(field, c)?;
+        bounded(field, c)?;
     }
     Ok(Vector3::from(v))
+}
+
+/// Finite and within ±`MAX_COORDINATE` (positions, distances, joint values of goals).
+fn bounded(field: &str, v: f64) -> Result<f64, SolverError> {
+    finite(field, v)?;
+    within(field, v, MAX_COORDINATE)
+}
+
+fn magnitude(field: &str, v: f64) -> Result<f64, SolverError> {
+    non_negative(field, v)?;
+    within(field, v, MAX_COORDINATE)
 }
 
 
@@ -102,16 +117,16 @@ impl Goal {
         Ok(match *self {
             Goal::Translation { value } => Goal::Translation { value: finite3(field, value)?.into() },
             Goal::Rotation { value } => Goal::Rotation { value: quaternion_xyzw(&unit_quaternion(field, value)?) },
-            Goal::Scalar { value } => Goal::Scalar { value: finite(field, value)? },
+            Goal::Scalar { value } => Goal::Scalar { value: bounded(field, value)? },
             Goal::Size { value } => {
                 for v in value {
-                    non_negative(field, v)?;
+                    magnitude(field, v)?;
                 }
                 Goal::Size { value }
             }
             Goal::Ellipse { translation, rotation, size } => {
                 for v in size {
-                    non_negative(field, v)?;
+                    magnitude(field, v)?;
                 }
                 Goal::Ellipse {
                     translation: finite3(field, translation)?.into(),
@@ -121,10 +136,10 @@ impl Goal {
             }
             Goal::RotationRange { rotation, delta } => Goal::RotationRange {
                 rotation: quaternion_xyzw(&unit_quaternion(field, rotation)?),
-                delta: non_negative(field, delta)?,
+                delta: magnitude(field, delta)?,
             },
             Goal::ScalarRange { value, delta } => {
-                Goal::ScalarRange { value: finite(field, value)?, delta: non_negative(field, delta)? }
+                Goal::ScalarRange { value: bounded(field, value)?, delta: magnitude(field, delta)? }
             }
         })
     }
@@ -138,6 +153,19 @@ mod tests {
     fn rotation_goals_are_normalised() {
         let g = Goal::Rotation { value: [0.0, 0.0, 0.0, 2.0] }.validated("g").unwrap();
         assert_eq!(g, Goal::Rotation { value: [0.0, 0.0, 0.0, 1.0] });
+    }
+
+    #[test]
+    fn huge_quaternions_normalise_without_overflow() {
+        let g = Goal::Rotation { value: [1e200, 0.0, 0.0, 0.0] }.validated("g").unwrap();
+        assert_eq!(g, Goal::Rotation { value: [1.0, 0.0, 0.0, 0.0] });
+    }
+
+    #[test]
+    fn absurd_positions_are_errors() {
+        let e = Goal::Translation { value: [1e300, 0.0, 0.0] }.validated("goal of 'reach'").unwrap_err();
+        assert_eq!(e.kind(), "invalidNumber");
+        assert!(e.to_string().contains("goal of 'reach'"));
     }
 
     #[test]

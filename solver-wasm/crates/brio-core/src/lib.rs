@@ -8,11 +8,13 @@
 //!
 //! Units: metres, radians, seconds. Quaternions `[x, y, z, w]`. Robot base frame, Z up.
 
+mod boundary;
 mod capture;
 mod collision;
 mod error;
 mod goals;
 mod history;
+pub mod limits;
 mod loss;
 mod noise;
 mod objectives;

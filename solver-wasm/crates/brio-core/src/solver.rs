@@ -74,6 +74,8 @@ pub struct Solver {
     rng: SplitMix64,
     /// Scratch: the next travel point of an escape.
     next: Vec<f64>,
+    /// User shapes in the collision world (bounded by `limits::MAX_SHAPES`).
+    shape_count: usize,
 }
 
 /// A solve that stops within one iteration with `cost > STALLED_COST · Σ weights` is retried.
@@ -86,6 +88,7 @@ fn check_weight(name: &str, w: f64) -> Result<f64, SolverError> {
 impl Solver {
     /// Parses the URDF, resolves every objective's and shape's names and validates every number.
     pub fn new(config: &SolverConfig) -> Result<Solver, SolverError> {
+        crate::boundary::check_config(config)?;
         let model = RobotModel::from_urdf_str(&config.urdf)?;
         let options = config.options.validated()?;
         let root_bounds = validate_root_bounds(&config.root_bounds.unwrap_or_default())?;
@@ -135,6 +138,7 @@ impl Solver {
             escape: Escape::new(full_lo, full_hi),
             rng: SplitMix64::new(mix(options.seed ^ 0xE5CA_9E00_5EED)),
             next: vec![0.0; n],
+            shape_count: config.shapes.len(),
             model,
             objectives,
             by_name,
@@ -172,6 +176,7 @@ impl Solver {
     /// On any error nothing changes: goals, weights, shapes and the last solved state stay as they were.
     pub fn solve(&mut self, input: &SolveInput) -> Result<State, SolverError> {
         let time = finite("time", input.time)?;
+        crate::boundary::check_input(input)?;
         if let Some(last) = self.last_time {
             if time < last {
                 return Err(SolverError::InvalidNumber {
@@ -189,6 +194,7 @@ impl Solver {
         for (name, &w) in &input.weights {
             weight_updates.push((self.objective_index(name)?, check_weight(name, w)?));
         }
+        let shape_count = crate::boundary::shapes_after(self.shape_count, &input.shape_updates)?;
         let mut collision = None;
         if !input.shape_updates.is_empty() {
             let mut next = self.collision.clone();
@@ -208,6 +214,7 @@ impl Solver {
         }
         if let Some(next) = collision {
             self.collision = next;
+            self.shape_count = shape_count;
         }
         if changed {
             self.escape.reset();

@@ -8,6 +8,7 @@ use brio_core::{RobotInfo, RobotModel, SolveInput, SolverConfig, SolverError};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
+mod input;
 mod state_js;
 use state_js::StateWriter;
 
@@ -22,7 +23,7 @@ pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-fn js_error(kind: &str, message: &str) -> JsValue {
+pub(crate) fn js_error(kind: &str, message: &str) -> JsValue {
     let e = js_sys::Error::new(message);
     e.set_name(kind);
     e.into()
@@ -32,13 +33,15 @@ fn solver_error(e: SolverError) -> JsValue {
     js_error(e.kind(), &e.to_string())
 }
 
-fn from_js<T: serde::de::DeserializeOwned>(what: &str, v: JsValue) -> Result<T, JsValue> {
-    serde_wasm_bindgen::from_value(v).map_err(|e| js_error("invalidInput", &format!("{what}: {e}")))
-}
-
 fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
     v.serialize(&serde_wasm_bindgen::Serializer::new().serialize_missing_as_null(true))
         .map_err(|e| js_error("invalidInput", &format!("could not convert the result: {e}")))
+}
+
+/// The solver's input limits (`brio_core::limits`), for the app's schema and messages.
+#[wasm_bindgen]
+pub fn limits() -> Result<JsValue, JsValue> {
+    to_js(&brio_core::limits::LIMITS)
 }
 
 /// Parses URDF text and describes the robot (links, joints, limits), or throws a typed error.
@@ -60,7 +63,7 @@ impl Solver {
     /// `config`: `{ urdf, objectives, rootBounds?, initialJoints?, shapes?, options? }`.
     #[wasm_bindgen(constructor)]
     pub fn new(config: JsValue) -> Result<Solver, JsValue> {
-        let config: SolverConfig = from_js("solver config", config)?;
+        let config: SolverConfig = input::read("solver config", &config)?;
         Ok(Solver { inner: brio_core::Solver::new(&config).map_err(solver_error)?, state: StateWriter::default() })
     }
 
@@ -83,7 +86,7 @@ impl Solver {
 
     /// `input`: `{ time, goals?, weights?, shapeUpdates? }`. Returns the solved State.
     pub fn solve(&mut self, input: JsValue) -> Result<JsValue, JsValue> {
-        let input: SolveInput = from_js("solve input", input)?;
+        let input: SolveInput = input::read("solve input", &input)?;
         let state = self.inner.solve(&input).map_err(solver_error)?;
         Ok(self.state.to_js(&state))
     }

@@ -12,6 +12,7 @@ use super::smoothness_macro::{SmoothnessMacro, SmoothnessParts};
 use super::{Objective, WeightedObjective};
 use crate::error::{finite, non_negative, Num};
 use crate::goals::Goal;
+use crate::limits::MAX_FREQUENCY;
 use crate::random::{hash_str, mix};
 use crate::robot::RobotModel;
 use crate::SolverError;
@@ -107,8 +108,11 @@ pub enum ObjectiveKind {
 fn frequency(name: &str, f: f64) -> Result<f64, SolverError> {
     let field = format!("frequency of '{name}'");
     let f = finite(&field, f)?;
-    if f <= 0.0 {
-        return Err(SolverError::InvalidNumber { field, reason: format!("{} must be > 0 (cycles per second)", Num(f)) });
+    if f <= 0.0 || f > MAX_FREQUENCY {
+        return Err(SolverError::InvalidNumber {
+            field,
+            reason: format!("{} must be > 0 and at most {} (cycles per second)", Num(f), Num(MAX_FREQUENCY)),
+        });
     }
     Ok(f)
 }

@@ -5,6 +5,8 @@ mod info;
 mod jacobian;
 mod model;
 mod urdf;
+mod urdf_errors;
+mod xml_scan;
 
 pub use fk::Kinematics;
 pub use info::{JointInfo, RobotInfo};

@@ -5,11 +5,10 @@ use std::collections::HashMap;
 use nalgebra::{Isometry3, Point3, Translation3, Unit, UnitQuaternion, Vector3};
 
 use super::model::{CollisionGeometry, Joint, JointDrive, JointKind, Link, LinkCollision, RobotModel, ROOT_VARS};
+use super::xml_scan::{scan, Scan};
 use crate::error::Num;
+use crate::limits::{MAX_COORDINATE, MAX_JOINT_LIMIT, MAX_MASS, MAX_MIMIC_MULTIPLIER, MAX_NAME_CHARS};
 use crate::SolverError;
-
-/// Largest coordinate (metres) we accept in a URDF origin; anything larger is a typo or garbage.
-const MAX_COORDINATE: f64 = 1.0e4;
 
 fn bad(reason: impl Into<String>) -> SolverError {
     SolverError::InvalidUrdf { reason: reason.into() }
@@ -74,12 +73,18 @@ impl RobotModel {
         if text.trim().is_empty() {
             return Err(bad("the URDF text is empty"));
         }
-        let urdf = urdf_rs::read_from_string(text).map_err(|e| bad(e.to_string()))?;
+        let scanned = scan(text)?;
+        check_joint_tags(&scanned)?;
+        let urdf = urdf_rs::read_from_string(text).map_err(|e| bad(super::urdf_errors::describe(&e.to_string(), text)))?;
+        let at = |joint: &str| scanned.joint_line(joint).map_or(String::new(), |l| format!("line {l}: "));
         if urdf.links.is_empty() {
             return Err(SolverError::EmptyRobot);
         }
         let mut link_index: HashMap<&str, usize> = HashMap::new();
         for (i, l) in urdf.links.iter().enumerate() {
+            if l.name.is_empty() || l.name.chars().count() > MAX_NAME_CHARS {
+                return Err(bad(format!("link {} has an empty or over-long name (1 to {MAX_NAME_CHARS} characters)", i + 1)));
+            }
             if link_index.insert(l.name.as_str(), i).is_some() {
                 return Err(bad(format!("link '{}' is defined twice", l.name)));
             }
@@ -134,8 +139,8 @@ impl RobotModel {
             new_index_of[ji] = new_i;
             let kind = kind(j)?;
             let axis = Vector3::from(j.axis.xyz.0);
-            if kind.is_movable() && !(axis.iter().all(|v| v.is_finite()) && axis.norm() > 1e-9) {
-                return Err(bad(format!("joint '{}' has a zero or invalid axis", j.name)));
+            if kind.is_movable() && !(axis.norm().is_finite() && axis.norm() > 1e-9) {
+                return Err(bad(format!("{}joint '{}' has a zero or invalid axis", at(&j.name), j.name)));
             }
             let axis = Unit::new_normalize(if axis.norm() > 1e-9 { axis } else { Vector3::x() });
             let (lower, upper) = match kind {
@@ -143,8 +148,16 @@ impl RobotModel {
                 JointKind::Fixed => (0.0, 0.0),
                 _ => {
                     let (lo, hi) = (j.limit.lower, j.limit.upper);
-                    if lo.is_nan() || hi.is_nan() || lo > hi {
-                        return Err(bad(format!("joint '{}' has limits [{}, {}]", j.name, Num(lo), Num(hi))));
+                    let in_range = |v: f64| v.is_finite() && v.abs() <= MAX_JOINT_LIMIT;
+                    if !in_range(lo) || !in_range(hi) || lo > hi {
+                        return Err(bad(format!(
+                            "{}joint '{}' has limits [{}, {}]; they must be finite, lower ≤ upper, within ±{}",
+                            at(&j.name),
+                            j.name,
+                            Num(lo),
+                            Num(hi),
+                            Num(MAX_JOINT_LIMIT)
+                        )));
                     }
                     (lo, hi)
                 }
@@ -176,7 +189,10 @@ impl RobotModel {
         let mut links: Vec<Link> = Vec::with_capacity(urdf.links.len());
         for (i, l) in urdf.links.iter().enumerate() {
             let mass = l.inertial.mass.value;
-            let mass = if mass.is_finite() && mass > 0.0 { mass } else { 0.0 };
+            if mass.is_nan() || mass.abs() > MAX_MASS {
+                return Err(bad(format!("link '{}' has mass {} kg; it must be between 0 and {}", l.name, Num(mass), Num(MAX_MASS))));
+            }
+            let mass = if mass > 0.0 { mass } else { 0.0 };
             let com = pose(&format!("inertial of link '{}'", l.name), &l.inertial.origin)?.translation.vector;
             let mut collisions = Vec::new();
             for c in &l.collision {
@@ -205,6 +221,37 @@ impl RobotModel {
         }
         Ok(RobotModel { name: urdf.name.clone(), links, joints, root_link: root, actuated })
     }
+}
+
+/// Checks every `<joint>` tag before the parser does, so that the errors name the joint's line:
+/// names present and unique, a known type, and the `<limit>` the URDF format requires of revolute
+/// and prismatic joints (without one, the joint would be locked at 0).
+fn check_joint_tags(scan: &Scan) -> Result<(), SolverError> {
+    const TYPES: [&str; 6] = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar"];
+    let mut first_line: HashMap<&str, usize> = HashMap::new();
+    for j in &scan.joints {
+        let line = j.line;
+        if j.name.is_empty() || j.name.chars().count() > MAX_NAME_CHARS {
+            return Err(bad(format!("line {line}: a joint needs a name of 1 to {MAX_NAME_CHARS} characters")));
+        }
+        if let Some(first) = first_line.insert(&j.name, line) {
+            return Err(bad(format!("line {line}: joint '{}' is defined twice (first on line {first})", j.name)));
+        }
+        if !TYPES.contains(&j.joint_type.as_str()) {
+            return Err(bad(format!(
+                "line {line}: joint '{}' has type '{}'; a joint's type is revolute, continuous, prismatic or fixed",
+                j.name, j.joint_type
+            )));
+        }
+        if (j.joint_type == "revolute" || j.joint_type == "prismatic") && !j.has_limit {
+            return Err(bad(format!(
+                "line {line}: {} joint '{}' has no <limit>; the URDF format requires one \
+                 (e.g. <limit lower=\"-1.57\" upper=\"1.57\" effort=\"10\" velocity=\"1\"/>), or make it continuous",
+                j.joint_type, j.name
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Gives every mimic joint its master variable, composing chains of mimics
@@ -236,6 +283,16 @@ fn resolve_mimics(
             // q_current = mm * q_master + mo, and q_i = multiplier * q_current + offset.
             offset += multiplier * mo;
             multiplier *= mm;
+            if multiplier.abs() > MAX_MIMIC_MULTIPLIER || offset.abs() > MAX_JOINT_LIMIT {
+                return Err(bad(format!(
+                    "mimic joint '{}' follows its master with multiplier {} and offset {}; they must be within ±{} and ±{}",
+                    joints[i].name,
+                    Num(multiplier),
+                    Num(offset),
+                    Num(MAX_MIMIC_MULTIPLIER),
+                    Num(MAX_JOINT_LIMIT)
+                )));
+            }
             current = master;
             steps += 1;
             if steps > joints.len() {

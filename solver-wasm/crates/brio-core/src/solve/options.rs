@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::collision::CollisionSettings;
 use crate::error::finite;
+use crate::limits::{MAX_COORDINATE, MAX_ITERATIONS, MAX_RETRIES};
 use crate::SolverError;
 
 /// Options of the per-frame optimisation.
@@ -37,8 +38,11 @@ impl SolveOptions {
         if tolerance <= 0.0 {
             return Err(SolverError::InvalidNumber { field: "options.tolerance".into(), reason: "must be > 0".into() });
         }
-        if self.max_iterations == 0 {
-            return Err(SolverError::InvalidNumber { field: "options.maxIterations".into(), reason: "must be ≥ 1".into() });
+        if self.max_iterations == 0 || self.max_iterations > MAX_ITERATIONS {
+            return Err(SolverError::InvalidNumber { field: "options.maxIterations".into(), reason: format!("must be 1 to {MAX_ITERATIONS}") });
+        }
+        if self.max_retries > MAX_RETRIES {
+            return Err(SolverError::InvalidNumber { field: "options.maxRetries".into(), reason: format!("must be 0 to {MAX_RETRIES}") });
         }
         Ok(SolveOptions { collision: self.collision.validated()?, ..self.clone() })
     }
@@ -57,8 +61,9 @@ pub type RootBounds = [RootBound; 6];
 pub(crate) fn validate_root_bounds(bounds: &RootBounds) -> Result<RootBounds, SolverError> {
     const AXES: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
     for (b, axis) in bounds.iter().zip(AXES) {
-        finite(&format!("root bound {axis} value"), b.value)?;
+        crate::boundary::within(&format!("root bound {axis} value"), finite(&format!("root bound {axis} value"), b.value)?, MAX_COORDINATE)?;
         let d = finite(&format!("root bound {axis} delta"), b.delta)?;
+        crate::boundary::within(&format!("root bound {axis} delta"), d, MAX_COORDINATE)?;
         if d < 0.0 {
             return Err(SolverError::InvalidNumber { field: format!("root bound {axis} delta"), reason: "is negative".into() });
         }
