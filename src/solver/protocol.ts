@@ -57,6 +57,8 @@ export const SOLVER_ERROR_KINDS = [
   'wrongGoalType',
   'invalidNumber',
   'invalidInput',
+  /** An input beyond one of the solver's limits (`limits()`, `src/solver/limits.ts`): URDF size or nesting, counts. */
+  'tooLarge',
   /** No solver has been created yet (or its creation failed). */
   'noSolver',
   /** The wasm module trapped; the worker is restarted. */

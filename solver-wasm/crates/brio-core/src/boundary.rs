@@ -46,6 +46,14 @@ fn shape(at: &str, s: &ShapeSpec) -> Result<(), SolverError> {
     Ok(())
 }
 
+/// A weight above `MAX_WEIGHT` (negative and non-finite weights are refused where weights are read).
+fn weight(name: &str, w: f64) -> Result<(), SolverError> {
+    if w > MAX_WEIGHT {
+        return Err(SolverError::InvalidNumber { field: format!("weight of '{name}'"), reason: format!("{} is above {}", Num(w), Num(MAX_WEIGHT)) });
+    }
+    Ok(())
+}
+
 /// Checks a construction config's counts, names and shape magnitudes.
 pub(crate) fn check_config(config: &SolverConfig) -> Result<(), SolverError> {
     at_most("objectives", config.objectives.len(), MAX_OBJECTIVES)?;
@@ -53,7 +61,7 @@ pub(crate) fn check_config(config: &SolverConfig) -> Result<(), SolverError> {
     at_most("initialJoints", config.initial_joints.len(), MAX_JOINTS)?;
     for (i, o) in config.objectives.iter().enumerate() {
         name(&format!("objectives[{i}].name"), &o.name)?;
-        within(&format!("weight of '{}'", o.name), o.weight, MAX_WEIGHT)?;
+        weight(&o.name, o.weight)?;
     }
     for (i, s) in config.shapes.iter().enumerate() {
         shape(&format!("shapes[{i}]"), s)?;
@@ -65,7 +73,7 @@ pub(crate) fn check_config(config: &SolverConfig) -> Result<(), SolverError> {
 pub(crate) fn check_input(input: &SolveInput) -> Result<(), SolverError> {
     within("time", input.time, MAX_TIME)?;
     for (name, &w) in &input.weights {
-        within(&format!("weight of '{name}'"), w, MAX_WEIGHT)?;
+        weight(name, w)?;
     }
     at_most("shapeUpdates", input.shape_updates.len(), MAX_SHAPE_UPDATES)?;
     for (i, u) in input.shape_updates.iter().enumerate() {

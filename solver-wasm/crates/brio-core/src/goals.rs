@@ -60,10 +60,12 @@ pub fn unit_quaternion(field: &str, q: [f64; 4]) -> Result<UnitQuaternion<f64>, 
     for v in q {
         finite(field, v)?;
     }
-    // Scaled by its largest component first, so that huge components cannot overflow the norm.
+    let raw = Quaternion::new(q[3], q[0], q[1], q[2]);
+    // Huge components overflow the norm: those are scaled by the largest first (only those, so
+    // that ordinary quaternions normalise exactly as before).
     let scale = q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let raw = Quaternion::new(q[3], q[0], q[1], q[2]) / if scale > 0.0 { scale } else { 1.0 };
-    if scale < 1e-9 {
+    let raw = if raw.norm().is_finite() { raw } else { raw / scale };
+    if raw.norm() < 1e-9 {
         return Err(SolverError::InvalidNumber { field: field.to_string(), reason: "the quaternion is zero".into() });
     }
     Ok(UnitQuaternion::from_quaternion(raw))
