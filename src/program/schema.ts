@@ -10,6 +10,9 @@ const num = z.number().finite();
 const nonNeg = num.nonnegative();
 const positive = num.positive();
 const name = z.string().trim().min(1, 'must not be empty');
+/** Ids key plain objects when the program is compiled: the names objects inherit are refused. */
+const RESERVED_IDS = new Set(['__proto__', 'constructor', 'prototype', 'toString', 'valueOf', 'hasOwnProperty']);
+const id = name.max(200, 'must be at most 200 characters').refine((v) => !RESERVED_IDS.has(v), 'is a reserved word; choose another id');
 const vec3 = z.tuple([num, num, num]);
 const size3 = z.tuple([nonNeg, nonNeg, nonNeg]);
 const quat = z
@@ -47,7 +50,7 @@ export const behaviorSchema = z.discriminatedUnion(
 
 const propertySchema = z.strictObject({
   type: z.literal('property'),
-  id: name,
+  id,
   name: z.string(),
   behavior: behaviorSchema,
   goal: goalSchema.optional(),
@@ -57,7 +60,7 @@ const propertySchema = z.strictObject({
 
 const groupSchema = z.strictObject({
   type: z.literal('group'),
-  id: name,
+  id,
   name: z.string(),
   priority: z.enum(PRIORITIES),
   items: z.array(propertySchema),
@@ -65,7 +68,7 @@ const groupSchema = z.strictObject({
 });
 
 const stateSchema = z.strictObject({
-  id: name,
+  id,
   name: z.string(),
   kind: z.enum(['powerOn', 'state', 'powerOff']),
   position: z.strictObject({ x: num, y: num }),
@@ -78,7 +81,7 @@ const triggerSchema = z.discriminatedUnion('type', [
   z.strictObject({ type: z.literal('timer'), seconds: positive }),
 ]);
 
-const transitionSchema = z.strictObject({ id: name, from: name, to: name, trigger: triggerSchema, blend: nonNeg });
+const transitionSchema = z.strictObject({ id, from: name, to: name, trigger: triggerSchema, blend: nonNeg });
 
 const robotSchema = z.union([
   z.strictObject({ preset: name }),
@@ -92,7 +95,7 @@ export const shapeSchema = z.discriminatedUnion('type', [
   z.strictObject({ ...shapeBase, type: z.literal('Box'), size: size3 }),
   z.strictObject({ ...shapeBase, type: z.literal('Sphere'), radius: positive }),
   z.strictObject({ ...shapeBase, type: z.literal('Cylinder'), radius: positive, length: positive }),
-  z.strictObject({ ...shapeBase, type: z.literal('Capsule'), radius: positive, length: nonNeg }),
+  z.strictObject({ ...shapeBase, type: z.literal('Capsule'), radius: positive, length: positive }),
   z.strictObject({ ...shapeBase, type: z.literal('ConvexHull'), points: z.array(vec3).min(4, 'a convex hull needs at least 4 points') }),
 ]);
 
@@ -108,50 +111,73 @@ export const programObjectSchema = z.strictObject({
   settings: z.strictObject({ seed: z.number().int().nonnegative() }),
 });
 
-type Ctx = z.RefinementCtx;
+type Path = (string | number)[];
+export type StructureIssue = { path: Path; message: string };
 
-function checkUnique(ids: { id: string; path: (string | number)[] }[], what: string, ctx: Ctx) {
+const list = (v: unknown): unknown[] => (Array.isArray(v) ? v : []);
+const field = (v: unknown, key: string): unknown => (v !== null && typeof v === 'object' && Object.hasOwn(v, key) ? (v as Record<string, unknown>)[key] : undefined);
+
+function checkUnique(ids: { id: unknown; path: Path }[], what: string, out: StructureIssue[]) {
   const seen = new Set<string>();
   for (const { id, path } of ids) {
-    if (seen.has(id)) ctx.addIssue({ code: 'custom', path, message: `duplicate ${what} id "${id}"` });
+    if (typeof id !== 'string') continue;
+    if (seen.has(id)) out.push({ path, message: `duplicate ${what} id "${id.slice(0, 80)}"` });
     seen.add(id);
   }
 }
 
-function checkStructure(p: z.infer<typeof programObjectSchema>, ctx: Ctx) {
-  checkUnique(p.states.map((s, i) => ({ id: s.id, path: ['states', i, 'id'] })), 'state', ctx);
-  checkUnique(p.transitions.map((t, i) => ({ id: t.id, path: ['transitions', i, 'id'] })), 'transition', ctx);
-  const itemIds: { id: string; path: (string | number)[] }[] = [];
-  p.states.forEach((s, si) =>
-    s.items.forEach((item, ii) => {
-      itemIds.push({ id: item.id, path: ['states', si, 'items', ii, 'id'] });
-      if (item.type === 'group') item.items.forEach((c, ci) => itemIds.push({ id: c.id, path: ['states', si, 'items', ii, 'items', ci, 'id'] }));
+/**
+ * The structural rules (unique ids, one Power On, goal types, transitions between existing states),
+ * checked on whatever parts of the value have the right shape, so that an import lists these
+ * problems together with the type errors, in one pass.
+ */
+export function structureIssues(p: unknown): StructureIssue[] {
+  const out: StructureIssue[] = [];
+  const states = list(field(p, 'states'));
+  const transitions = list(field(p, 'transitions'));
+  checkUnique(states.map((s, i) => ({ id: field(s, 'id'), path: ['states', i, 'id'] })), 'state', out);
+  checkUnique(transitions.map((t, i) => ({ id: field(t, 'id'), path: ['transitions', i, 'id'] })), 'transition', out);
+  const itemIds: { id: unknown; path: Path }[] = [];
+  states.forEach((s, si) =>
+    list(field(s, 'items')).forEach((item, ii) => {
+      itemIds.push({ id: field(item, 'id'), path: ['states', si, 'items', ii, 'id'] });
+      if (field(item, 'type') === 'group') list(field(item, 'items')).forEach((c, ci) => itemIds.push({ id: field(c, 'id'), path: ['states', si, 'items', ii, 'items', ci, 'id'] }));
     }),
   );
-  checkUnique(itemIds, 'property or group', ctx);
-  checkUnique(p.environment.map((s, i) => ({ id: s.name, path: ['environment', i, 'name'] })), 'shape', ctx);
+  checkUnique(itemIds, 'property or group', out);
+  checkUnique(list(field(p, 'environment')).map((s, i) => ({ id: field(s, 'name'), path: ['environment', i, 'name'] })), 'shape', out);
 
-  const powerOns = p.states.filter((s) => s.kind === 'powerOn').length;
-  if (powerOns !== 1) ctx.addIssue({ code: 'custom', path: ['states'], message: `a program needs exactly one Power On state (found ${powerOns})` });
-  p.states.forEach((s, si) => {
-    if (s.kind !== 'state' && s.items.length > 0)
-      ctx.addIssue({ code: 'custom', path: ['states', si, 'items'], message: `${s.kind === 'powerOn' ? 'Power On' : 'Power Off'} holds no properties` });
-    s.items.forEach((item, ii) => {
-      const props = item.type === 'property' ? [{ prop: item, path: ['states', si, 'items', ii] }] : item.items.map((c, ci) => ({ prop: c, path: ['states', si, 'items', ii, 'items', ci] }));
+  const powerOns = states.filter((s) => field(s, 'kind') === 'powerOn').length;
+  if (powerOns !== 1) out.push({ path: ['states'], message: `a program needs exactly one Power On state (found ${powerOns})` });
+  states.forEach((s, si) => {
+    const kind = field(s, 'kind');
+    const items = list(field(s, 'items'));
+    if ((kind === 'powerOn' || kind === 'powerOff') && items.length > 0)
+      out.push({ path: ['states', si, 'items'], message: `${kind === 'powerOn' ? 'Power On' : 'Power Off'} holds no properties` });
+    items.forEach((item, ii) => {
+      const props = field(item, 'type') === 'group' ? list(field(item, 'items')).map((c, ci) => ({ prop: c, path: ['states', si, 'items', ii, 'items', ci] })) : [{ prop: item, path: ['states', si, 'items', ii] }];
       for (const { prop, path } of props) {
-        const kind = prop.behavior.kind as ObjectiveKindName;
-        const want = BEHAVIORS[kind].goalType;
-        if (want && !prop.goal) ctx.addIssue({ code: 'custom', path: [...path, 'goal'], message: `${kind} needs a ${want} goal` });
-        if (prop.goal && prop.goal.type !== want)
-          ctx.addIssue({ code: 'custom', path: [...path, 'goal', 'type'], message: want ? `${kind} takes a ${want} goal, not ${prop.goal.type}` : `${kind} takes no goal` });
+        const behaviorKind = field(field(prop, 'behavior'), 'kind');
+        if (typeof behaviorKind !== 'string' || !Object.hasOwn(BEHAVIORS, behaviorKind)) continue;
+        const want = BEHAVIORS[behaviorKind as ObjectiveKindName].goalType;
+        const goal = field(prop, 'goal');
+        const goalType = field(goal, 'type');
+        if (want && goal === undefined) out.push({ path: [...path, 'goal'], message: `${behaviorKind} needs a ${want} goal` });
+        if (goal !== undefined && typeof goalType === 'string' && goalType !== want)
+          out.push({ path: [...path, 'goal', 'type'], message: want ? `${behaviorKind} takes a ${want} goal, not ${goalType.slice(0, 40)}` : `${behaviorKind} takes no goal` });
       }
     });
   });
-  const stateIds = new Set(p.states.map((s) => s.id));
-  p.transitions.forEach((t, ti) => {
-    for (const end of ['from', 'to'] as const)
-      if (!stateIds.has(t[end])) ctx.addIssue({ code: 'custom', path: ['transitions', ti, end], message: `no state with id "${t[end]}"` });
+  const stateIds = new Set(states.map((s) => field(s, 'id')).filter((id) => typeof id === 'string'));
+  transitions.forEach((t, ti) => {
+    for (const end of ['from', 'to'] as const) {
+      const id = field(t, end);
+      if (typeof id === 'string' && !stateIds.has(id)) out.push({ path: ['transitions', ti, end], message: `no state with id "${id.slice(0, 80)}"` });
+    }
   });
+  return out;
 }
 
-export const programSchema = programObjectSchema.superRefine(checkStructure);
+export const programSchema = programObjectSchema.superRefine((p, ctx) => {
+  for (const issue of structureIssues(p)) ctx.addIssue({ code: 'custom', path: issue.path, message: issue.message });
+});

@@ -20,19 +20,19 @@ pub enum SolverError {
     #[error("the robot has no links")]
     EmptyRobot,
     /// A link name that the robot does not have.
-    #[error("unknown link '{name}'{}", suggest(.closest))]
+    #[error("unknown link '{}'{}", Short(.name), suggest(.closest))]
     UnknownLink { name: String, closest: Vec<String> },
     /// A joint name that the robot does not have (or that is fixed where a movable joint is needed).
-    #[error("unknown joint '{name}'{}", suggest(.closest))]
+    #[error("unknown joint '{}'{}", Short(.name), suggest(.closest))]
     UnknownJoint { name: String, closest: Vec<String> },
     /// A goal or weight names an objective that the solver was not built with.
-    #[error("unknown objective '{name}'{}", suggest(.closest))]
+    #[error("unknown objective '{}'{}", Short(.name), suggest(.closest))]
     UnknownObjective { name: String, closest: Vec<String> },
     /// Two objectives share a name; goals and weights are keyed by name, so names must be unique.
-    #[error("two objectives are named '{name}'")]
+    #[error("two objectives are named '{}'", Short(.name))]
     DuplicateObjective { name: String },
     /// A goal of the wrong type for its objective.
-    #[error("objective '{objective}' takes a {expected} goal, got {got}")]
+    #[error("objective '{}' takes a {expected} goal, got {got}", Short(.objective))]
     WrongGoalType { objective: String, expected: String, got: String },
     /// A number that must be finite (goal, weight, time, bound) was NaN or infinite, or out of range.
     #[error("invalid number for {field}: {reason}")]
@@ -73,6 +73,18 @@ fn suggest(closest: &[String]) -> String {
         String::new()
     } else {
         format!("; closest valid names: {}", closest.join(", "))
+    }
+}
+
+/// A name as error messages print it: whole up to 80 characters, cut with an ellipsis beyond.
+pub(crate) struct Short<'a>(pub &'a str);
+
+impl std::fmt::Display for Short<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0.char_indices().nth(80) {
+            Some((at, _)) => write!(f, "{}…", &self.0[..at]),
+            None => f.write_str(self.0),
+        }
     }
 }
 

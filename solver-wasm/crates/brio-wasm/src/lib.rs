@@ -23,7 +23,18 @@ pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
+/// Longest message thrown (characters): a caller's long text is never echoed whole.
+const MAX_MESSAGE_CHARS: usize = 800;
+
 pub(crate) fn js_error(kind: &str, message: &str) -> JsValue {
+    let cut;
+    let message = match message.char_indices().nth(MAX_MESSAGE_CHARS) {
+        Some((at, _)) => {
+            cut = format!("{}…", &message[..at]);
+            &cut
+        }
+        None => message,
+    };
     let e = js_sys::Error::new(message);
     e.set_name(kind);
     e.into()

@@ -2,6 +2,7 @@
 //! ("custom: missing field `link`"), so the culprit is found again in the text with the tag scanner.
 
 use super::xml_scan::{tags, Tag};
+use crate::error::Short;
 
 /// Attributes that hold numbers, with how many (0: one or more).
 const NUMERIC: [(&str, usize); 20] = [
@@ -34,9 +35,9 @@ fn bad_number(text: &str) -> Option<String> {
             let parses = parts.iter().all(|p| p.parse::<f64>().is_ok());
             let wrong_count = key != "value" && count > 1 && parts.len() != count;
             if !parses {
-                Some(format!("<{}> {key}=\"{v}\" is not a number", t.name))
+                Some(format!("<{}> {key}=\"{}\" is not a number", t.name, Short(v)))
             } else if wrong_count || parts.is_empty() {
-                Some(format!("<{}> {key}=\"{v}\" needs {count} numbers, it has {}", t.name, parts.len()))
+                Some(format!("<{}> {key}=\"{}\" needs {count} numbers, it has {}", t.name, Short(v), parts.len()))
             } else {
                 None
             }
