@@ -7,6 +7,7 @@ import { parseEvents, runHeadless } from '../../src/playback/runHeadless';
 import { trajectoryToCsv, trajectoryToJson, type Trajectory } from '../../src/playback/trajectory';
 import { parseProgram } from '../../src/program/parseProgram';
 import { loadRobot } from '../../src/robots/loadRobot';
+import { installNodeDomParser } from '../../src/robots/nodeDom';
 import { loadSolverApi, readServedFile } from './nodeSolver';
 
 export type PlayArgs = { program: string; events: string | null; duration: number; out: string | null; rate: number };
@@ -62,6 +63,8 @@ export async function playFile(args: PlayArgs): Promise<Trajectory> {
   if (!parsed.ok) throw new UsageError(`${args.program} is not a valid program:\n${parsed.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}`);
   const events = args.events ? parseEvents(readJson(resolve(args.events), 'events file')) : [];
   const api = await loadSolverApi();
+  // A program's own URDF (`{ urdf, name }`) is read with the browser's XML parser (link shapes, axes): jsdom's in Node.
+  installNodeDomParser();
   const robot = await loadRobot(parsed.program.robot, {
     fetchBytes: async (url) => readServedFile(url),
     inspect: async (urdf) => api.inspectUrdf(urdf),
