@@ -1,6 +1,6 @@
 // `npm run play` on programs whose robot is embedded URDF text ({ urdf, name }): a custom 2-link
 // arm and a copy of the Panda, through the same `playFile` as the CLI (jsdom's DOMParser in Node).
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';

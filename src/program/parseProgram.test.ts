@@ -69,4 +69,30 @@ describe('parseProgram (import)', () => {
     const r = parseProgram(text(p));
     expect(!r.ok && r.issues.map((i) => i.path)).toEqual(['$.environment[0].size[1]', '$.states[1].items[1].items[0].goal.value']);
   });
+
+  it('lists type errors and structural problems together, in one pass', () => {
+    const p = twoStateProgram() as unknown as { states: Record<string, unknown>[]; transitions: Record<string, unknown>[] };
+    (p.states[1].items as Record<string, unknown>[])[0].goal = { type: 'Translation', value: [0.4, 'x', 0.5] };
+    p.transitions[0].to = 'nowhere';
+    p.states[3].kind = 'powerOn';
+    const result = parseProgram(text(p));
+    expect(result.ok).toBe(false);
+    const found = !result.ok ? result.issues.map((i) => `${i.path}: ${i.message}`) : [];
+    expect(found).toEqual(expect.arrayContaining([
+      expect.stringMatching(/^\$\.states\[1\]\.items\[0\]\.goal\.value\[1\]: /),
+      '$.transitions[0].to: no state with id "nowhere"',
+      '$.states: a program needs exactly one Power On state (found 2)',
+    ]));
+  });
+
+  it('never throws and never echoes a large input; reserved ids are refused', () => {
+    const deep = parseProgram(`{"format":"brio-program","version":${'['.repeat(1_000_000)}1${']'.repeat(1_000_000)}}`);
+    expect(!deep.ok && deep.issues[0].message).toMatch(/nested more than 64 levels/);
+    const huge = parseProgramValue({ format: 'x'.repeat(50_000_000) });
+    expect(!huge.ok && huge.issues[0].message.length).toBeLessThan(300);
+    const p = twoStateProgram();
+    p.states[1].id = '__proto__';
+    const reserved = parseProgram(text(p));
+    expect(!reserved.ok && reserved.issues.map((i) => i.path)).toContain('$.states[1].id');
+  });
 });

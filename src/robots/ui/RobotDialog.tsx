@@ -13,17 +13,20 @@ import './robots.css';
 
 export function RobotDialog({ onClose }: { onClose: () => void }) {
   const program = useProgramStore((s) => s.program);
+  const current = 'preset' in program.robot ? program.robot.preset : null;
   const setRobot = useProgramStore((s) => s.setRobot);
   const apply = useProgramStore((s) => s.apply);
   const loadedUrdf = useRobotStore((s) => s.urdf);
   const loadedName = useRobotStore((s) => s.name);
   const [text, setText] = useState(loadedUrdf ?? '');
-  const [name, setName] = useState(loadedName);
+  // The name typed or taken from an opened file; empty means the URDF's own <robot name> (shown as the
+  // placeholder), never the previous preset's name.
+  const [name, setName] = useState(current === null ? loadedName : '');
+  const typedName = useRef(false);
   const [openError, setOpenError] = useState<string | null>(null);
   const verdict = useUrdfValidation(text);
   const fileInput = useRef<HTMLInputElement>(null);
   const folderInput = useRef<HTMLInputElement>(null);
-  const current = 'preset' in program.robot ? program.robot.preset : null;
 
   const dialog = useRef<HTMLDivElement>(null);
   const onKeyDown = useDialogFocus(dialog, onClose, ['[role="radio"][aria-checked="true"]', '[role="radio"]']);
@@ -44,13 +47,19 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
       store.setUserFiles(opened.files);
       setText(opened.urdf);
       setName(opened.name);
+      typedName.current = true;
     } catch (e) {
       setOpenError(e instanceof Error ? e.message : String(e));
     }
   };
 
+  const urdfName = verdict.state === 'valid' && verdict.info.name.trim() ? verdict.info.name : 'my robot';
+  const editText = (next: string) => {
+    setText(next);
+    if (!typedName.current) setName('');
+  };
   const useText = () => {
-    setRobot({ urdf: text, name: name.trim() || (verdict.state === 'valid' ? verdict.info.name : 'my robot') });
+    setRobot({ urdf: text, name: name.trim() || urdfName });
     onClose();
   };
 
@@ -82,10 +91,19 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
           </div>
           <div className="robot-dialog-main">
             <p className="robot-section-title">URDF</p>
-            <UrdfEditor text={text} onChange={setText} verdict={verdict} />
+            <UrdfEditor text={text} onChange={editText} verdict={verdict} />
             <div className="urdf-footer">
               <label htmlFor="robot-name">Name</label>
-              <input id="robot-name" className="robot-name" value={name} onChange={(e) => setName(e.target.value)} />
+              <input
+                id="robot-name"
+                className="robot-name"
+                value={name}
+                placeholder={urdfName}
+                onChange={(e) => {
+                  typedName.current = e.target.value.trim() !== '';
+                  setName(e.target.value);
+                }}
+              />
               <span className="spacer" />
               <button type="button" className="primary" disabled={verdict.state !== 'valid'} onClick={useText}>Use this URDF</button>
             </div>
