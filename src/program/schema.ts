@@ -2,13 +2,16 @@
 // that `public/brio-program.schema.json` is generated from. Structural rules (unique ids, one Power
 // On, transitions between existing states, goal types matching behaviours) are checked here too.
 import { z } from 'zod';
+import { SOLVER_LIMITS } from '../solver/limits';
 import type { ObjectiveKindName } from '../solver/types';
 import { BEHAVIORS, type BehaviorParam } from './behaviors';
 import { PRIORITIES, PROGRAM_FORMAT, PROGRAM_VERSION } from './types';
 
-const num = z.number().finite();
+const { maxCoordinate, maxWeight, maxFrequency } = SOLVER_LIMITS;
+const num = z.number().finite().min(-maxCoordinate).max(maxCoordinate);
 const nonNeg = num.nonnegative();
 const positive = num.positive();
+const weight = z.number().finite().nonnegative().max(maxWeight);
 const name = z.string().trim().min(1, 'must not be empty');
 /** Ids key plain objects when the program is compiled: the names objects inherit are refused. */
 const RESERVED_IDS = new Set(['__proto__', 'constructor', 'prototype', 'toString', 'valueOf', 'hasOwnProperty']);
@@ -32,7 +35,7 @@ export const goalSchema = z.discriminatedUnion('type', [
 const paramSchema: Record<BehaviorParam['type'], z.ZodType> = {
   link: name,
   joint: name,
-  frequency: positive,
+  frequency: positive.max(maxFrequency),
   flag: z.boolean().optional(),
 };
 
@@ -54,7 +57,7 @@ const propertySchema = z.strictObject({
   name: z.string(),
   behavior: behaviorSchema,
   goal: goalSchema.optional(),
-  weightOverride: nonNeg.nullable().optional(),
+  weightOverride: weight.nullable().optional(),
   muted: z.boolean().optional(),
 });
 
@@ -71,14 +74,14 @@ const stateSchema = z.strictObject({
   id,
   name: z.string(),
   kind: z.enum(['powerOn', 'state', 'powerOff']),
-  position: z.strictObject({ x: num, y: num }),
+  position: z.strictObject({ x: z.number().finite(), y: z.number().finite() }),
   collapsed: z.boolean().optional(),
   items: z.array(z.discriminatedUnion('type', [propertySchema, groupSchema])),
 });
 
 const triggerSchema = z.discriminatedUnion('type', [
   z.strictObject({ type: z.literal('event'), label: name }),
-  z.strictObject({ type: z.literal('timer'), seconds: positive }),
+  z.strictObject({ type: z.literal('timer'), seconds: z.number().finite().positive().max(SOLVER_LIMITS.maxTime) }),
 ]);
 
 const transitionSchema = z.strictObject({ id, from: name, to: name, trigger: triggerSchema, blend: nonNeg });
