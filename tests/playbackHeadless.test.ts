@@ -2,7 +2,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { runHeadless, type HeadlessRun } from '../src/playback/runHeadless';
 import type { SolverFactory } from '../src/playback/session';
-import { parseArgs } from '../scripts/play/main';
+import { main, parseArgs } from '../scripts/play/main';
 import { greeterProgram, pandaKeyframes } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
@@ -43,8 +43,26 @@ describe('headless playback', () => {
   it('checks its command line', () => {
     expect(parseArgs(['p.brio.json', '--duration', '3', '--out', 'x.csv'])).toEqual({ program: 'p.brio.json', events: null, duration: 3, out: 'x.csv', rate: 60 });
     expect(() => parseArgs(['p.brio.json'])).toThrow('--duration is required');
-    expect(() => parseArgs(['p.brio.json', '--duration', 'soon'])).toThrow('--duration must be a positive number, got "soon"');
+    expect(() => parseArgs(['p.brio.json', '--duration', 'soon'])).toThrow('--duration must be a number above 0 and at most 3600, got "soon"');
+    expect(() => parseArgs(['p.brio.json', '--duration', '1e9'])).toThrow('--duration must be a number above 0 and at most 3600');
+    expect(() => parseArgs(['p.brio.json', '--duration', '1', '--rate', '1e7'])).toThrow('--rate must be a number above 0 and at most 1000');
     expect(() => parseArgs(['p.brio.json', '--duration', '1', '--out', 'x.txt'])).toThrow('must end in .csv or .json');
     expect(() => parseArgs(['--duration', '1'])).toThrow('no program file');
+  });
+
+  it('exits 2 with one line naming a missing or folder program file, 1 for an invalid program', async () => {
+    const lines: string[] = [];
+    const original = console.error;
+    console.error = (line: string) => lines.push(line);
+    try {
+      expect(await main(['no-such.brio.json', '--duration', '1'])).toBe(2);
+      expect(await main(['tests', '--duration', '1'])).toBe(2);
+      expect(await main(['package.json', '--duration', '1'])).toBe(1);
+    } finally {
+      console.error = original;
+    }
+    expect(lines[0]).toBe('play: cannot read the program file no-such.brio.json: no such file');
+    expect(lines[1]).toBe('play: cannot read the program file tests: it is a folder');
+    expect(lines[2]).toMatch(/^play: package.json is not a valid program:/);
   });
 });

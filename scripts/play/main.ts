@@ -16,6 +16,10 @@ export class UsageError extends Error {}
 
 const USAGE = 'usage: npm run play -- <program.brio.json> [--events <events.json>] --duration <seconds> [--out <file.csv|json>] [--rate <hz>]';
 
+/** Longest run (seconds of playback) and highest frame rate (Hz): a run is at most 3.6 million frames. */
+export const MAX_DURATION = 3600;
+export const MAX_RATE = 1000;
+
 export function parseArgs(argv: string[]): PlayArgs {
   const args: Partial<PlayArgs> & { events: string | null; out: string | null; rate: number } = { events: null, out: null, rate: 60 };
   for (let i = 0; i < argv.length; i++) {
@@ -30,7 +34,8 @@ export function parseArgs(argv: string[]): PlayArgs {
     else if (a === '--duration' || a === '--rate') {
       const raw = value();
       const n = Number(raw);
-      if (!Number.isFinite(n) || n <= 0) throw new UsageError(`${a} must be a positive number, got "${raw}"`);
+      const max = a === '--duration' ? MAX_DURATION : MAX_RATE;
+      if (!Number.isFinite(n) || n <= 0 || n > max) throw new UsageError(`${a} must be a number above 0 and at most ${max}, got "${raw.slice(0, 40)}"`);
       if (a === '--duration') args.duration = n;
       else args.rate = n;
     } else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}\n${USAGE}`);
@@ -48,7 +53,8 @@ function readJson(path: string, what: string): unknown {
   try {
     text = readFileSync(path, 'utf8');
   } catch (e) {
-    throw new UsageError(`cannot read the ${what} ${path}: ${(e as Error).message}`);
+    const code = (e as NodeJS.ErrnoException).code;
+    throw new UsageError(`cannot read the ${what} ${path}: ${code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'it is a folder' : (e as Error).message}`);
   }
   try {
     return JSON.parse(text);
@@ -59,8 +65,16 @@ function readJson(path: string, what: string): unknown {
 
 /** Runs one program file and returns the trajectory (used by the CLI and the tests). */
 export async function playFile(args: PlayArgs): Promise<Trajectory> {
-  const parsed = parseProgram(readFileSync(resolve(args.program), 'utf8'));
-  if (!parsed.ok) throw new UsageError(`${args.program} is not a valid program:\n${parsed.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}`);
+  let text: string;
+  try {
+    text = readFileSync(resolve(args.program), 'utf8');
+  } catch (e) {
+    const code = (e as NodeJS.ErrnoException).code;
+    const why = code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'it is a folder' : (e as Error).message;
+    throw new UsageError(`cannot read the program file ${args.program}: ${why}`);
+  }
+  const parsed = parseProgram(text);
+  if (!parsed.ok) throw new Error(`${args.program} is not a valid program:\n${parsed.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}`);
   const events = args.events ? parseEvents(readJson(resolve(args.events), 'events file')) : [];
   const api = await loadSolverApi();
   // A program's own URDF (`{ urdf, name }`) is read with the browser's XML parser (link shapes, axes): jsdom's in Node.
