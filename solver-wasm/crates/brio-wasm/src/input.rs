@@ -73,7 +73,13 @@ export function toJson(value, what, maxDepth, maxChars) {
         for (const k of keys) {
           if (typeof k !== 'string') fail('invalidInput', path, 'has a key that is not a string');
           const p = key(path, k);
-          const item = walk(v instanceof Map ? v.get(k) : v[k], p, depth + 1);
+          let child;
+          try {
+            child = v instanceof Map ? v.get(k) : v[k];
+          } catch (e) {
+            fail('invalidInput', p, `could not be read: ${String(e && e.message ? e.message : e).slice(0, 200)}`);
+          }
+          const item = walk(child, p, depth + 1);
           if (item !== undefined) {
             count(p, k.length + 3);
             parts.push(`${JSON.stringify(k)}:${item}`);
@@ -109,6 +115,9 @@ pub(crate) fn read<T: DeserializeOwned>(what: &str, value: &JsValue) -> Result<T
         let path = e.path().to_string();
         let message = e.inner().to_string();
         let at = if path == "." || path.is_empty() { String::new() } else { format!(" {path}") };
-        js_error("invalidInput", &format!("{what}{at}: {}", without_position(&message)))
+        let message = without_position(&message);
+        // serde_json's words for an array longer than its fixed length.
+        let message = if message == "trailing characters" { "has more elements than it takes" } else { message };
+        js_error("invalidInput", &format!("{what}{at}: {message}"))
     })
 }
