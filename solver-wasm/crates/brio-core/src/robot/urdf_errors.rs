@@ -64,10 +64,11 @@ fn missing_element(text: &str, field: &str) -> Option<String> {
                     j.2 = true;
                 }
             }
-            ("joint", true) => match open.take() {
-                Some((line, name, false)) => return Some(format!("line {line}: joint '{name}' needs a <{field} link=\"…\"/> element")),
-                _ => {}
-            },
+            ("joint", true) => {
+                if let Some((line, name, false)) = open.take() {
+                    return Some(format!("line {line}: joint '{name}' needs a <{field} link=\"…\"/> element"));
+                }
+            }
             _ => {}
         }
     }
