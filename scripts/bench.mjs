@@ -1,23 +1,30 @@
 #!/usr/bin/env node
-// `npm run bench [-- --json] [-- --only panda,collision-60] [-- --no-lively]`: times the solver per
-// frame from JavaScript on the built wasm package (boundary included; median of one pass, p99 of
-// the per-frame minimum over three passes and of one pass), natively, and the
-// reference lively-tk 1.1.0 on the same URDF, objectives, targets and time stamps; prints a table.
+// `npm run bench [-- --json] [-- --only panda,collision-60] [-- --no-lively] [-- --no-cold]
+// [-- --processes 3] [-- --compare-warm-up]`: times the solver per frame from JavaScript on the built
+// wasm package (boundary included), natively, and the reference lively-tk 1.1.0 on the same URDF,
+// objectives, targets and time stamps. Two row sets: cold (each row in fresh processes, frames
+// counted from the first, see bench/cold.mjs) and warm (in this process after one untimed pass;
+// median of one pass, p99 of the per-frame minimum over three passes and of one pass).
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
-import { cpus } from 'node:os';
+import { cpus, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import init, * as wasm from '../solver-wasm/pkg/brio_wasm.js';
+import { coldColumns, runCold } from './bench/cold.mjs';
 import { buildNative, ensureLively, runLively, runNative } from './bench/external.mjs';
 import { buildScenarios } from './bench/scenarios.mjs';
 import { clearance, quantile, trackingErrorMm } from './bench/stats.mjs';
+import { printTable } from './bench/table.mjs';
 import { runWasm } from './bench/wasmRunner.mjs';
 
 const args = process.argv.slice(2);
-const json = args.includes('--json');
-const withLively = !args.includes('--no-lively');
-const onlyAt = args.indexOf('--only');
-const only = onlyAt >= 0 ? args[onlyAt + 1].split(',') : null;
+const flag = (name) => args.includes(name);
+const option = (name) => (args.indexOf(name) >= 0 ? args[args.indexOf(name) + 1] : null);
+const json = flag('--json');
+const withLively = !flag('--no-lively');
+const withCold = !flag('--no-cold');
+const processes = Number(option('--processes') ?? 3);
+const only = option('--only')?.split(',') ?? null;
 const root = fileURLToPath(new URL('../', import.meta.url));
 const log = (msg) => process.stderr.write(`${msg}\n`);
 
@@ -28,48 +35,55 @@ if (withLively) ensureLively();
 
 const PASSES = 3;
 const round = (v, d = 3) => (v === null || Number.isNaN(v) ? null : Number(v.toFixed(d)));
-const rows = [];
+const sameTrajectory = (a, b) => JSON.stringify(a) === JSON.stringify(b);
+const sets = { cold: [], 'cold, no warm-up': [], warm: [] };
+const emit = (set, out) => {
+  sets[set].push(out);
+  if (json) console.log(JSON.stringify({ set, ...out }));
+};
+const loadStart = loadavg()[0];
 for (const row of buildScenarios(wasm, only)) {
+  const id = { robot: row.robot, scenario: row.scenario };
   log(`${row.robot} ${row.scenario}: wasm…`);
   runWasm(wasm, row); // warm the JIT once
   const passes = Array.from({ length: PASSES }, () => runWasm(wasm, row));
   const w = passes[0];
-  if (passes.some((p) => JSON.stringify(p.positions) !== JSON.stringify(w.positions))) throw new Error(`${row.robot} ${row.scenario}: passes differ (not deterministic)`);
+  if (passes.some((p) => !sameTrajectory(p.positions, w.positions))) throw new Error(`${row.robot} ${row.scenario}: passes differ (not deterministic)`);
   // The solver is deterministic, so every pass does the same work per frame; the per-frame
   // minimum over the passes drops what other processes (2 shared cores) and GC pauses add.
   const quiet = w.timesMs.map((_, i) => Math.min(...passes.map((p) => p.timesMs[i])));
+  const warmMedian = quantile(w.timesMs, 0.5);
   log('  native…');
   const n = runNative(native, row);
   const l = withLively ? (log('  lively-tk…'), runLively(row)) : null;
+  const livelyMedian = l ? quantile(l.timesMs, 0.5) : null;
+  const baseline = { lively_median_ms: round(livelyMedian) };
+  for (const warmUp of withCold ? [true, ...(flag('--compare-warm-up') ? [false] : [])] : []) {
+    log(`  cold × ${processes}${warmUp ? '' : ' (no warm-up)'}…`);
+    const c = runCold(row, { processes, warmUp });
+    if (!sameTrajectory(c.positions, w.positions)) throw new Error(`${row.robot} ${row.scenario}: the cold trajectory differs from the warm one`);
+    emit(warmUp ? 'cold' : 'cold, no warm-up', { ...id, ...coldColumns(c, warmMedian, round), ...baseline, ratio: l ? round(livelyMedian / quantile(c.first, 0.5), 1) : null });
+  }
   const c = clearance(w.minBoxDistance);
   const lc = l ? clearance(l.minBoxDistance) : null;
-  const out = {
-    robot: row.robot,
-    scenario: row.scenario,
-    brio_wasm_median_ms: round(quantile(w.timesMs, 0.5)),
+  emit('warm', {
+    ...id,
+    brio_wasm_median_ms: round(warmMedian),
     brio_wasm_p99_ms: round(quantile(quiet, 0.99)),
     brio_wasm_p99_single_pass_ms: round(quantile(w.timesMs, 0.99)),
     brio_native_median_ms: round(quantile(n.timesMs, 0.5)),
-    lively_median_ms: l ? round(quantile(l.timesMs, 0.5)) : null,
-    ratio: l ? round(quantile(l.timesMs, 0.5) / quantile(w.timesMs, 0.5), 1) : null,
+    ...baseline,
+    ratio: l ? round(livelyMedian / warmMedian, 1) : null,
     pos_err_mm: round(trackingErrorMm(row.frames, w.positions), 2),
     lively_pos_err_mm: l ? round(trackingErrorMm(row.frames, l.positions), 2) : null,
     penetrations: row.config.shapes.length ? c.penetrations : null,
     min_clearance_mm: row.config.shapes.length && c.minClearance !== null ? round(c.minClearance * 1000, 1) : null,
     lively_penetrations: row.config.shapes.length && lc ? lc.penetrations : null,
     frames: row.frames.length,
-  };
-  rows.push(out);
-  if (json) console.log(JSON.stringify(out));
+  });
 }
 
 if (!json) {
-  const cols = Object.keys(rows[0] ?? {});
-  const cell = (v) => (v === null ? '–' : String(v));
-  const widths = cols.map((c) => Math.max(c.length, ...rows.map((r) => cell(r[c]).length)));
-  const line = (vals) => '| ' + vals.map((v, i) => v.padEnd(widths[i])).join(' | ') + ' |';
-  console.log(`${new Date().toISOString().slice(0, 10)} · ${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length} · Node ${process.version}`);
-  console.log(line(cols));
-  console.log('|' + widths.map((w) => '-'.repeat(w + 2)).join('|') + '|');
-  for (const r of rows) console.log(line(cols.map((c) => cell(r[c]))));
+  console.log(`${new Date().toISOString().slice(0, 10)} · ${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length} · Node ${process.version} · load ${loadStart.toFixed(1)} → ${loadavg()[0].toFixed(1)}`);
+  for (const [set, rows] of Object.entries(sets)) if (rows.length) printTable(set, rows);
 }

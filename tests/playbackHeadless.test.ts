@@ -40,6 +40,24 @@ describe('headless playback', () => {
     expect(t.frames.at(-1)!.state).toBe('Greet');
   });
 
+  it('reports the slowest solve of every 5 s of playback, where it happened', () => {
+    // A clock read before and after each solve: frames 100, 400 and 650 take 3, 2 and 1 ms, the rest 0.1 ms.
+    let reads = 0;
+    let ms = 0;
+    const now = () => {
+      if (++reads % 2 === 0) ms += { 100: 3, 400: 2, 650: 1 }[reads / 2 - 1] ?? 0.1;
+      return ms;
+    };
+    const reports: unknown[] = [];
+    const t = runHeadless({ ...base(), program: greeterProgram(), events: [], duration: 12, now, onWorstFrame: (r) => reports.push(r) });
+    const close = (v: number) => expect.closeTo(v, 6);
+    expect(reports).toEqual([
+      { from: 0, to: close(5), worstMs: close(3), at: close(100 / 60) },
+      { from: close(5), to: close(10), worstMs: close(2), at: close(400 / 60) },
+      { from: close(10), to: t.frames.at(-1)!.t, worstMs: close(1), at: close(650 / 60) },
+    ]);
+  });
+
   it('checks its command line', () => {
     expect(parseArgs(['p.brio.json', '--duration', '3', '--out', 'x.csv'])).toEqual({ program: 'p.brio.json', events: null, duration: 3, out: 'x.csv', rate: 60 });
     expect(() => parseArgs(['p.brio.json'])).toThrow('--duration is required');

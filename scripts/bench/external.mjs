@@ -28,7 +28,7 @@ export function ensureLively() {
   }
 }
 
-function scenarioFile(row) {
+export function scenarioFile(row) {
   const dir = join(tmpdir(), 'brio-bench');
   mkdirSync(dir, { recursive: true });
   const file = join(dir, `${row.robot}-${row.scenario}.json`);

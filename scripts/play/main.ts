@@ -3,7 +3,7 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { extname, resolve } from 'node:path';
 import { compileForRobot } from '../../src/playback/compileForRobot';
-import { parseEvents, runHeadless } from '../../src/playback/runHeadless';
+import { parseEvents, runHeadless, type HeadlessRun, type WorstFrameReport } from '../../src/playback/runHeadless';
 import { trajectoryToCsv, trajectoryToJson, type Trajectory } from '../../src/playback/trajectory';
 import { parseProgram } from '../../src/program/parseProgram';
 import { loadRobot } from '../../src/robots/loadRobot';
@@ -57,7 +57,7 @@ function readJson(path: string, what: string): unknown {
 }
 
 /** Runs one program file and returns the trajectory (used by the CLI and the tests). */
-export async function playFile(args: PlayArgs): Promise<Trajectory> {
+export async function playFile(args: PlayArgs, onWorstFrame?: HeadlessRun['onWorstFrame']): Promise<Trajectory> {
   const parsed = parseProgram(readFileSync(resolve(args.program), 'utf8'));
   if (!parsed.ok) throw new UsageError(`${args.program} is not a valid program:\n${parsed.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}`);
   const events = args.events ? parseEvents(readJson(resolve(args.events), 'events file')) : [];
@@ -75,13 +75,18 @@ export async function playFile(args: PlayArgs): Promise<Trajectory> {
     events,
     duration: args.duration,
     rate: args.rate,
+    onWorstFrame,
   });
 }
+
+/** The slowest solve of every 5 s, on stderr (stdout may carry the CSV), so a spike shows where it happens. */
+const printWorstFrame = (r: WorstFrameReport) =>
+  process.stderr.write(`solve ${r.from.toFixed(1)}–${r.to.toFixed(1)} s: worst ${r.worstMs.toFixed(3)} ms at ${r.at.toFixed(2)} s\n`);
 
 export async function main(argv: string[]): Promise<number> {
   try {
     const args = parseArgs(argv);
-    const trajectory = await playFile(args);
+    const trajectory = await playFile(args, printWorstFrame);
     for (const e of trajectory.log) if (e.kind === 'rejected') console.warn(`warning: at ${e.time.toFixed(3)} s ${e.message}`);
     const text = args.out && extname(args.out) === '.json' ? trajectoryToJson(trajectory) : trajectoryToCsv(trajectory);
     if (args.out) {

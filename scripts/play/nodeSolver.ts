@@ -1,4 +1,5 @@
-// The real wasm solver and the served robot files, in Node.
+// The real wasm solver and the served robot files, in Node. The solver is warmed up once at load
+// (`warmUp`, as in the studio's worker), so the run is fast from its first frame.
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import init, * as wasm from '../../solver-wasm/pkg/brio_wasm.js';
@@ -8,7 +9,10 @@ const root = new URL('../../', import.meta.url);
 let loaded: Promise<WasmApi> | null = null;
 
 export function loadSolverApi(): Promise<WasmApi> {
-  loaded ??= init({ module_or_path: readFileSync(new URL('solver-wasm/pkg/brio_wasm_bg.wasm', root)) }).then(() => wasm as unknown as WasmApi);
+  loaded ??= init({ module_or_path: readFileSync(new URL('solver-wasm/pkg/brio_wasm_bg.wasm', root)) }).then(() => {
+    wasm.warmUp();
+    return wasm as unknown as WasmApi;
+  });
   return loaded;
 }
 

@@ -2,6 +2,7 @@
 // loading, and — when it happens — a solve that overran its budget or a playback problem. It stays
 // one line: the messages share what is left and end in an ellipsis, the whole text in their title.
 import { useEffect, useState } from 'react';
+import { WORST_FRAME_WINDOW_MS } from '../solver/worstFrame';
 import { liveStore, type LiveState } from '../store/liveStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useRobotStore } from '../store/robotStore';
@@ -31,12 +32,14 @@ export function StatusBar() {
     return () => clearInterval(id);
   }, []);
   const meshText = meshes.total === 0 ? 'meshes: —' : `meshes: ${meshes.loaded}/${meshes.total}${meshes.failed.length ? `, ${meshes.failed.length} failed` : ''}`;
+  const worst = live.solveTimes.worst(now);
   const overrun = live.overrun && now - live.overrun.at < OVERRUN_SHOWN_MS ? overrunText(live.overrun) : null;
   return (
     <footer className="status-bar" role="status" aria-label="Solver status" data-testid="status"
       data-frames={live.frame} data-mesh-failures={meshes.failed.length} data-meshes-done={meshes.done}>
       <span>{info ? `${name || info.name} · ${info.jointNames.length} joints` : 'loading robot…'}</span>
       <span data-testid="solve-ms">solve {live.solveMs.toFixed(2)} ms</span>
+      <span data-testid="worst-solve" title={`the slowest solve of the last ${WORST_FRAME_WINDOW_MS / 1000} s`}>{worst ? `worst ${worst.ms.toFixed(2)} ms` : ''}</span>
       <span title="solver loop rate in the worker · frames received here per second">{rate} Hz · {live.framesPerSecond.toFixed(0)} fps</span>
       <span>{live.frame} frames</span>
       <span data-testid="total-cost">{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>

@@ -1,6 +1,7 @@
 // Headless playback: the same session and solver as the studio, stepped at a fixed rate with
 // events from a list, recording the trajectory. Deterministic: same inputs and seed, same output.
 import type { CompiledProgram } from '../program/types';
+import { WORST_FRAME_WINDOW_MS, WorstFrameWindow } from '../solver/worstFrame';
 import { PlaybackSession, type SolverFactory } from './session';
 import { TrajectoryRecorder, type Trajectory } from './trajectory';
 
@@ -19,6 +20,9 @@ export function parseEvents(raw: unknown): ScheduledEvent[] {
   });
 }
 
+/** The slowest solve of one span of playback time (seconds), reported as the run goes. */
+export type WorstFrameReport = { from: number; to: number; worstMs: number; at: number };
+
 export type HeadlessRun = {
   makeSolver: SolverFactory;
   urdf: string;
@@ -30,6 +34,10 @@ export type HeadlessRun = {
   duration: number;
   /** Solves per second (60 by default). */
   rate?: number;
+  /** Called every 5 s of playback (and at the end) with that span's slowest solve (wall time). */
+  onWorstFrame?: (report: WorstFrameReport) => void;
+  /** The clock solves are timed with (ms; `performance.now` by default). */
+  now?: () => number;
 };
 
 export function runHeadless(run: HeadlessRun): Trajectory {
@@ -42,6 +50,17 @@ export function runHeadless(run: HeadlessRun): Trajectory {
     const recorder = new TrajectoryRecorder({ program: run.programName, robot: run.robotName, seed: run.program.seed, jointNames: robot.jointNames }, names);
     const events = [...run.events].sort((a, b) => a.t - b.t); // stable: same-time events keep file order
     session.play();
+    const clock = run.now ?? (() => performance.now());
+    // Spans [from, to) of playback time; each report covers the frames since the previous one.
+    const worst = new WorstFrameWindow();
+    let spanStart = 0;
+    let lastTime: number | null = null;
+    const report = (to: number) => {
+      const w = lastTime === null ? null : worst.worst(lastTime * 1000);
+      if (w && run.onWorstFrame) run.onWorstFrame({ from: spanStart, to, worstMs: w.ms, at: w.at / 1000 });
+      worst.clear();
+      spanStart = to;
+    };
     let next = 0;
     const frames = Math.floor(run.duration * rate + 1e-9);
     for (let k = 0; k <= frames; k++) {
@@ -51,11 +70,18 @@ export function runHeadless(run: HeadlessRun): Trajectory {
         session.fire(events[next].event, Math.max(events[next].t, now));
         next++;
       }
+      const t0 = clock();
       const frame = session.step(t - session.playbackTime()!);
       if (!frame) break;
+      const solveMs = clock() - t0;
+      const time = frame.playback!.time;
+      if ((time - spanStart) * 1000 >= WORST_FRAME_WINDOW_MS - 1e-6) report(time);
+      worst.push(time * 1000, solveMs);
+      lastTime = time;
       recorder.add(frame.playback!.time, frame.playback!.activeStateId, frame.log, frame.state);
       if (frame.mode === 'ended') break;
     }
+    if (lastTime !== null) report(lastTime);
     return recorder.result();
   } finally {
     session.dispose();

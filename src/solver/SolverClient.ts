@@ -5,6 +5,7 @@
 import type { CompiledProgram } from '../program/types';
 import { LatestOnly } from './latestOnly';
 import {
+  INSPECTOR_WORKER_NAME,
   SolverRequestError,
   type FromSolver,
   type LoopFrame,
@@ -23,6 +24,8 @@ export type ProgramLoaded = { robot: RobotInfo; objectiveNames: string[]; status
 export type Controlled = { status: SessionStatus; fired?: FireResult };
 
 const defaultWorker = () => new Worker(new URL('./solver.worker.ts', import.meta.url), { type: 'module' });
+/** A worker for URDF inspection only (no solver warm-up). */
+export const inspectorWorker = () => new Worker(new URL('./solver.worker.ts', import.meta.url), { type: 'module', name: INSPECTOR_WORKER_NAME });
 
 export class SolverClient {
   private worker: Worker | null = null;

@@ -9,6 +9,12 @@ import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
 
 export const SOLVER_PROTOCOL_VERSION = 2;
 
+/**
+ * The name of the worker that only inspects URDFs (src/robots/inspector.ts): it skips the solver's
+ * warm-up, which only the solving worker needs (see `warmUp` in solver.worker.ts).
+ */
+export const INSPECTOR_WORKER_NAME = 'urdf-inspector';
+
 /** The worker's solve loop runs at this rate unless told otherwise (solves per second). */
 export const DEFAULT_SOLVE_RATE = 60;
 

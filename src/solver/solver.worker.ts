@@ -1,13 +1,17 @@
 /// <reference lib="webworker" />
-// The only file that imports the wasm package. It wires messages to `handleMessage`.
+// The only file that imports the wasm package. It wires messages to `handleMessage`. Before it says
+// `ready`, the solving worker runs the package's warm-up (`warmUp`: every code path of a frame, on
+// a test arm), so the engine has optimised the solver before the first real frame (issue 15,
+// docs/benchmarks.md); the URDF inspector's worker skips it.
 import init, * as wasm from '../../solver-wasm/pkg/brio_wasm.js';
 import { createHandler, type WasmApi } from './handleMessage';
-import type { FromSolver, ToSolver } from './protocol';
+import { INSPECTOR_WORKER_NAME, type FromSolver, type ToSolver } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
 const post = (msg: FromSolver) => self.postMessage(msg);
 
 const ready = init().then(() => {
+  if (self.name !== INSPECTOR_WORKER_NAME) wasm.warmUp();
   const handler = createHandler(wasm as unknown as WasmApi);
   post(handler.ready());
   return handler;

@@ -5,6 +5,7 @@ import { createStore } from 'zustand/vanilla';
 import { FrameHistory } from '../plots/frameHistory';
 import type { LoopFrame } from '../solver/protocol';
 import type { SolverState } from '../solver/types';
+import { WorstFrameWindow } from '../solver/worstFrame';
 
 /** Seconds of history kept for the plots (at 60 Hz). */
 export const HISTORY_SECONDS = 10;
@@ -25,6 +26,8 @@ export type LiveState = {
   overrun: (NonNullable<LoopFrame['overrun']> & { at: number }) | null;
   /** Joint values over the last seconds (solver time). */
   joints: FrameHistory;
+  /** The worker's solve times over the last seconds (performance.now()), for the slowest one. */
+  solveTimes: WorstFrameWindow;
 };
 
 export const liveStore = createStore<LiveState>(() => ({
@@ -38,6 +41,7 @@ export const liveStore = createStore<LiveState>(() => ({
   lastFrameAt: 0,
   overrun: null,
   joints: new FrameHistory(60 * HISTORY_SECONDS),
+  solveTimes: new WorstFrameWindow(),
 }));
 
 const SMOOTHING = 0.1;
@@ -57,6 +61,7 @@ export function recordLoopFrame(frame: LoopFrame, now: number) {
   while (arrivals.length && arrivals[0] < now - 1000) arrivals.shift();
   const fps = arrivals.length;
   s.joints.push(frame.solverTime, frame.state.jointValues);
+  s.solveTimes.push(now, frame.solveMs);
   liveStore.setState({
     frame: s.frame + 1,
     jointValues: frame.state.jointValues,

@@ -25,6 +25,7 @@ mod state;
 pub use collision::{barrier, CollisionSettings, CollisionWorld, ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 pub use error::SolverError;
 pub use goals::{Goal, GoalType};
+pub use objectives::test_arm_urdf::TEST_ARM_URDF;
 pub use objectives::{EvalContext, Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};
 pub use robot::{
     add_joint_gradient, add_point_gradient, add_point_gradients, add_rotation_gradient, CollisionGeometry, Joint, JointDrive, JointKind,

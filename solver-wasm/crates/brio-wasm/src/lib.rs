@@ -9,6 +9,7 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 mod state_js;
+mod warm_up;
 use state_js::StateWriter;
 
 #[wasm_bindgen(start)]

@@ -19,8 +19,7 @@ mod smoothness_macro;
 mod spec;
 mod stencil;
 
-#[cfg(test)]
-mod test_arm_urdf;
+pub(crate) mod test_arm_urdf;
 #[cfg(test)]
 pub(crate) mod testing;
 

@@ -1,8 +1,9 @@
 //! The test arm: revolute, prismatic, continuous, fixed and chained mimic joints, with one URDF
-//! collision primitive of each kind.
+//! collision primitive of each kind. The tests use it, and so does the wasm facade's warm-up (every
+//! code path of the solver, run once at load so the engine compiles it before the first real frame).
 
 /// An arm with revolute, prismatic, continuous, fixed and chained mimic joints.
-pub(crate) const TEST_ARM_URDF: &str = r#"<?xml version="1.0"?>
+pub const TEST_ARM_URDF: &str = r#"<?xml version="1.0"?>
 <robot name="test_arm">
   <link name="base"><inertial><origin xyz="0 0 0.05"/><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
     <collision><geometry><cylinder radius="0.08" length="0.1"/></geometry></collision></link>
