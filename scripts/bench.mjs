@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // `npm run bench [-- --json] [-- --only panda,collision-60] [-- --no-lively] [-- --no-cold]
-// [-- --processes 3] [-- --compare-warm-up]`: times the solver per frame from JavaScript on the built
+// [-- --processes 3] [-- --compare-before]`: times the solver per frame from JavaScript on the built
 // wasm package (boundary included), natively, and the reference lively-tk 1.1.0 on the same URDF,
 // objectives, targets and time stamps. Two row sets: cold (each row in fresh processes, frames
 // counted from the first, see bench/cold.mjs) and warm (in this process after one untimed pass;
@@ -36,7 +36,8 @@ if (withLively) ensureLively();
 const PASSES = 3;
 const round = (v, d = 3) => (v === null || Number.isNaN(v) ? null : Number(v.toFixed(d)));
 const sameTrajectory = (a, b) => JSON.stringify(a) === JSON.stringify(b);
-const sets = { cold: [], 'cold, no warm-up': [], warm: [] };
+const BEFORE = 'cold, as before issue 15 (no warm-up, a new State per solve)';
+const sets = { cold: [], [BEFORE]: [], warm: [] };
 const emit = (set, out) => {
   sets[set].push(out);
   if (json) console.log(JSON.stringify({ set, ...out }));
@@ -58,11 +59,11 @@ for (const row of buildScenarios(wasm, only)) {
   const l = withLively ? (log('  lively-tk…'), runLively(row)) : null;
   const livelyMedian = l ? quantile(l.timesMs, 0.5) : null;
   const baseline = { lively_median_ms: round(livelyMedian) };
-  for (const warmUp of withCold ? [true, ...(flag('--compare-warm-up') ? [false] : [])] : []) {
-    log(`  cold × ${processes}${warmUp ? '' : ' (no warm-up)'}…`);
-    const c = runCold(row, { processes, warmUp });
+  for (const before of withCold ? [false, ...(flag('--compare-before') ? [true] : [])] : []) {
+    log(`  cold × ${processes}${before ? ' (as before)' : ''}…`);
+    const c = runCold(row, { processes, before });
     if (!sameTrajectory(c.positions, w.positions)) throw new Error(`${row.robot} ${row.scenario}: the cold trajectory differs from the warm one`);
-    emit(warmUp ? 'cold' : 'cold, no warm-up', { ...id, ...coldColumns(c, warmMedian, round), ...baseline, ratio: l ? round(livelyMedian / quantile(c.first, 0.5), 1) : null });
+    emit(before ? BEFORE : 'cold', { ...id, ...coldColumns(c, warmMedian, round), ...baseline, ratio: l ? round(livelyMedian / quantile(c.first, 0.5), 1) : null });
   }
   const c = clearance(w.minBoxDistance);
   const lc = l ? clearance(l.minBoxDistance) : null;

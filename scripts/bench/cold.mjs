@@ -9,10 +9,10 @@ import { quantile } from './stats.mjs';
 
 const child = fileURLToPath(new URL('./coldChild.mjs', import.meta.url));
 
-/** Runs `row` in `processes` fresh processes; `warmUp: false` measures the package without its warm-up. */
-export function runCold(row, { processes = 3, warmUp = true } = {}) {
+/** Runs `row` in `processes` fresh processes; `before`: as the package ran before issue 15 (coldChild.mjs). */
+export function runCold(row, { processes = 3, before = false } = {}) {
   const file = scenarioFile(row);
-  const args = [child, file, ...(warmUp ? [] : ['--no-warm-up'])];
+  const args = [child, file, ...(before ? ['--before'] : [])];
   const runs = Array.from({ length: processes }, () => JSON.parse(execFileSync('node', args, { maxBuffer: 1 << 28, encoding: 'utf8' })));
   const first = runs[0];
   if (runs.some((r) => JSON.stringify(r.positions) !== JSON.stringify(first.positions))) throw new Error(`${row.robot} ${row.scenario}: cold runs differ (not deterministic)`);

@@ -2,7 +2,7 @@
 // the real wasm build and no Worker.
 import type { LoopClock } from './fixedRateLoop';
 import { assertNever, SOLVER_PROTOCOL_VERSION, toSolverError, type FromSolver, type ToSolver } from './protocol';
-import { createSessionHost } from './sessionHost';
+import { createSessionHost, type SessionHostOptions } from './sessionHost';
 import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
 
 /** The part of the generated `brio_wasm.js` module the worker uses. */
@@ -13,6 +13,8 @@ export type WasmApi = {
 };
 export type WasmSolver = {
   solve: (input: SolveInput) => SolverState;
+  /** `solve`, writing into `state` (a State this solver returned) in place; see brio-wasm's `solveInto`. */
+  solveInto: (input: SolveInput, state: SolverState | null) => SolverState;
   robotInfo: () => RobotInfo;
   objectiveNames: () => string[];
   free: () => void;
@@ -25,9 +27,9 @@ export type Post = (msg: FromSolver) => void;
  * Develop-level API; a new `createSolver` replaces it) and the playback session with its
  * fixed-rate loop (`loadProgram` / `control`, see sessionHost.ts).
  */
-export function createHandler(api: WasmApi, now: () => number = () => performance.now(), clock?: LoopClock) {
+export function createHandler(api: WasmApi, now: () => number = () => performance.now(), clock?: LoopClock, options: SessionHostOptions = {}) {
   let solver: WasmSolver | null = null;
-  const host = createSessionHost(api, clock);
+  const host = createSessionHost(api, clock, options);
 
   const handle = (msg: ToSolver, post: Post): void => {
     try {

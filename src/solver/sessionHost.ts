@@ -1,14 +1,36 @@
 // Hosts the playback session inside the worker: builds it from `loadProgram`, runs the fixed-rate
 // solve loop, applies commands at once (the loop always solves the latest state of things; nothing
 // queues) and posts one `frame` per solve.
-import { PlaybackSession } from '../playback/session';
+import { PlaybackSession, type SessionSolver } from '../playback/session';
 import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
-import type { WasmApi } from './handleMessage';
+import type { WasmApi, WasmSolver } from './handleMessage';
+import type { SolverConfig, SolverState } from './types';
 import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
 
 type Post = (msg: FromSolver) => void;
 
-export function createSessionHost(api: WasmApi, clock: LoopClock = realClock) {
+export type SessionHostOptions = {
+  /**
+   * Each solve overwrites the previous frame's State in place (`solveInto`: no garbage per frame).
+   * Only where every posted frame is copied at once (the worker's `postMessage`), never when a
+   * caller keeps the frames it is given.
+   */
+  reuseState?: boolean;
+};
+
+/** A session solver whose every solve writes into the State of the solve before. */
+export function reusingSolver(s: WasmSolver): SessionSolver {
+  let last: SolverState | null = null;
+  return {
+    solve: (input) => (last = s.solveInto(input, last)),
+    robotInfo: () => s.robotInfo(),
+    objectiveNames: () => s.objectiveNames(),
+    free: () => s.free(),
+  };
+}
+
+export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, options: SessionHostOptions = {}) {
+  const makeSolver = (config: SolverConfig): SessionSolver => (options.reuseState ? reusingSolver(new api.Solver(config)) : new api.Solver(config));
   let session: PlaybackSession | null = null;
   let post: Post = () => {};
   const loop = new FixedRateLoop((dt, dropped) => tick(dt, dropped), DEFAULT_SOLVE_RATE, clock);
@@ -70,7 +92,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock) {
     if (msg.type === 'loadProgram') {
       let loaded;
       try {
-        loaded = session ? session.load(msg.urdf, msg.program) : (session = new PlaybackSession((config) => new api.Solver(config), msg.urdf, msg.program)).robot();
+        loaded = session ? session.load(msg.urdf, msg.program) : (session = new PlaybackSession(makeSolver, msg.urdf, msg.program)).robot();
       } catch (e) {
         // The open program is the refused one: stop solving the one before it (the caller reports why).
         dispose();

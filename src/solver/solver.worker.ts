@@ -12,7 +12,8 @@ const post = (msg: FromSolver) => self.postMessage(msg);
 
 const ready = init().then(() => {
   if (self.name !== INSPECTOR_WORKER_NAME) wasm.warmUp();
-  const handler = createHandler(wasm as unknown as WasmApi);
+  // postMessage copies every frame at once, so the session may reuse one State (no garbage per frame).
+  const handler = createHandler(wasm as unknown as WasmApi, undefined, undefined, { reuseState: true });
   post(handler.ready());
   return handler;
 });

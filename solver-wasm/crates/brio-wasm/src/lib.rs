@@ -84,8 +84,17 @@ impl Solver {
 
     /// `input`: `{ time, goals?, weights?, shapeUpdates? }`. Returns the solved State.
     pub fn solve(&mut self, input: JsValue) -> Result<JsValue, JsValue> {
+        self.solve_into(input, JsValue::NULL)
+    }
+
+    /// `solve`, but the State is written into `state` — a State this solver returned before — in
+    /// place and returned: no new object tree per frame, so no garbage collection in the frame loop
+    /// (the worker's path; its frames are copied by `postMessage`). A missing or foreign `state`
+    /// gives a new object, as `solve` does. Same values as `solve`.
+    #[wasm_bindgen(js_name = solveInto)]
+    pub fn solve_into(&mut self, input: JsValue, state: JsValue) -> Result<JsValue, JsValue> {
         let input: SolveInput = from_js("solve input", input)?;
-        let state = self.inner.solve(&input).map_err(solver_error)?;
-        Ok(self.state.to_js(&state))
+        let solved = self.inner.solve(&input).map_err(solver_error)?;
+        Ok(self.state.to_js(&solved, &state))
     }
 }

@@ -6,34 +6,62 @@
 //! (links, joints, objectives) go out once and are cached on the JS side, and the few proximity
 //! names go out per frame; a small JS function assembles exactly the object serde would have
 //! built (same fields, same order, same values), which V8 does in a few microseconds.
+//!
+//! Given a State it returned before (`Solver.solveInto`), the same function overwrites it in place
+//! instead: the object tree is ~95 % of a frame's JS garbage (a fresh process solving Romeo, 82
+//! links, 1800 frames: 33 young-generation collections with a new tree per frame, 1–2 without
+//! one), and each collection lands inside a frame (~0.3–0.5 ms, far more when another process
+//! holds the core the scavenger's helper threads wait for).
 
 use brio_core::{State, Transform};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(inline_js = r#"
-export function assembleState(names, nums, proximityNames) {
+export function assembleState(names, nums, proximityNames, into) {
+  // `into`: a State of the same solver to overwrite in place (no new objects), or null.
+  const o = into && into.jointValues?.length === names.variables && into.joints?.length === names.joints.length
+    && into.frames?.length === names.links.length && into.costs?.length === names.costs.length ? into : null;
   let i = 0;
-  const vec = (n) => {
-    const a = new Array(n);
+  // New vectors as literals (packed doubles from the start: the least garbage).
+  const fresh = (n) => (n === 3 ? [nums[i++], nums[i++], nums[i++]] : n === 4 ? [nums[i++], nums[i++], nums[i++], nums[i++]] : Array.from(nums.subarray(i, (i += n))));
+  const vec = (a, n) => {
+    if (!a) return fresh(n);
     for (let k = 0; k < n; k++) a[k] = nums[i++];
     return a;
   };
-  const transform = () => ({ translation: vec(3), rotation: vec(4) });
+  const transform = (t) => (t ? (vec(t.translation, 3), vec(t.rotation, 4), t) : { translation: vec(null, 3), rotation: vec(null, 4) });
   const time = nums[i++];
-  const jointValues = vec(names.variables);
-  const joints = names.joints.map((name) => ({ name, value: nums[i++] }));
-  const origin = transform();
-  const frames = names.links.map((link) => ({ link, world: transform(), local: transform() }));
-  const proximity = [];
-  for (let k = 0; k + 1 < proximityNames.length; k += 2) {
-    proximity.push({ shape1: proximityNames[k], shape2: proximityNames[k + 1], distance: nums[i++], points: [vec(3), vec(3)] });
+  const jointValues = vec(o?.jointValues, names.variables);
+  const joints = o ? (o.joints.forEach((j) => (j.value = nums[i++])), o.joints) : names.joints.map((name) => ({ name, value: nums[i++] }));
+  const origin = transform(o?.origin);
+  const frames = o
+    ? (o.frames.forEach((f) => (transform(f.world), transform(f.local))), o.frames)
+    : names.links.map((link) => ({ link, world: transform(), local: transform() }));
+  const proximity = o ? o.proximity : [];
+  const count = proximityNames.length >> 1;
+  if (proximity.length > count) proximity.length = count;
+  for (let k = 0; k < count; k++) {
+    const p = proximity[k];
+    const shape1 = proximityNames[2 * k], shape2 = proximityNames[2 * k + 1];
+    if (p) {
+      p.shape1 = shape1;
+      p.shape2 = shape2;
+      p.distance = nums[i++];
+      vec(p.points[0], 3);
+      vec(p.points[1], 3);
+    } else proximity.push({ shape1, shape2, distance: nums[i++], points: [vec(null, 3), vec(null, 3)] });
   }
-  const centerOfMass = vec(3);
-  const costs = names.costs.map((name) => ({ name, cost: nums[i++], weight: nums[i++] }));
+  const centerOfMass = vec(o?.centerOfMass, 3);
+  const costs = o ? (o.costs.forEach((c) => ((c.cost = nums[i++]), (c.weight = nums[i++]))), o.costs) : names.costs.map((name) => ({ name, cost: nums[i++], weight: nums[i++] }));
   const totalCost = nums[i++];
   const iterations = nums[i++];
   const converged = nums[i++] !== 0;
-  return { time, jointValues, joints, origin, frames, proximity, centerOfMass, costs, totalCost, iterations, converged };
+  if (!o) return { time, jointValues, joints, origin, frames, proximity, centerOfMass, costs, totalCost, iterations, converged };
+  o.time = time;
+  o.totalCost = totalCost;
+  o.iterations = iterations;
+  o.converged = converged;
+  return o;
 }
 
 export function stateNames(variables, joints, links, costs) {
@@ -42,7 +70,7 @@ export function stateNames(variables, joints, links, costs) {
 "#)]
 extern "C" {
     #[wasm_bindgen(js_name = assembleState)]
-    fn assemble_state(names: &JsValue, nums: &[f64], proximity_names: &js_sys::Array) -> JsValue;
+    fn assemble_state(names: &JsValue, nums: &[f64], proximity_names: &js_sys::Array, into: &JsValue) -> JsValue;
     #[wasm_bindgen(js_name = stateNames)]
     fn state_names(variables: usize, joints: js_sys::Array, links: js_sys::Array, costs: js_sys::Array) -> JsValue;
 }
@@ -57,7 +85,9 @@ pub(crate) struct StateWriter {
 }
 
 impl StateWriter {
-    pub fn to_js(&mut self, s: &State) -> JsValue {
+    /// The State as a new JS object, or written into `into` (a State this writer returned before,
+    /// same solver) in place, allocating nothing but the proximity entries beyond the last frame's.
+    pub fn to_js(&mut self, s: &State, into: &JsValue) -> JsValue {
         let counts = (s.joint_values.len(), s.joints.len(), s.frames.len(), s.costs.len());
         if self.counts != counts {
             self.names = None;
@@ -98,7 +128,7 @@ impl StateWriter {
         n.push(s.total_cost);
         n.push(s.iterations as f64);
         n.push(if s.converged { 1.0 } else { 0.0 });
-        assemble_state(names, n, &proximity_names)
+        assemble_state(names, n, &proximity_names, into)
     }
 }
 
