@@ -1,13 +1,13 @@
 // The browser's way to ask the solver's own parser about a URDF, and its collision model about a
 // robot's start pose: one worker for the whole page, separate from the solving worker so checks
 // never wait behind a frame.
-import { SolverClient } from '../solver/SolverClient';
+import { inspectorWorker, SolverClient } from '../solver/SolverClient';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
 
 let client: SolverClient | null = null;
 
 export function inspectUrdf(urdf: string): Promise<RobotInfo> {
-  client ??= new SolverClient();
+  client ??= new SolverClient(inspectorWorker);
   return client.inspectUrdf(urdf);
 }
 

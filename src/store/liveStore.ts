@@ -6,6 +6,7 @@ import { FrameHistory } from '../plots/frameHistory';
 import type { LoopFrame } from '../solver/protocol';
 import type { SolverState } from '../solver/types';
 import { RateCounter } from './rateCounter';
+import { WorstFrameWindow } from '../solver/worstFrame';
 
 /** Seconds of history kept for the plots (at 60 Hz). */
 export const HISTORY_SECONDS = 10;
@@ -26,6 +27,8 @@ export type LiveState = {
   overrun: (NonNullable<LoopFrame['overrun']> & { at: number }) | null;
   /** Joint values over the last seconds (solver time). */
   joints: FrameHistory;
+  /** The worker's solve times over the last seconds (performance.now()), for the slowest one. */
+  solveTimes: WorstFrameWindow;
 };
 
 export const liveStore = createStore<LiveState>(() => ({
@@ -39,6 +42,7 @@ export const liveStore = createStore<LiveState>(() => ({
   lastFrameAt: 0,
   overrun: null,
   joints: new FrameHistory(60 * HISTORY_SECONDS),
+  solveTimes: new WorstFrameWindow(),
 }));
 
 const SMOOTHING = 0.1;
@@ -67,6 +71,7 @@ export function recordLoopFrame(frame: LoopFrame, now: number) {
   const s = liveStore.getState();
   const fps = arrivals.tick(now);
   s.joints.push(frame.solverTime, frame.state.jointValues);
+  s.solveTimes.push(now, frame.solveMs);
   liveStore.setState({
     frame: s.frame + 1,
     jointValues: frame.state.jointValues,
