@@ -6,8 +6,8 @@ import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { run, StepError } from './run.mjs';
 
-/** Bump when the generated files (transforms, collision shapes) change, to regenerate them. */
-const GENERATOR_VERSION = 3;
+/** Bump when the generated files (transforms, collision shapes, converted meshes) change, to regenerate them. */
+const GENERATOR_VERSION = 4;
 
 const cacheDir = () => join(process.env.BRIO_CACHE ?? join(homedir(), '.cache', 'brio'), 'wheels');
 
@@ -24,7 +24,7 @@ function sourceNote(robot, pkg, pkgName) {
 - URDF: \`${robot.urdf}\`${robot.exclude ? `\n- Not copied: files ending in ${robot.exclude.map((e) => `\`${e}\``).join(', ')}` : ''}${
     robot.transforms?.length ? `\n- Transformed at install time: ${robot.transforms.map((t) => `\`${t}\``).join(', ')} (src/robots/urdfText.ts); the original is kept as \`${robot.urdf}.orig\`` : ''
   }${robot.visuals === 'primitives' ? '\n- Meshes: **not installed** (their license forbids copying or publishing them); the viewer draws shapes fitted to the links' : ''}
-- Generated: \`collision-shapes.json\` (convex hulls of mesh-only collisions, or fitted shapes; generator v${GENERATOR_VERSION})
+- Generated: \`collision-shapes.json\` (convex hulls of mesh-only collisions, or fitted shapes) and \`converted/\` (the visual meshes as meshopt-compressed glTF binaries, which the viewer loads; \`converted/manifest.json\` lists them and any kept as they are); generator v${GENERATOR_VERSION}
 - License: ${robot.license}
 
 Installed by \`scripts/setup.mjs\`; not committed. Delete this folder to reinstall.
@@ -83,6 +83,7 @@ async function appModules(root) {
   return {
     text: await load('src/robots/urdfText.ts'),
     shapes: await load('src/robots/collision/presetShapesNode.ts'),
+    meshes: await load('src/robots/meshes/presetMeshesNode.ts'),
   };
 }
 
@@ -117,7 +118,8 @@ export async function installRobots(root) {
     const dest = join(root, 'robots', robot.id);
     const note = sourceNote(robot, pkg, robot.package);
     const stamp = join(dest, 'SOURCE.md');
-    if (existsSync(stamp) && readFileSync(stamp, 'utf8') === note && existsSync(join(dest, 'collision-shapes.json'))) continue;
+    const generated = ['collision-shapes.json', 'converted/manifest.json'].every((f) => existsSync(join(dest, f)));
+    if (existsSync(stamp) && readFileSync(stamp, 'utf8') === note && generated) continue;
     rmSync(dest, { recursive: true, force: true });
     const wheel = fetchWheel(robot.package, pkg);
     const prefix = robot.folder ? `${pkg.root}/${robot.folder}` : pkg.root;
@@ -125,8 +127,9 @@ export async function installRobots(root) {
     mods ??= await appModules(root);
     const notes = robot.transforms?.length ? applyTransforms(mods, robot, dest) : [];
     const shapes = await mods.shapes.writePresetCollisionShapes(join(root, 'robots'), robot);
+    const meshes = await mods.meshes.writePresetConvertedMeshes(join(root, 'robots'), robot, GENERATOR_VERSION);
     writeFileSync(stamp, note);
-    done.push(`${robot.id} (${files} files${notes.length ? `; ${notes.join('; ')}` : ''}; ${shapes})`);
+    done.push(`${robot.id} (${files} files${notes.length ? `; ${notes.join('; ')}` : ''}; ${shapes}; ${meshes})`);
   }
   return done.length ? `installed ${done.join(', ')}` : `all ${catalog.robots.length} present`;
 }

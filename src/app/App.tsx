@@ -1,13 +1,10 @@
-import { ReactFlowProvider } from '@xyflow/react';
-import { StateCanvas } from '../editor/StateCanvas';
-import '../editor/editor.css';
 import { Inspector } from '../inspector/Inspector';
 import { BlockPicker } from '../picker/BlockPicker';
 import { RobotOverlay } from '../robots/ui/RobotOverlay';
-import { Simulator } from '../sim/Simulator';
 import { restoreAutosave, startAutosave } from '../store/autosave';
-import { Dialogs } from './Dialogs';
+import { useUiStore } from '../store/uiStore';
 import { ErrorBanner } from './ErrorBanner';
+import { LazyDialogs, LazySimulator, LazyStateCanvas } from './lazyParts';
 import { Notice } from './Notice';
 import { SplitPanes } from './SplitPanes';
 import { StatusBar } from './StatusBar';
@@ -31,6 +28,7 @@ export function App() {
   useSolverLoop();
   useShortcuts();
   const fileOver = useFileDrop();
+  const dialogOpen = useUiStore((s) => s.dialog !== null);
   return (
     <div className="app">
       <TopBar playControls={<PlaybackControls />} />
@@ -45,7 +43,7 @@ export function App() {
               node: (
                 <div className="sim-column">
                   <div className="sim-pane">
-                    <Simulator />
+                    <LazySimulator />
                     <RobotOverlay />
                     <ErrorBanner />
                   </div>
@@ -54,14 +52,14 @@ export function App() {
               ),
             },
             { id: 'picker', label: 'block picker', initial: 1.6, min: 180, node: <BlockPicker /> },
-            { id: 'canvas', label: 'state canvas', initial: 4.4, min: 320, node: <ReactFlowProvider><StateCanvas /></ReactFlowProvider> },
+            { id: 'canvas', label: 'state canvas', initial: 4.4, min: 320, node: <LazyStateCanvas /> },
             { id: 'inspector', label: 'inspector', initial: 2.4, min: 250, node: <Inspector /> },
           ]}
         />
       </main>
       <StatusBar />
       <Notice />
-      <Dialogs />
+      {dialogOpen && <LazyDialogs />}
       {fileOver && <div className="file-drop-overlay">Drop a .brio.json file to import it</div>}
     </div>
   );

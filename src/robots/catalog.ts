@@ -1,5 +1,6 @@
 // Robot presets (from robots/catalog.json) and where their files are served.
 import catalogJson from '../../robots/catalog.json';
+import { CONVERTED_DIR } from './meshes/converted';
 import { servedResolver, type MeshResolver } from './meshUri';
 
 export type RobotPreset = {
@@ -36,6 +37,11 @@ export function presetUrdfUrl(preset: RobotPreset): string {
 /** URL of the collision shapes generated for a preset at set-up time. */
 export function presetCollisionUrl(preset: RobotPreset): string {
   return `${presetFolder(preset)}collision-shapes.json`;
+}
+
+/** URL of the manifest of the meshes converted for a preset at set-up time. */
+export function presetConvertedUrl(preset: RobotPreset): string {
+  return `${presetFolder(preset)}${CONVERTED_DIR}/manifest.json`;
 }
 
 /** Maps the mesh URIs of a preset's URDF to served URLs. */

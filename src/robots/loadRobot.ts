@@ -3,8 +3,8 @@
 // of React and of the worker (both are passed in), so Node tests drive it with the real wasm.
 import type { ProgramRobot } from '../program/types';
 import type { RobotInfo, ShapeSpec } from '../solver/types';
-import { findPreset, presetCollisionUrl, presetResolver, presetUrdfUrl } from './catalog';
-import { linkCollisionShapes } from './collision/linkShapes';
+import { findPreset, presetCollisionUrl, presetConvertedUrl, presetResolver, presetUrdfUrl } from './catalog';
+import { readConvertedManifest, withConverted } from './meshes/converted';
 import { fileSetResolver, type MeshResolver } from './meshUri';
 import { stripUndeclaredPrefixedAttributes, withLine, type TextPosition } from './urdfText';
 
@@ -91,11 +91,16 @@ export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Prom
   if ('preset' in source) {
     const preset = findPreset(source.preset);
     if (!preset) throw new RobotLoadError('invalidInput', `there is no robot preset '${source.preset}'`);
-    const urdf = await fetchText(presetUrdfUrl(preset), deps);
-    const info = await inspectWithLines(urdf, deps.inspect);
-    const stored = JSON.parse(await fetchText(presetCollisionUrl(preset), deps)) as { shapes: ShapeSpec[]; warnings: string[] };
+    // Everything set-up wrote for the preset, fetched at once; the solver's parser runs meanwhile.
+    const urdfText = fetchText(presetUrdfUrl(preset), deps);
+    const [urdf, info, stored, converted] = await Promise.all([
+      urdfText,
+      urdfText.then((text) => inspectWithLines(text, deps.inspect)),
+      fetchText(presetCollisionUrl(preset), deps).then((t) => JSON.parse(t) as { shapes: ShapeSpec[]; warnings: string[] }),
+      fetchText(presetConvertedUrl(preset), deps).then((t) => readConvertedManifest(JSON.parse(t))),
+    ]);
     return {
-      source, name: preset.name, presetId: preset.id, urdf, info, endEffector: preset.endEffector, resolveMesh: presetResolver(preset),
+      source, name: preset.name, presetId: preset.id, urdf, info, endEffector: preset.endEffector, resolveMesh: withConverted(presetResolver(preset), converted),
       visuals: preset.visuals ?? 'meshes', linkShapes: stored.shapes, notices: stored.warnings,
     };
   }
@@ -104,6 +109,8 @@ export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Prom
   const urdf = repaired.text;
   const info = await inspectWithLines(urdf, deps.inspect);
   const resolveMesh = fileSetResolver(deps.userFiles ?? new Map());
+  // Hull fitting (three.js mesh parsers) only for user robots: its own chunk, loaded when needed.
+  const { linkCollisionShapes } = await import('./collision/linkShapes');
   const { shapes, warnings } = await linkCollisionShapes(urdf, { loadMesh: (uri) => deps.fetchBytes(resolveMesh(uri)) });
   return {
     source: { urdf, name: source.name }, name: source.name || info.name, presetId: null, urdf, info, endEffector: deepestLink(info), resolveMesh,

@@ -5,7 +5,7 @@ import URDFLoader, { type URDFRobot } from 'urdf-loader';
 import type { ShapeSpec } from '../solver/types';
 import type { MeshReport } from '../store/robotStore';
 import { meshExtension } from '../robots/collision/meshPoints';
-import { loadMesh } from './meshLoaders';
+import { loadMeshCached } from './meshCache';
 import { shapeMesh } from './shapeMesh';
 
 export type BuiltRobot = { robot: URDFRobot; dispose: () => void };
@@ -52,7 +52,7 @@ export function buildRobot(
     if (primitives) return done(new THREE.Object3D()); // meshes not installed: fitted shapes below
     report.total += 1;
     const resolved = resolveUri(url);
-    loadMesh(resolved, mgr, material, (mesh, err) => {
+    loadMeshCached(resolved, mgr, material, (mesh, err) => {
       if (err) {
         report.failed.push(`${resolved.replace(/^missing:/, '')}: ${err.message}`);
         console.warn(`mesh failed: ${resolved}: ${err.message}`);
@@ -68,6 +68,7 @@ export function buildRobot(
     robot.traverse((o) => {
       const mesh = o as THREE.Mesh;
       if (!mesh.isMesh) return;
+      if (mesh.userData.sharedResources) return; // the session's mesh cache owns them
       mesh.geometry?.dispose();
       const materials = Array.isArray(mesh.material) ? mesh.material : [mesh.material];
       materials.forEach((m) => m?.dispose());

@@ -1,4 +1,4 @@
-// Loads link meshes for urdf-loader: DAE, STL, OBJ and GLB/GLTF. A mesh that fails is replaced by a
+// Loads link meshes for urdf-loader: DAE, STL, OBJ and GLB/GLTF (also meshopt-compressed). A mesh that fails is replaced by a
 // visible placeholder and reported by file name, never silently dropped.
 import * as THREE from 'three';
 import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
@@ -6,45 +6,11 @@ import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { MTLLoader } from 'three/examples/jsm/loaders/MTLLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
+import { MeshoptDecoder } from 'three/examples/jsm/libs/meshopt_decoder.module.js';
+import { restoreDescribedMaterials } from '../robots/meshes/meshParts';
+import { cleanLoadedScene, treatColladaColoursAsLinear } from '../robots/meshes/sceneFixes';
 
 type Done = (mesh: THREE.Object3D, err?: Error) => void;
-
-/** Fixes known exporter quirks in loaded scenes: zero opacity, embedded cameras and lights. */
-export function cleanLoadedScene(scene: THREE.Object3D) {
-  const strays: THREE.Object3D[] = [];
-  scene.traverse((o) => {
-    if ((o as THREE.Camera).isCamera || (o as THREE.Light).isLight) strays.push(o);
-    const mesh = o as THREE.Mesh;
-    if (!mesh.isMesh) return;
-    const materials = Array.isArray(mesh.material) ? mesh.material : [mesh.material];
-    for (const m of materials) {
-      // Some DAE files declare <transparency>0</transparency>, which three reads as invisible.
-      if (m.transparent && m.opacity === 0) {
-        m.opacity = 1;
-        m.transparent = false;
-      }
-    }
-  });
-  for (const o of strays) o.removeFromParent();
-}
-
-/**
- * COLLADA colours are linear values, but three's ColladaLoader reads them as sRGB, which darkens
- * greys (the UR arms render nearly black). Undo that conversion on every material of `scene`.
- */
-export function treatColladaColoursAsLinear(scene: THREE.Object3D) {
-  const done = new Set<THREE.Material>();
-  scene.traverse((o) => {
-    const mesh = o as THREE.Mesh;
-    if (!mesh.isMesh) return;
-    for (const m of Array.isArray(mesh.material) ? mesh.material : [mesh.material]) {
-      if (done.has(m)) continue;
-      done.add(m);
-      const colours = m as unknown as { color?: THREE.Color; specular?: THREE.Color; emissive?: THREE.Color };
-      for (const c of [colours.color, colours.specular, colours.emissive]) if (c) THREE.ColorManagement.workingToColorSpace(c, THREE.SRGBColorSpace);
-    }
-  });
-}
 
 /** A wireframe box standing in for a mesh that failed to load. */
 export function placeholderMesh(): THREE.Object3D {
@@ -118,7 +84,13 @@ export function loadMesh(url: string, manager: THREE.LoadingManager, material: T
       return;
     case 'glb':
     case 'gltf':
-      new GLTFLoader(manager).load(url, (gltf) => { cleanLoadedScene(gltf.scene); done(gltf.scene); }, undefined, fail);
+      // Meshopt-compressed files (the presets' meshes converted at set-up time) carry their three.js
+      // materials in extras; other files draw with their own glTF materials.
+      new GLTFLoader(manager).setMeshoptDecoder(MeshoptDecoder).load(url, (gltf) => {
+        cleanLoadedScene(gltf.scene);
+        restoreDescribedMaterials(gltf.scene, material);
+        done(gltf.scene);
+      }, undefined, fail);
       return;
     default:
       fail(new Error(url.startsWith('missing:') ? `no such file among the loaded files` : `no loader for .${ext ?? '?'} files`));

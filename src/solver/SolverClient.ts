@@ -15,6 +15,7 @@ import {
 } from './protocol';
 import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
 import type { FireResult } from '../playback/runtime';
+import { takeSolverWorker } from './workerPool';
 
 type Pending = { resolve: (m: FromSolver) => void; reject: (e: SolverRequestError) => void };
 type DistributiveOmit<T, K extends keyof T> = T extends unknown ? Omit<T, K> : never;
@@ -22,7 +23,6 @@ export type Solved = { state: SolverState; solveMs: number };
 export type ProgramLoaded = { robot: RobotInfo; objectiveNames: string[]; status: SessionStatus };
 export type Controlled = { status: SessionStatus; fired?: FireResult };
 
-const defaultWorker = () => new Worker(new URL('./solver.worker.ts', import.meta.url), { type: 'module' });
 
 export class SolverClient {
   private worker: Worker | null = null;
@@ -42,7 +42,7 @@ export class SolverClient {
   /** The loop stopped on a solve error (it restarts with the next load or command). */
   onLoopError: (e: SolverErrorData) => void = () => {};
 
-  constructor(makeWorker: () => Worker = defaultWorker) {
+  constructor(makeWorker: () => Worker = takeSolverWorker) {
     this.makeWorker = makeWorker;
   }
 

@@ -4,6 +4,7 @@
 import * as THREE from 'three';
 import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { MTLLoader } from 'three/examples/jsm/loaders/MTLLoader.js';
 import { OBJLoader } from 'three/examples/jsm/loaders/OBJLoader.js';
 import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
 
@@ -11,10 +12,15 @@ export function meshExtension(path: string): string {
   return path.split('?')[0].split('.').pop()?.toLowerCase() ?? '';
 }
 
-function positionsOf(root: THREE.Object3D): Float32Array {
+/** Places a loaded mesh root as urdf-loader does: position and rotation reset, unit scale kept. */
+export function placeAsUrdfLoader(root: THREE.Object3D) {
   root.position.set(0, 0, 0);
   root.quaternion.identity();
   root.updateMatrixWorld(true);
+}
+
+function positionsOf(root: THREE.Object3D): Float32Array {
+  placeAsUrdfLoader(root);
   const out: number[] = [];
   const v = new THREE.Vector3();
   root.traverse((o) => {
@@ -48,32 +54,34 @@ function quietly<T>(fn: () => T): T {
   }
 }
 
-/** Vertex positions of one mesh file (DAE, STL, OBJ, GLB/GLTF) as x,y,z triples. Throws for other formats. */
-export async function meshPoints(bytes: ArrayBuffer, path: string): Promise<Float32Array> {
+/** Parses one mesh file (DAE, STL, OBJ, GLB/GLTF) with three's own loaders. Throws for other formats. */
+export async function parseMeshFile(bytes: ArrayBuffer, path: string, objMaterials?: MTLLoader.MaterialCreator): Promise<THREE.Object3D> {
   const ext = meshExtension(path);
   const text = () => new TextDecoder().decode(bytes);
-  let root: THREE.Object3D;
   switch (ext) {
     case 'stl':
-      root = new THREE.Mesh(new STLLoader().parse(bytes));
-      break;
-    case 'obj':
-      root = new OBJLoader().parse(text());
-      break;
+      return new THREE.Mesh(new STLLoader().parse(bytes));
+    case 'obj': {
+      const loader = new OBJLoader();
+      if (objMaterials) loader.setMaterials(objMaterials);
+      return loader.parse(text());
+    }
     case 'dae': {
       const dae = quietly(() => new ColladaLoader().parse(text(), ''));
       if (!dae) throw new Error(`${path} is not a COLLADA file`);
-      root = dae.scene;
-      break;
+      return dae.scene;
     }
     case 'glb':
     case 'gltf':
-      root = (await new GLTFLoader().parseAsync(ext === 'glb' ? bytes : text(), '')).scene;
-      break;
+      return (await new GLTFLoader().parseAsync(ext === 'glb' ? bytes : text(), '')).scene;
     default:
       throw new Error(`no reader for .${ext || '?'} mesh files (${path})`);
   }
-  const points = positionsOf(root);
+}
+
+/** Vertex positions of one mesh file (DAE, STL, OBJ, GLB/GLTF) as x,y,z triples. Throws for other formats. */
+export async function meshPoints(bytes: ArrayBuffer, path: string): Promise<Float32Array> {
+  const points = positionsOf(await parseMeshFile(bytes, path));
   if (points.length === 0) throw new Error(`${path} has no vertices`);
   return points;
 }

@@ -1,8 +1,11 @@
 // The top bar's robot control: shows the robot in use and opens the robot dialog.
-import { useState } from 'react';
+import { lazy, Suspense, useState } from 'react';
+import { Loading } from '../../app/Loading';
 import { useRobotStore } from '../../store/robotStore';
-import { RobotDialog } from './RobotDialog';
 import './robots.css';
+
+// The dialog (presets, URDF editor, file loading with its zip reader) is its own chunk.
+const RobotDialog = lazy(() => import('./RobotDialog').then((m) => ({ default: m.RobotDialog })));
 
 export function RobotButton() {
   const [open, setOpen] = useState(false);
@@ -14,7 +17,11 @@ export function RobotButton() {
         Robot: {name || '…'}
         {loading ? ' (loading)' : ''}
       </button>
-      {open && <RobotDialog onClose={() => setOpen(false)} />}
+      {open && (
+        <Suspense fallback={<Loading what="the robot dialog" overlay />}>
+          <RobotDialog onClose={() => setOpen(false)} />
+        </Suspense>
+      )}
     </>
   );
 }

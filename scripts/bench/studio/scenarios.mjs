@@ -1,0 +1,43 @@
+// What the studio bench does in one fresh page: first load, every preset switch, and each example
+// opened and played. Times are performance.now() differences measured inside the page.
+import { windowStats } from './probe.mjs';
+
+const PLAY_SECONDS = 4;
+
+async function robotDrawnAfter(page, id, act) {
+  const t0 = await page.evaluate(() => performance.now());
+  const drawn = page.evaluate((rid) => window.__benchRobotDrawn(rid), id);
+  await act();
+  return Math.round((await drawn) - t0);
+}
+
+/** Metrics over `seconds` of whatever the page is doing now. */
+export async function observe(page, seconds) {
+  const start = await page.evaluate(() => [performance.now(), window.__brio.live.getState().frame]);
+  await page.waitForTimeout(seconds * 1000);
+  const end = await page.evaluate(() => [performance.now(), window.__brio.live.getState().frame]);
+  return page.evaluate(windowStats, [start[0], end[0], start[1], end[1]]);
+}
+
+export async function firstLoad(page, url) {
+  await page.goto(url);
+  return Math.round(await page.evaluate(() => window.__benchFirstDrawn));
+}
+
+export async function switchPreset(page, preset) {
+  return robotDrawnAfter(page, preset.id, async () => {
+    await page.getByRole('button', { name: /^Robot:/ }).click();
+    await page.getByRole('dialog', { name: 'Robot' }).getByRole('radio', { name: preset.name, exact: true }).click();
+  });
+}
+
+export async function playExample(page, example) {
+  const load_ms = await robotDrawnAfter(page, example.robot, async () => {
+    await page.getByRole('button', { name: 'File ▾' }).click();
+    await page.getByRole('menuitem', { name: `Example: ${example.title}` }).click();
+  });
+  await page.getByRole('toolbar', { name: 'Playback controls' }).getByRole('button', { name: 'Play', exact: true }).click();
+  const stats = await observe(page, PLAY_SECONDS);
+  await page.getByRole('toolbar', { name: 'Playback controls' }).getByRole('button', { name: 'Stop', exact: true }).click();
+  return { load_ms, ...stats };
+}
