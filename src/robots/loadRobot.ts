@@ -5,6 +5,7 @@ import type { ProgramRobot } from '../program/types';
 import type { RobotInfo, ShapeSpec } from '../solver/types';
 import { findPreset, presetCollisionUrl, presetConvertedUrl, presetResolver, presetUrdfUrl } from './catalog';
 import { readConvertedManifest, withConverted } from './meshes/converted';
+import { prefetchMeshes } from './meshPrefetch';
 import { fileSetResolver, type MeshResolver } from './meshUri';
 import { stripUndeclaredPrefixedAttributes, withLine, type TextPosition } from './urdfText';
 
@@ -97,7 +98,11 @@ export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Prom
       urdfText,
       urdfText.then((text) => inspectWithLines(text, deps.inspect)),
       fetchText(presetCollisionUrl(preset), deps).then((t) => JSON.parse(t) as { shapes: ShapeSpec[]; warnings: string[] }),
-      fetchText(presetConvertedUrl(preset), deps).then((t) => readConvertedManifest(JSON.parse(t))),
+      fetchText(presetConvertedUrl(preset), deps).then((t) => {
+        const manifest = readConvertedManifest(JSON.parse(t));
+        prefetchMeshes(Object.values(manifest?.files ?? {}));
+        return manifest;
+      }),
     ]);
     return {
       source, name: preset.name, presetId: preset.id, urdf, info, endEffector: preset.endEffector, resolveMesh: withConverted(presetResolver(preset), converted),

@@ -59,7 +59,7 @@ export function buildRobot(
       } else report.loaded += 1;
       done(mesh);
       publish();
-    }, meshExtension(url));
+    }, /^(blob|data):/i.test(resolved) ? meshExtension(url) : undefined); // object URLs show no extension: the URDF's says
   };
   const robot = loader.parse(urdf);
   if (primitives) addPrimitiveVisuals(robot, primitives);

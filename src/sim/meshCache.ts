@@ -2,6 +2,7 @@
 // robot uses several times (Romeo's), clones the parsed scene (sharing geometry and materials)
 // instead of fetching and decoding it again. Other meshes (user files, originals) load every time.
 import * as THREE from 'three';
+import { setMeshPrefetcher } from '../robots/meshPrefetch';
 import { loadMesh } from './meshLoaders';
 
 type Loaded = { scene: THREE.Object3D; err?: Error };
@@ -21,15 +22,22 @@ function instance(scene: THREE.Object3D, material: THREE.Material | null): THREE
   return copy;
 }
 
-/** `loadMesh`, through the session cache for the presets' converted meshes. */
-export function loadMeshCached(url: string, manager: THREE.LoadingManager, material: THREE.Material | null, done: (mesh: THREE.Object3D, err?: Error) => void, extension?: string) {
-  if (!cacheable(url)) return loadMesh(url, manager, material, done, extension);
+function cached(url: string, manager: THREE.LoadingManager, extension?: string): Promise<Loaded> {
   let entry = cache.get(url);
   if (!entry) {
     entry = new Promise<Loaded>((resolve) => loadMesh(url, manager, null, (scene, err) => resolve({ scene, err }), extension));
     cache.set(url, entry);
   }
-  void entry.then(({ scene, err }) => {
+  return entry;
+}
+
+// A preset being loaded names its meshes before the viewer asks for them: start them now.
+setMeshPrefetcher((urls) => urls.filter(cacheable).forEach((url) => void cached(url, new THREE.LoadingManager())));
+
+/** `loadMesh`, through the session cache for the presets' converted meshes. */
+export function loadMeshCached(url: string, manager: THREE.LoadingManager, material: THREE.Material | null, done: (mesh: THREE.Object3D, err?: Error) => void, extension?: string) {
+  if (!cacheable(url)) return loadMesh(url, manager, material, done, extension);
+  void cached(url, manager, extension).then(({ scene, err }) => {
     if (err) {
       cache.delete(url); // a failure is retried next time
       return done(scene, err);

@@ -24,11 +24,18 @@ export async function firstLoad(page, url) {
   return Math.round(await page.evaluate(() => window.__benchFirstDrawn));
 }
 
+/** From the press on the preset in the open Robot dialog (pressed inside the page, so the time is exact). */
 export async function switchPreset(page, preset) {
-  return robotDrawnAfter(page, preset.id, async () => {
-    await page.getByRole('button', { name: /^Robot:/ }).click();
-    await page.getByRole('dialog', { name: 'Robot' }).getByRole('radio', { name: preset.name, exact: true }).click();
+  await page.getByRole('button', { name: /^Robot:/ }).click();
+  const radio = page.getByRole('dialog', { name: 'Robot' }).getByRole('radio', { name: preset.name, exact: true });
+  await radio.waitFor();
+  const drawn = page.evaluate((rid) => window.__benchRobotDrawn(rid), preset.id);
+  const t0 = await radio.evaluate((el) => {
+    const t = performance.now();
+    el.click();
+    return t;
   });
+  return Math.round((await drawn) - t0);
 }
 
 export async function playExample(page, example) {

@@ -14,7 +14,7 @@ export async function partsToGlb(parts: MeshPart[]): Promise<Uint8Array> {
   const root = doc.createNode('root');
   scene.addChild(root);
   const materials = new Map<string, Material>();
-  const accessor = (type: 'VEC3' | 'SCALAR', array: Float32Array | Uint32Array | Uint16Array) => doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
+  const accessor = (type: 'VEC2' | 'VEC3' | 'SCALAR', array: Float32Array | Uint32Array | Uint16Array) => doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
   for (const p of parts) {
     const key = JSON.stringify(p.material);
     let material = materials.get(key);
@@ -29,6 +29,7 @@ export async function partsToGlb(parts: MeshPart[]): Promise<Uint8Array> {
       .setIndices(accessor('SCALAR', vertices < 65536 ? Uint16Array.from(p.indices) : p.indices));
     if (p.normals) prim.setAttribute('NORMAL', accessor('VEC3', p.normals));
     if (p.colors) prim.setAttribute('COLOR_0', accessor('VEC3', p.colors));
+    if (p.uvs) prim.setAttribute('TEXCOORD_0', accessor('VEC2', p.uvs));
     root.addChild(doc.createNode(p.name).setMesh(doc.createMesh(p.name).addPrimitive(prim)));
   }
   doc.createExtension(EXTMeshoptCompression).setRequired(true).setEncoderOptions({ method: EXTMeshoptCompression.EncoderMethod.FILTER });

@@ -52,7 +52,7 @@ describe('meshParts', () => {
     mirrored.scale.x = -0.001;
     const flipped = meshParts(mirrored, { ownMaterials: true })[0];
     expect(Array.from(flipped.indices.slice(0, 3))).toEqual([plain.indices[0], plain.indices[2], plain.indices[1]]);
-    expect(describeMaterial(new THREE.MeshPhongMaterial({ map: new THREE.Texture() }))).toBeNull();
+    expect(describeMaterial(new THREE.MeshPhongMaterial({ map: new THREE.Texture() }))).toBeNull(); // a texture set-up did not name
     const strip = new THREE.Group().add(new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3(1, 0, 0)])));
     expect(() => meshParts(strip, { ownMaterials: true })).toThrow(/line strip/);
   });
@@ -74,6 +74,30 @@ describe('meshParts', () => {
     const b = worldBox(meshes[0]);
     expect(b.min.toArray().map((v) => +v.toFixed(5))).toEqual([0.95, -0.1, -0.15]);
     expect(meshes[0].geometry.getAttribute('normal')).toBeTruthy();
+  });
+});
+
+describe('textured materials', () => {
+  it('name their textures by served URL and keep the texture coordinates', () => {
+    const map = Object.assign(new THREE.Texture(), { userData: { url: '/robots/x/visual/colour.png' }, colorSpace: THREE.SRGBColorSpace });
+    map.repeat.set(2, 1);
+    const desc = describeMaterial(new THREE.MeshPhongMaterial({ map, name: 'cable' }));
+    expect(desc && 'maps' in desc && desc.maps?.map).toEqual({ url: '/robots/x/visual/colour.png', colorSpace: 'srgb', repeat: [2, 1], offset: [0, 0], wrapS: THREE.ClampToEdgeWrapping, wrapT: THREE.ClampToEdgeWrapping });
+    const [part] = meshParts(scene(new THREE.MeshPhongMaterial({ map })), { ownMaterials: true });
+    expect(part.uvs?.length).toBe((part.positions.length / 3) * 2);
+    expect(meshParts(scene(), { ownMaterials: true })[0].uvs).toBeNull();
+  });
+});
+
+describe('mesh prefetch', () => {
+  it('keeps the newest names until the viewer registers, then passes them on', async () => {
+    const { prefetchMeshes, setMeshPrefetcher } = await import('../meshPrefetch');
+    prefetchMeshes(['/robots/a/1.glb']);
+    prefetchMeshes(['/robots/b/1.glb']);
+    const seen: string[][] = [];
+    setMeshPrefetcher((urls) => seen.push(urls));
+    prefetchMeshes(['/robots/c/1.glb']);
+    expect(seen).toEqual([['/robots/b/1.glb'], ['/robots/c/1.glb']]);
   });
 });
 

@@ -23,16 +23,21 @@ export function visualMeshUrls(urdf: string, resolve: (uri: string) => string): 
   return [...new Set(urls)];
 }
 
-async function loadAsViewerDoes(file: string): Promise<{ root: THREE.Object3D; ownMaterials: boolean }> {
+/** MTL textures are not loaded at set-up, only named: each stands for its served URL, which the viewer loads. */
+function textureNamer(): THREE.LoadingManager {
+  const manager = new THREE.LoadingManager();
+  manager.addHandler(/./, { load: (url: string) => Object.assign(new THREE.Texture(), { userData: { url } }) } as unknown as THREE.Loader);
+  return manager;
+}
+
+async function loadAsViewerDoes(file: string, url: string): Promise<{ root: THREE.Object3D; ownMaterials: boolean }> {
   const bytes = readFileSync(file);
   const ext = meshExtension(file);
   if (ext === 'obj') {
     const lib = /^mtllib\s+(.+)$/m.exec(bytes.toString('utf8'))?.[1].trim();
     const mtl = lib && join(dirname(file), lib);
     if (!mtl || !existsSync(mtl)) return { root: await parseMeshFile(asArrayBuffer(bytes), file), ownMaterials: false };
-    const mtlText = readFileSync(mtl, 'utf8');
-    if (/^\s*(map_|bump|norm|disp|refl)/im.test(mtlText)) throw new Error(`its materials (${lib}) use textures`);
-    const materials = new MTLLoader().parse(mtlText, '');
+    const materials = new MTLLoader(textureNamer()).parse(readFileSync(mtl, 'utf8'), url.slice(0, url.lastIndexOf('/') + 1));
     materials.preload();
     return { root: await parseMeshFile(asArrayBuffer(bytes), file, materials), ownMaterials: true };
   }
@@ -59,7 +64,7 @@ export async function writePresetConvertedMeshes(robotsDir: string, preset: Robo
     for (const url of visualMeshUrls(urdf, presetResolver(preset))) {
       if (!url.startsWith(folder)) continue;
       try {
-        const { root, ownMaterials } = await loadAsViewerDoes(served(url));
+        const { root, ownMaterials } = await loadAsViewerDoes(served(url), url);
         const glb = await partsToGlb(meshParts(root, { ownMaterials }));
         const target = `${folder}${CONVERTED_DIR}/${url.slice(folder.length)}.glb`;
         mkdirSync(dirname(served(target)), { recursive: true });
