@@ -38,7 +38,7 @@ export function baseBuild(root, ref) {
 
 /** Starts `vite preview` of a build on `port`; resolves with { url, stop } once it answers. */
 export async function preview(build, port) {
-  const child = spawn('node', ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort'], {
+  const child = spawn('node', ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
     cwd: build.root, stdio: ['ignore', 'ignore', 'inherit'],
   });
   const url = `http://127.0.0.1:${port}`;
