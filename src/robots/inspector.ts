@@ -1,19 +1,20 @@
 // The browser's way to ask the solver's own parser about a URDF, and its collision model about a
 // robot's start pose: one worker for the whole page, separate from the solving worker so checks
 // never wait behind a frame.
-import { inspectorWorker, SolverClient } from '../solver/SolverClient';
+import { SolverClient } from '../solver/SolverClient';
+import { takeInspectorWorker } from '../solver/workerPool';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
 
 let client: SolverClient | null = null;
 
 export function inspectUrdf(urdf: string): Promise<RobotInfo> {
-  client ??= new SolverClient(inspectorWorker);
+  client ??= new SolverClient(takeInspectorWorker);
   return client.inspectUrdf(urdf);
 }
 
 /** The solver's proximity report for `config`'s robot at its start pose (null if a newer check replaced it). */
 export async function startPoseProximity(config: SolverConfig): Promise<SolverState['proximity'] | null> {
-  client ??= new SolverClient();
+  client ??= new SolverClient(takeInspectorWorker);
   await client.createSolver(config);
   return (await client.solve({ time: 0 }))?.state.proximity ?? null;
 }
