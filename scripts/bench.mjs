@@ -10,6 +10,7 @@ import { fileURLToPath } from 'node:url';
 import init, * as wasm from '../solver-wasm/pkg/brio_wasm.js';
 import { buildNative, ensureLively, runLively, runNative } from './bench/external.mjs';
 import { buildScenarios } from './bench/scenarios.mjs';
+import { studioScenarios } from './bench/studioScenarios.mjs';
 import { clearance, quantile, trackingErrorMm } from './bench/stats.mjs';
 import { runWasm } from './bench/wasmRunner.mjs';
 
@@ -29,7 +30,7 @@ if (withLively) ensureLively();
 const PASSES = 3;
 const round = (v, d = 3) => (v === null || Number.isNaN(v) ? null : Number(v.toFixed(d)));
 const rows = [];
-for (const row of buildScenarios(wasm, only)) {
+for (const row of [...buildScenarios(wasm, only), ...(await studioScenarios(wasm, only))]) {
   log(`${row.robot} ${row.scenario}: wasm…`);
   runWasm(wasm, row); // warm the JIT once
   const passes = Array.from({ length: PASSES }, () => runWasm(wasm, row));
@@ -40,7 +41,7 @@ for (const row of buildScenarios(wasm, only)) {
   const quiet = w.timesMs.map((_, i) => Math.min(...passes.map((p) => p.timesMs[i])));
   log('  native…');
   const n = runNative(native, row);
-  const l = withLively ? (log('  lively-tk…'), runLively(row)) : null;
+  const l = withLively && row.lively !== false ? (log('  lively-tk…'), runLively(row)) : null;
   const c = clearance(w.minBoxDistance);
   const lc = l ? clearance(l.minBoxDistance) : null;
   const out = {
@@ -58,6 +59,7 @@ for (const row of buildScenarios(wasm, only)) {
     min_clearance_mm: row.config.shapes.length && c.minClearance !== null ? round(c.minClearance * 1000, 1) : null,
     lively_penetrations: row.config.shapes.length && lc ? lc.penetrations : null,
     frames: row.frames.length,
+    frames_at_cap: w.iterations.filter((i) => i >= (row.config.options?.maxIterations ?? 100)).length,
   };
   rows.push(out);
   if (json) console.log(JSON.stringify(out));

@@ -120,7 +120,7 @@ describe('the solver through wasm', () => {
     expect(s.jointValues).toHaveLength(new Solver(config()).robotInfo().jointNames.length);
     expect(Number.isInteger(s.iterations)).toBe(true);
     const wide = { collision: { reportDistance: 0.5 } };
-    const near = new Solver(config({ shapes: [box], options: wide })).solve({ time: 0 }).proximity.find((p) => p.shape2 === 'box');
+    const near = new Solver(config({ shapes: [box], options: wide })).solve({ time: 0, proximity: true }).proximity.find((p) => p.shape2 === 'box');
     expect(near).toBeDefined();
     expect(Object.keys(near!)).toEqual(['shape1', 'shape2', 'distance', 'points']);
     expect(near!.points.flat().every(Number.isFinite)).toBe(true);

@@ -22,8 +22,8 @@ export function rng(seed) {
 }
 
 /** The joint values the robot takes when `config` (no boxes) tracks `frames`, every `stride`-th frame. */
-function unobstructedPoses(wasm, config, frames, stride = 3) {
-  const solver = new wasm.Solver({ ...config, shapes: [] });
+function unobstructedPoses(wasm, config, frames, linkShapes, stride = 3) {
+  const solver = new wasm.Solver({ ...config, shapes: linkShapes });
   const names = solver.jointNames();
   const poses = [{}, config.initialJoints];
   frames.forEach((f, i) => {
@@ -35,12 +35,12 @@ function unobstructedPoses(wasm, config, frames, stride = 3) {
 }
 
 /** Names of the candidate boxes that come within CLEARANCE of the robot in some pose. */
-function blocked(wasm, urdf, poses, candidates) {
+function blocked(wasm, urdf, poses, candidates, linkShapes) {
   const out = new Set();
   const options = { collision: { reportDistance: CLEARANCE } };
   for (const joints of poses) {
-    const s = new wasm.Solver({ urdf, objectives: [], initialJoints: joints, shapes: candidates, options });
-    for (const p of s.solve({ time: 0 }).proximity) if (p.distance <= CLEARANCE) out.add(p.shape2);
+    const s = new wasm.Solver({ urdf, objectives: [], initialJoints: joints, shapes: [...linkShapes, ...candidates], options });
+    for (const p of s.solve({ time: 0, proximity: true }).proximity) if (p.distance <= CLEARANCE) out.add(p.shape2);
     s.free?.();
   }
   return out;
@@ -48,11 +48,12 @@ function blocked(wasm, urdf, poses, candidates) {
 
 /**
  * `count` boxes (3–8 cm edges) placed at random in a region around the path (0.5 × 0.7 × 0.6 m
- * centred on the circle), each clear of the unobstructed motion as described above.
+ * centred on the circle), each clear of the unobstructed motion as described above; `linkShapes`:
+ * the robot's shapes beyond its URDF primitives (the studio's hulls), part of its collision model.
  */
-export function boxesNearPath(wasm, config, frames, center, count) {
+export function boxesNearPath(wasm, config, frames, center, count, linkShapes = []) {
   const rand = rng(1234 + count);
-  const poses = unobstructedPoses(wasm, config, frames);
+  const poses = unobstructedPoses(wasm, config, frames, linkShapes);
   const boxes = [];
   for (let made = 0; boxes.length < count && made < MAX_CANDIDATES; ) {
     const candidates = [];
@@ -61,7 +62,7 @@ export function boxesNearPath(wasm, config, frames, center, count) {
       const p = [center[0] - 0.15 + 0.5 * rand(), center[1] - 0.35 + 0.7 * rand(), center[2] - 0.3 + 0.6 * rand()];
       candidates.push({ name: `candidate${made}`, frame: 'world', pose: { translation: p, rotation: [0, 0, 0, 1] }, type: 'Box', size });
     }
-    const out = blocked(wasm, config.urdf, poses, candidates);
+    const out = blocked(wasm, config.urdf, poses, candidates, linkShapes);
     for (const c of candidates) {
       if (boxes.length < count && !out.has(c.name)) boxes.push({ ...c, name: `box${boxes.length}` });
     }

@@ -16,14 +16,14 @@ export const ROBOTS = {
   romeo: { urdf: 'robots/romeo/urdf/romeo.urdf', ee: 'r_wrist', ready: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 }, livelyJoints: ['HeadYaw', 'LShoulderPitch'] },
 };
 
-const coreObjectives = (ee) => [
+export const coreObjectives = (ee) => [
   { name: 'position', weight: 50, kind: 'PositionMatch', link: ee },
   { name: 'orientation', weight: 30, kind: 'OrientationMatch', link: ee },
   { name: 'smooth', weight: 10, kind: 'SmoothnessMacro', joints: true, origin: false, links: true },
   { name: 'limits', weight: 10, kind: 'JointLimits' },
 ];
 
-function endEffectorPose(wasm, urdf, ee, joints) {
+export function endEffectorPose(wasm, urdf, ee, joints) {
   const s = new wasm.Solver({ urdf, objectives: [], initialJoints: joints });
   const state = s.solve({ time: 0 });
   s.free?.();
@@ -34,6 +34,9 @@ function circle(center, t) {
   const a = 2 * Math.PI * 0.5 * t; // one turn every 2 s
   return [center[0], center[1] + 0.05 * Math.cos(a), center[2] + 0.05 * Math.sin(a)];
 }
+
+/** FRAMES frames at 60 Hz with their target on the circle around `center`. */
+export const circleFrames = (center) => Array.from({ length: FRAMES }, (_, i) => ({ time: i / 60, target: circle(center, i / 60) }));
 
 /** Every row of the benchmark table. */
 export function buildScenarios(wasm, only) {
@@ -47,7 +50,7 @@ export function buildScenarios(wasm, only) {
     const objectives = coreObjectives(robot.ee);
     objectives[1].goal = { type: 'Rotation', value: pose.rotation };
     const config = { urdf, objectives, initialJoints: robot.ready, shapes: [], options: {} };
-    const frames = Array.from({ length: FRAMES }, (_, i) => ({ time: i / 60, target: circle(center, i / 60) }));
+    const frames = circleFrames(center);
     extra?.(config, robot, center, frames);
     rows.push({ robot: robotId, scenario, endEffector: robot.ee, config, frames });
   };

@@ -9,6 +9,7 @@ export function quantile(values, q) {
 
 /** Median distance (mm) between the end effector and the target after the warm-up. */
 export function trackingErrorMm(frames, positions) {
+  if (frames.some((f) => !f.target)) return NaN; // rows without a tracking target
   const errors = frames.slice(WARMUP).map((f, i) => {
     const p = positions[i + WARMUP];
     return Math.hypot(p[0] - f.target[0], p[1] - f.target[1], p[2] - f.target[2]) * 1000;

@@ -1,19 +1,32 @@
 // Times the built wasm package from JavaScript, per frame, boundary included.
 import { performance } from 'node:perf_hooks';
 
+/** A frame's solve input: recorded as a whole (the example rows), or the circle's target. */
+export const frameInput = (f) => f.input ?? { time: f.time, goals: { position: { type: 'Translation', value: f.target } } };
+
+/**
+ * The timed solves do not ask for proximity reports (nobody reads them there); rows with world
+ * boxes get their clearance from a second, untimed solver fed the same inputs with `proximity: true`
+ * (the solver is deterministic, and proximity reports do not change the solve).
+ */
 export function runWasm(wasm, row) {
   const solver = new wasm.Solver(row.config);
+  const probe = row.config.shapes.some((s) => s.frame === 'world') ? new wasm.Solver(row.config) : null;
   const timesMs = [];
   const positions = [];
   const minBoxDistance = [];
+  const iterations = [];
   for (const f of row.frames) {
+    const input = frameInput(f);
     const t0 = performance.now();
-    const state = solver.solve({ time: f.time, goals: { position: { type: 'Translation', value: f.target } } });
+    const state = solver.solve(input);
     timesMs.push(performance.now() - t0);
+    iterations.push(state.iterations);
     positions.push(state.frames.find((l) => l.link === row.endEffector).world.translation);
-    const d = state.proximity.filter((p) => p.shape2.startsWith('box')).map((p) => p.distance);
+    const d = probe ? probe.solve({ ...input, proximity: true }).proximity.filter((p) => p.shape2.startsWith('box')).map((p) => p.distance) : [];
     minBoxDistance.push(d.length ? Math.min(...d) : null);
   }
   solver.free?.();
-  return { timesMs, positions, minBoxDistance };
+  probe?.free?.();
+  return { timesMs, positions, minBoxDistance, iterations };
 }

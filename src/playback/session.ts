@@ -66,6 +66,8 @@ export class PlaybackSession {
   previewStateId: string | null = null;
   speed = 1;
   solverTime = 0;
+  /** Whether frames list the proximity pairs (the studio's proximity lines); the solver skips them otherwise. */
+  proximity = true;
 
   constructor(private readonly makeSolver: SolverFactory, urdf: string, program: CompiledProgram) {
     this.urdf = urdf;
@@ -172,6 +174,7 @@ export class PlaybackSession {
     const shapeUpdates = this.pendingShapes;
     const input: SolveInput = { time: this.solverTime, weights: targets.weights, goals: targets.goals };
     if (shapeUpdates?.length) input.shapeUpdates = shapeUpdates;
+    if (this.proximity) input.proximity = true;
     const state = this.solver.solve(input);
     this.pendingShapes = [];
     this.lastState = state;

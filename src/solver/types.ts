@@ -120,7 +120,7 @@ export type CollisionSettings = {
   margin?: number;
   /** Link–link pairs closer than this are pushed apart. */
   selfMargin?: number;
-  /** Pairs closer than this are listed in `SolverState.proximity`. */
+  /** Pairs closer than this are listed in `SolverState.proximity` (on frames that ask for it). */
   reportDistance?: number;
 };
 
@@ -147,6 +147,31 @@ export type SolveInput = {
   goals?: Record<string, Goal>;
   weights?: Record<string, number>;
   shapeUpdates?: ShapeUpdate[];
+  /** List `SolverState.proximity` for this frame (default false: no distance queries, an empty list). */
+  proximity?: boolean;
+};
+
+/** One link's pose in the world and relative to its parent link. */
+export type LinkFrame = { link: string; world: Transform; local: Transform };
+
+/** Why a link pair is not checked for self-collision. */
+export type PairExclusion = 'sameRigidBody' | 'adjacent' | 'touchingAtHome' | 'alwaysTouching';
+
+/** A pair of links that both have collision bodies (`Solver.collisionPairs()`). */
+export type CollisionPair = { link1: string; link2: string; checked: boolean; excluded: PairExclusion | null };
+
+/** The solver class of the wasm package (`solver-wasm/pkg`), as used from TypeScript. */
+export type SolverApi = {
+  solve(input: SolveInput): SolverState;
+  /** Actuated joint names, the order of `jointValues` and of `forward`'s argument. */
+  jointNames(): string[];
+  objectiveNames(): string[];
+  robotInfo(): RobotInfo;
+  /** Link poses for these actuated joint values (root where the last solve left it); solves nothing, changes nothing. */
+  forward(joints: Float64Array | number[]): LinkFrame[];
+  /** Every link pair with collision bodies on both sides: checked, or why not. */
+  collisionPairs(): CollisionPair[];
+  free(): void;
 };
 
 export type SolverState = {
@@ -155,8 +180,9 @@ export type SolverState = {
   jointValues: number[];
   joints: { name: string; value: number }[];
   origin: Transform;
-  frames: { link: string; world: Transform; local: Transform }[];
+  frames: LinkFrame[];
   /**
+   * Only when the frame's input asked (`proximity: true`), else empty.
    * Checked pairs closer than `reportDistance`, one per pair of names (a link with all its shapes,
    * or a world shape): signed distance (negative = penetrating) and the closest points (world).
    */

@@ -11,7 +11,11 @@ use serde::Deserialize;
 #[serde(rename_all = "camelCase")]
 struct Frame {
     time: f64,
+    /// The circle's target, or the whole recorded solve input (example rows).
+    #[serde(default)]
     target: [f64; 3],
+    #[serde(default)]
+    input: Option<SolveInput>,
 }
 
 #[derive(Deserialize)]
@@ -43,8 +47,11 @@ fn main() {
     let mut positions = Vec::with_capacity(scenario.frames.len());
     let mut min_distance = Vec::with_capacity(scenario.frames.len());
     for f in &scenario.frames {
-        let mut input = SolveInput { time: f.time, ..SolveInput::default() };
-        input.goals.insert("position".into(), Goal::Translation { value: f.target });
+        let input = f.input.clone().unwrap_or_else(|| {
+            let mut input = SolveInput { time: f.time, ..SolveInput::default() };
+            input.goals.insert("position".into(), Goal::Translation { value: f.target });
+            input
+        });
         let start = Instant::now();
         let state = solver.solve(&input).unwrap_or_else(|e| {
             eprintln!("solve: {e}");

@@ -22,7 +22,7 @@ mod solve;
 mod solver;
 mod state;
 
-pub use collision::{barrier, CollisionSettings, CollisionWorld, ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
+pub use collision::{barrier, CollisionPair, CollisionSettings, PairExclusion, CollisionWorld, ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 pub use error::SolverError;
 pub use goals::{Goal, GoalType};
 pub use objectives::{EvalContext, Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};

@@ -49,6 +49,10 @@ pub struct SolveInput {
     pub weights: HashMap<String, f64>,
     #[serde(default)]
     pub shape_updates: Vec<ShapeUpdate>,
+    /// Whether the State lists `proximity` (pairs within `options.collision.reportDistance`);
+    /// off by default, so frames nobody reads them on do not pay for the distance queries.
+    #[serde(default)]
+    pub proximity: bool,
 }
 
 /// Solves a robot pose per frame from weighted objectives. Build with [`Solver::new`].
@@ -168,6 +172,29 @@ impl Solver {
         })
     }
 
+    /// Link poses (world and parent-relative, the State's `frames`) for the actuated joint values
+    /// `joints` (in [`Solver::joint_names`] order), the root where the last solve left it. Solves
+    /// nothing and changes nothing.
+    pub fn forward(&self, joints: &[f64]) -> Result<Vec<crate::state::LinkFrame>, SolverError> {
+        let n = self.model.variable_count() - ROOT_VARS;
+        if joints.len() != n {
+            return Err(SolverError::invalid_input(format!("forward: expected {n} joint values (jointNames() order), got {}", joints.len())));
+        }
+        let mut x = self.x.clone();
+        for (k, &v) in joints.iter().enumerate() {
+            x[ROOT_VARS + k] = if v.is_finite() { v } else { finite(&format!("forward: value of joint '{}'", self.model.joint_names()[k]), v)? };
+        }
+        let mut kin = Kinematics::new(&self.model);
+        kin.update(&self.model, &x);
+        Ok(crate::capture::link_frames(&self.model, &kin))
+    }
+
+    /// Every pair of links that both have collision bodies, whether it is checked for
+    /// self-collision and, if not, why.
+    pub fn collision_pairs(&self) -> Vec<crate::collision::CollisionPair> {
+        self.collision.pairs(&self.model)
+    }
+
     /// Applies the input's goal, weight and shape changes, then solves the frame at `input.time`.
     /// On any error nothing changes: goals, weights, shapes and the last solved state stay as they were.
     pub fn solve(&mut self, input: &SolveInput) -> Result<State, SolverError> {
@@ -215,14 +242,14 @@ impl Solver {
         let dt = self.last_time.map_or(NOMINAL_STEP, |last| time - last);
         self.history.set_current_step(dt);
         for o in &mut self.objectives {
-            o.objective.advance(time);
+            o.objective.advance(time, &self.model, &self.history);
         }
         frame_bounds(&self.model, &self.root_bounds, self.history.previous(0), self.history.step(0), &mut self.lo, &mut self.hi);
 
         let report = self.minimize(time, changed);
         self.kin.update(&self.model, &self.x);
         let ctx = EvalContext { model: &self.model, kin: &self.kin, x: &self.x, history: &self.history, time, collision: &self.collision };
-        let state = capture_state(&ctx, &self.objectives, report.iterations, report.converged);
+        let state = capture_state(&ctx, &self.objectives, report.iterations, report.converged, input.proximity);
         self.history.push_newest(&self.x, &self.kin.link_world);
         self.last_time = Some(time);
         Ok(state)

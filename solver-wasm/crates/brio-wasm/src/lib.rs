@@ -88,3 +88,19 @@ impl Solver {
         Ok(self.state.to_js(&state))
     }
 }
+
+#[wasm_bindgen]
+impl Solver {
+    /// Link poses for the actuated joint values `joints` (`Float64Array`, `jointNames()` order):
+    /// the State's `frames`, without solving and without changing the solver.
+    pub fn forward(&self, joints: &[f64]) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.forward(joints).map_err(solver_error)?)
+    }
+
+    /// Every pair of links that both have collision bodies: `{ link1, link2, checked, excluded }`,
+    /// `excluded` saying why an unchecked pair is not checked.
+    #[wasm_bindgen(js_name = collisionPairs)]
+    pub fn collision_pairs(&self) -> Result<JsValue, JsValue> {
+        to_js(&self.inner.collision_pairs())
+    }
+}

@@ -13,6 +13,7 @@ mod world;
 mod tests;
 
 pub use barrier::barrier;
+pub use pairs::{CollisionPair, PairExclusion};
 pub use settings::CollisionSettings;
 pub use shape::{ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 pub use world::CollisionWorld;

@@ -179,19 +179,19 @@ fn pairs_overlapping_at_the_home_pose_are_not_checked() {
         pose: at(0.0, 0.0, 0.0),
         geometry: ShapeGeometry::Sphere { radius },
     };
-    let base_pairs = CollisionWorld::new(&model, &[], CollisionSettings::default(), 0).unwrap().self_pairs.len();
+    let base_pairs = CollisionWorld::new(&model, &[], CollisionSettings::default(), 0).unwrap().self_pairs.checked.len();
     // "upper" and "hand" are not adjacent; at the home pose these two spheres overlap, so the pair
     // (a coarse model's overlap by design) is excluded rather than pushed apart from the first frame.
     let reach = (hand_position(&model) - Kinematics::new(&model).link_position(model.link_index("upper").unwrap())).norm();
     let overlapping = [on("upper", "u", reach * 0.5 + 0.01), on("hand", "h", reach * 0.5 + 0.01)];
     let world = CollisionWorld::new(&model, &overlapping, CollisionSettings::default(), 0).unwrap();
-    let pair_names: Vec<(usize, usize)> = world.self_pairs.clone();
+    let pair_names: Vec<(usize, usize)> = world.self_pairs.checked.clone();
     let u = world.link_bodies.len() - 2;
     assert!(!pair_names.contains(&(u, u + 1)), "the overlapping pair is checked: {pair_names:?}");
     // Small spheres on the same links do not overlap at home: that pair is checked.
     let apart = [on("upper", "u", 0.01), on("hand", "h", 0.01)];
     let world = CollisionWorld::new(&model, &apart, CollisionSettings::default(), 0).unwrap();
     let u = world.link_bodies.len() - 2;
-    assert!(world.self_pairs.contains(&(u, u + 1)));
-    assert!(world.self_pairs.len() > base_pairs);
+    assert!(world.self_pairs.checked.contains(&(u, u + 1)));
+    assert!(world.self_pairs.checked.len() > base_pairs);
 }

@@ -10,7 +10,7 @@ use parry3d_f64::shape::SharedShape;
 
 use super::barrier::barrier;
 use super::body::{closest, Body, Closest, Owner, Placed};
-use super::pairs::self_collision_pairs;
+use super::pairs::{self_collision_pairs, SelfPairs};
 use super::settings::CollisionSettings;
 use super::shape::{parry_shape, pose_of, urdf_shape, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 use crate::error::closest_names;
@@ -48,7 +48,7 @@ pub struct CollisionWorld {
     world_names: Vec<String>,
     world_placed: Vec<Placed>,
     world_tree: Bvh,
-    pub(super) self_pairs: Vec<(usize, usize)>,
+    pub(super) self_pairs: SelfPairs,
     /// Scratch: the link bodies' placements of the evaluation under way.
     placed: RefCell<Vec<Placed>>,
 }
@@ -58,7 +58,7 @@ impl std::fmt::Debug for CollisionWorld {
         f.debug_struct("CollisionWorld")
             .field("link_bodies", &self.link_bodies.len())
             .field("world_bodies", &self.world_names)
-            .field("self_pairs", &self.self_pairs.len())
+            .field("self_pairs", &self.self_pairs.checked.len())
             .finish()
     }
 }
@@ -190,7 +190,7 @@ impl CollisionWorld {
         let mut placed = self.placed.borrow_mut();
         placed.clear();
         placed.extend(self.link_bodies.iter().map(|b| b.place(kin)));
-        for &(i, k) in &self.self_pairs {
+        for &(i, k) in &self.self_pairs.checked {
             let (a, b) = (&self.link_bodies[i], &self.link_bodies[k]);
             if let Some(c) = closest(a, &placed[i], b, &placed[k], self_within) {
                 visit(a, b, c);
@@ -218,7 +218,7 @@ impl CollisionWorld {
 
     /// Number of link–link body pairs checked for self-collision.
     pub fn self_pair_count(&self) -> usize {
-        self.self_pairs.len()
+        self.self_pairs.checked.len()
     }
 
     /// `Σ barrier(d, margin)` over checked self pairs (self margin) and link–world pairs (margin),
@@ -277,6 +277,7 @@ impl CollisionWorld {
     pub(crate) fn link_pairs(&self) -> Vec<(usize, usize)> {
         let mut pairs: Vec<(usize, usize)> = self
             .self_pairs
+            .checked
             .iter()
             .filter_map(|&(i, k)| {
                 let (a, b) = (self.link_bodies[i].link()?, self.link_bodies[k].link()?);

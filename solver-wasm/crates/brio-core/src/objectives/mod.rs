@@ -87,8 +87,9 @@ pub trait Objective: std::fmt::Debug + Send {
     /// Replaces the goal. Called only with a validated goal of type [`Objective::goal_type`].
     fn set_goal(&mut self, _goal: &Goal) {}
 
-    /// Called once per solve before optimisation, with the frame's time (for time-driven goals).
-    fn advance(&mut self, _time: f64) {}
+    /// Called once per solve before optimisation, with the frame's time and the solved frames
+    /// before it (for time-driven goals and state kept from frame to frame).
+    fn advance(&mut self, _time: f64, _model: &RobotModel, _history: &History) {}
 }
 
 /// An objective with its name and weight, as the solver holds it.

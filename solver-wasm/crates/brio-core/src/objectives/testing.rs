@@ -85,7 +85,7 @@ pub(crate) fn check_in(model: &RobotModel, world: &CollisionWorld, obj: &dyn Obj
     }
 }
 
-fn check(model: &RobotModel, obj: &dyn Objective, x: &[f64], history: &History) {
+pub(crate) fn check(model: &RobotModel, obj: &dyn Objective, x: &[f64], history: &History) {
     check_in(model, &CollisionWorld::empty(), obj, x, history)
 }
 
