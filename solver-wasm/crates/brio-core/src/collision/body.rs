@@ -4,6 +4,13 @@
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::shape::SharedShape;
 
+use std::sync::Arc;
+
+use parry3d_f64::query::details::contact_support_map_support_map;
+use parry3d_f64::shape::SupportMap;
+
+use super::capsule::{segment_distance_squared, Capsule};
+use super::hull::HillHull;
 use crate::robot::Kinematics;
 
 /// What a body moves with.
@@ -22,6 +29,10 @@ pub(crate) struct Body {
     /// Bounding sphere in the owner's frame.
     pub center: Point3<f64>,
     pub radius: f64,
+    /// Bounding capsule in the owner's frame (the tighter second test).
+    pub capsule: Capsule,
+    /// A convex hull's hill-climbing support map (see `hull.rs`).
+    hull: Option<Arc<HillHull>>,
 }
 
 impl std::fmt::Debug for Body {
@@ -33,7 +44,9 @@ impl std::fmt::Debug for Body {
 impl Body {
     pub fn new(owner: Owner, local: Isometry3<f64>, shape: SharedShape) -> Body {
         let sphere = shape.compute_bounding_sphere(&local);
-        Body { owner, local, shape, center: sphere.center, radius: sphere.radius }
+        let capsule = Capsule::around(shape.as_ref(), &local);
+        let hull = shape.as_convex_polyhedron().map(|h| Arc::new(HillHull::new(h)));
+        Body { owner, local, shape, center: sphere.center, radius: sphere.radius, capsule, hull }
     }
 
     /// Where the body is for kinematics `kin` (world bodies: where they always are).
@@ -42,9 +55,17 @@ impl Body {
         match self.owner {
             Owner::Link(l) => {
                 let owner = &kin.link_world[l];
-                Placed { pose: owner * self.local, center: owner * self.center }
+                let (a, b) = self.capsule.placed(owner);
+                Placed { pose: owner * self.local, center: owner * self.center, segment: [a, b] }
             }
-            Owner::World(_) => Placed { pose: self.local, center: self.center },
+            Owner::World(_) => Placed { pose: self.local, center: self.center, segment: [self.capsule.a, self.capsule.b] },
+        }
+    }
+
+    fn support_map(&self) -> Option<&dyn SupportMap> {
+        match &self.hull {
+            Some(h) => Some(h.as_ref()),
+            None => self.shape.as_support_map(),
         }
     }
 
@@ -61,10 +82,12 @@ impl Body {
 pub(crate) struct Placed {
     pub pose: Isometry3<f64>,
     pub center: Point3<f64>,
+    /// The bounding capsule's segment, world frame.
+    pub segment: [Point3<f64>; 2],
 }
 
 /// Signed distance and world closest points of two placed bodies if they are closer than `within`
-/// (bounding spheres first). `normal` is the unit normal on `a` pointing toward `b`.
+/// (bounding spheres, then bounding capsules first). `normal` is the unit normal on `a` pointing toward `b`.
 pub(crate) struct Closest {
     pub distance: f64,
     pub point_a: Point3<f64>,
@@ -78,6 +101,24 @@ pub(crate) fn closest(a: &Body, pa: &Placed, b: &Body, pb: &Placed, within: f64)
     if (pa.center - pb.center).norm_squared() >= reach * reach {
         return None;
     }
-    let c = parry3d_f64::query::contact(&pa.pose, a.shape.as_ref(), &pb.pose, b.shape.as_ref(), within).ok()??;
+    let reach = within + a.capsule.radius + b.capsule.radius;
+    if segment_distance_squared(&pa.segment[0], &pa.segment[1], &pb.segment[0], &pb.segment[1]) >= reach * reach {
+        return None;
+    }
+    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    static PEN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    static SELF: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    if b.link().is_some() { SELF.fetch_add(1, std::sync::atomic::Ordering::Relaxed); }
+    if n % 100000 == 0 { eprintln!("queries {n} self {} pen {}", SELF.load(std::sync::atomic::Ordering::Relaxed), PEN.load(std::sync::atomic::Ordering::Relaxed)); }
+    let c = if a.hull.is_none() && b.hull.is_none() {
+        parry3d_f64::query::contact(&pa.pose, a.shape.as_ref(), &pb.pose, b.shape.as_ref(), within).ok()??
+    } else {
+        // A hull on either side: GJK/EPA with the hill-climbing support map.
+        let mut c = contact_support_map_support_map(&pa.pose.inv_mul(&pb.pose), a.support_map()?, b.support_map()?, within)?;
+        c.transform_by_mut(&pa.pose, &pb.pose);
+        c
+    };
+    if c.dist < 0.0 { PEN.fetch_add(1, std::sync::atomic::Ordering::Relaxed); }
     (c.dist < within).then(|| Closest { distance: c.dist, point_a: c.point1, point_b: c.point2, normal: c.normal1.into_inner() })
 }

@@ -4,6 +4,8 @@
 
 mod barrier;
 mod body;
+mod capsule;
+mod hull;
 mod pairs;
 mod settings;
 mod shape;
