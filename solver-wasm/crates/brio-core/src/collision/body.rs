@@ -105,12 +105,6 @@ pub(crate) fn closest(a: &Body, pa: &Placed, b: &Body, pb: &Placed, within: f64)
     if segment_distance_squared(&pa.segment[0], &pa.segment[1], &pb.segment[0], &pb.segment[1]) >= reach * reach {
         return None;
     }
-    static N: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    static PEN: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    static SELF: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let n = N.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    if b.link().is_some() { SELF.fetch_add(1, std::sync::atomic::Ordering::Relaxed); }
-    if n % 100000 == 0 { eprintln!("queries {n} self {} pen {}", SELF.load(std::sync::atomic::Ordering::Relaxed), PEN.load(std::sync::atomic::Ordering::Relaxed)); }
     let c = if a.hull.is_none() && b.hull.is_none() {
         parry3d_f64::query::contact(&pa.pose, a.shape.as_ref(), &pb.pose, b.shape.as_ref(), within).ok()??
     } else {
@@ -119,6 +113,5 @@ pub(crate) fn closest(a: &Body, pa: &Placed, b: &Body, pb: &Placed, within: f64)
         c.transform_by_mut(&pa.pose, &pb.pose);
         c
     };
-    if c.dist < 0.0 { PEN.fetch_add(1, std::sync::atomic::Ordering::Relaxed); }
     (c.dist < within).then(|| Closest { distance: c.dist, point_a: c.point1, point_b: c.point2, normal: c.normal1.into_inner() })
 }

@@ -195,3 +195,27 @@ fn pairs_overlapping_at_the_home_pose_are_not_checked() {
     assert!(world.self_pairs.checked.contains(&(u, u + 1)));
     assert!(world.self_pairs.checked.len() > base_pairs);
 }
+
+/// Pair set-up scales with the robot: a 1000-link chain with a sphere per link builds (the old
+/// set-up searched a list per body pair and never finished). Prints the time; no timing assertion.
+#[test]
+fn a_thousand_link_chain_builds_its_pairs() {
+    let mut urdf = String::from(r#"<robot name="chain"><link name="l0"/>"#);
+    for i in 1..=1000 {
+        urdf += &format!(
+            r#"<link name="l{i}"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>
+<joint name="j{i}" type="revolute"><parent link="l{}"/><child link="l{i}"/><origin xyz="0 0 0.1"/><axis xyz="{}"/><limit lower="-0.3" upper="0.3" effort="1" velocity="1"/></joint>"#,
+            i - 1,
+            if i % 2 == 0 { "1 0 0" } else { "0 1 0" }
+        );
+    }
+    urdf += "</robot>";
+    let model = RobotModel::from_urdf_str(&urdf).unwrap();
+    let start = std::time::Instant::now();
+    let world = CollisionWorld::new(&model, &[], CollisionSettings::default(), 0).unwrap();
+    eprintln!("1000-link chain: {} checked body pairs in {:?}", world.self_pair_count(), start.elapsed());
+    let verdicts = world.pairs(&model);
+    assert_eq!(verdicts.len(), 1000 * 999 / 2);
+    assert_eq!(verdicts.iter().filter(|p| p.excluded == Some(PairExclusion::Adjacent)).count(), 999);
+    assert!(world.self_pair_count() > 400_000);
+}
