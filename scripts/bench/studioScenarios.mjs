@@ -23,7 +23,8 @@ export async function studioScenarios(wasm, only) {
     const boxes = boxesNearPath(wasm, config, frames, pose.translation, BOXES, robot.solverShapes);
     const avoid = [...objectives, { name: 'avoid', weight: 20, kind: 'CollisionAvoidance' }];
     const row = (scenario, shapes, extra) => ({ robot: robot.id, scenario, endEffector: robot.endEffector, config: { ...config, objectives: avoid, shapes }, frames, ...extra });
-    rows.push(row('studio-collision', [...robot.solverShapes, ...boxes]));
+    // lively_runner.py gives lively-tk world boxes only: it runs where the robot has no fitted link shapes.
+    rows.push(row('studio-collision', [...robot.solverShapes, ...boxes], robot.solverShapes.length ? { lively: false } : {}));
     rows.push(row('studio-nohulls', boxes, { lively: false }));
   }
   for (const [name, duration] of EXAMPLES) {
