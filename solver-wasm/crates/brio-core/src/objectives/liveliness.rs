@@ -9,10 +9,13 @@
 //! **The anchor** is where the quantity would rest without liveliness. It is not the previous frame
 //! (then whatever Smoothness Macro held back each frame would be lost for good, and the motion
 //! would reach a fraction of its amplitude): it follows the realised motion with the noise taken
-//! out, `anchor ← anchor + β · (value⁻ − target⁻)`, `β = 1 − exp(−Δt · frequency / ANCHOR_CYCLES)`,
-//! i.e. slowly (a time constant of [`ANCHOR_CYCLES`] cycles). So a lag behind the noise is made up
-//! on the next frames, while a higher-priority goal that holds or moves the quantity elsewhere
-//! carries the anchor with it, and liveliness reads as motion around whatever else the robot does.
+//! out: with the lag `e = value⁻ − target⁻`, the part of it beyond the amplitude (per axis) moves
+//! the anchor at once (liveliness never lags by more than its amplitude, so that part is another
+//! goal moving the quantity), and the rest slowly, `β = 1 − exp(−Δt · frequency / ANCHOR_CYCLES)`
+//! (a time constant of [`ANCHOR_CYCLES`] cycles). So a lag behind the noise is made up on the next
+//! frames, while a higher-priority goal that holds or moves the quantity elsewhere carries the
+//! anchor with it, and liveliness reads as motion around whatever else the robot does. With a zero
+//! amplitude the target is the previous frame (a mild damping).
 //! The first frame anchors at the previous solved value (no jump). The cost is the groove of the
 //! distance to the target; the noise seed is `SolveOptions.seed` mixed with the objective's name.
 
@@ -45,15 +48,41 @@ struct Anchor<T> {
     target: Option<T>,
 }
 
+/// The part of a lag `e` beyond the amplitude `a` (per axis).
+trait Excess: Sized {
+    fn excess(self, amplitude: Self) -> Self;
+}
+
+impl Excess for f64 {
+    fn excess(self, a: f64) -> f64 {
+        self - self.clamp(-a.abs(), a.abs())
+    }
+}
+
+impl Excess for Vector3<f64> {
+    fn excess(self, a: Vector3<f64>) -> Vector3<f64> {
+        Vector3::from_fn(|k, _| self[k].excess(a[k]))
+    }
+}
+
+/// The anchor's step for the lag `e`: its excess over the amplitude at once, the rest at `rate`.
+fn anchor_step<T>(e: T, amplitude: T, rate: f64) -> T
+where
+    T: Copy + Excess + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<f64, Output = T>,
+{
+    let jump = e.excess(amplitude);
+    jump + (e - jump) * rate
+}
+
 impl<T> Anchor<T>
 where
-    T: Copy + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<f64, Output = T>,
+    T: Copy + Excess + std::ops::Add<Output = T> + std::ops::Sub<Output = T> + std::ops::Mul<f64, Output = T>,
 {
     /// `realised`: the previous frame's value; `then`/`now`: the noise offset at the previous and this frame.
-    fn advance(&mut self, realised: Option<T>, then: T, now: T, rate: f64) {
+    fn advance(&mut self, realised: Option<T>, then: T, now: T, amplitude: T, rate: f64) {
         self.anchor = realised.map(|y| match self.anchor {
             None => y - then,
-            Some(a) => a + (y - (a + then)) * rate,
+            Some(a) => a + anchor_step(y - (a + then), amplitude, rate),
         });
         self.target = self.anchor.map(|a| a + now);
     }
@@ -98,7 +127,7 @@ impl Objective for PositionLiveliness {
         let dt = history.step(0);
         let (then, now) = (self.amplitude.component_mul(&noise3(&self.noise, time - dt)), self.amplitude.component_mul(&noise3(&self.noise, time)));
         let realised = history.previous_link_position(0, self.link).map(|p| p.coords);
-        self.anchor.advance(realised, then, now, follow_rate(self.noise[0].frequency, dt));
+        self.anchor.advance(realised, then, now, self.amplitude, follow_rate(self.noise[0].frequency, dt));
     }
 }
 
@@ -149,7 +178,7 @@ impl Objective for OrientationLiveliness {
             None => then.inverse() * y,
             Some(a) => {
                 let e = rotation_error(&y, &(then * a));
-                then.inverse() * from_rotation_vector(&(e * follow_rate(self.noise[0].frequency, dt))) * then * a
+                then.inverse() * from_rotation_vector(&anchor_step(e, self.amplitude, follow_rate(self.noise[0].frequency, dt))) * then * a
             }
         });
         self.target = self.anchor.map(|a| now * a);
@@ -191,7 +220,7 @@ impl Objective for JointLiveliness {
         let dt = history.step(0);
         let realised = history.previous(0).map(|x| model.joint_value(self.joint, x));
         let (then, now) = (self.amplitude * self.noise.at(time - dt), self.amplitude * self.noise.at(time));
-        self.anchor.advance(realised, then, now, follow_rate(self.noise.frequency, dt));
+        self.anchor.advance(realised, then, now, self.amplitude, follow_rate(self.noise.frequency, dt));
     }
 }
 
@@ -235,7 +264,7 @@ impl Objective for RelativeMotionLiveliness {
             _ => None,
         };
         let (then, now) = (self.amplitude * self.noise.at(time - dt), self.amplitude * self.noise.at(time));
-        self.anchor.advance(realised, then, now, follow_rate(self.noise.frequency, dt));
+        self.anchor.advance(realised, then, now, self.amplitude, follow_rate(self.noise.frequency, dt));
     }
 }
 
