@@ -28,7 +28,8 @@ fn sweep_input(frame: usize) -> SolveInput {
     if frame == 0 {
         goals.push(("orientation", Goal::Rotation { value: [1.0, 0.0, 0.0, 0.0] }));
     }
-    input(t, &goals)
+    // These tests read the robot–wall distance from the State: ask for proximity reports.
+    SolveInput { proximity: true, ..input(t, &goals) }
 }
 
 fn min_wall_distance(state: &State) -> f64 {
