@@ -13,6 +13,7 @@ import init, * as wasm from '../solver-wasm/pkg/brio_wasm.js';
 import { coldColumns, runCold } from './bench/cold.mjs';
 import { buildNative, ensureLively, runLively, runNative } from './bench/external.mjs';
 import { buildScenarios } from './bench/scenarios.mjs';
+import { studioScenarios } from './bench/studioScenarios.mjs';
 import { clearance, quantile, trackingErrorMm } from './bench/stats.mjs';
 import { printTable } from './bench/table.mjs';
 import { runWasm } from './bench/wasmRunner.mjs';
@@ -43,7 +44,7 @@ const emit = (set, out) => {
   if (json) console.log(JSON.stringify({ set, ...out }));
 };
 const loadStart = loadavg()[0];
-for (const row of buildScenarios(wasm, only)) {
+for (const row of [...buildScenarios(wasm, only), ...(await studioScenarios(wasm, only))]) {
   const id = { robot: row.robot, scenario: row.scenario };
   log(`${row.robot} ${row.scenario}: wasm…`);
   runWasm(wasm, row); // warm the JIT once
@@ -56,7 +57,7 @@ for (const row of buildScenarios(wasm, only)) {
   const warmMedian = quantile(w.timesMs, 0.5);
   log('  native…');
   const n = runNative(native, row);
-  const l = withLively ? (log('  lively-tk…'), runLively(row)) : null;
+  const l = withLively && row.lively !== false ? (log('  lively-tk…'), runLively(row)) : null;
   const livelyMedian = l ? quantile(l.timesMs, 0.5) : null;
   const baseline = { lively_median_ms: round(livelyMedian) };
   for (const before of withCold ? [false, ...(flag('--compare-before') ? [true] : [])] : []) {
@@ -81,6 +82,7 @@ for (const row of buildScenarios(wasm, only)) {
     min_clearance_mm: row.config.shapes.length && c.minClearance !== null ? round(c.minClearance * 1000, 1) : null,
     lively_penetrations: row.config.shapes.length && lc ? lc.penetrations : null,
     frames: row.frames.length,
+    frames_at_cap: w.iterations.filter((i) => i >= (row.config.options?.maxIterations ?? 100)).length,
   });
 }
 

@@ -4,6 +4,8 @@
 
 mod barrier;
 mod body;
+mod capsule;
+mod hull;
 mod pairs;
 mod settings;
 mod shape;
@@ -13,6 +15,7 @@ mod world;
 mod tests;
 
 pub use barrier::barrier;
+pub use pairs::{CollisionPair, PairExclusion};
 pub use settings::CollisionSettings;
 pub use shape::{ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 pub use world::CollisionWorld;
