@@ -19,7 +19,7 @@ async function hitsOn(dir: string, urdf: string) {
   const linkShapes = solverLinkShapes(JSON.parse(readRobotFile(`${dir}/collision-shapes.json`)).shapes);
   const solver = new wasm.Solver(startPoseConfig(readRobotFile(urdf), linkShapes, kiosk.program.environment));
   try {
-    const state = solver.solve({ time: 0 });
+    const state = solver.solve({ time: 0, proximity: true });
     return obstacleHits(kiosk.program.environment, state.proximity);
   } finally {
     solver.free();

@@ -35,6 +35,7 @@ describe('solveInto', () => {
     for (let i = 0; i < 60; i++) {
       const input: SolveInput = {
         time: i / 60,
+        proximity: true,
         goals: { reach: { type: 'Translation', value: [0.4, 0.1 * Math.cos(i / 8), 0.5] } },
         ...(i === 20 ? { shapeUpdates: [{ op: 'add', shape: box('late', 0.4, 0.15, 0.5) }] } : {}),
         ...(i === 40 ? { shapeUpdates: [{ op: 'delete', name: 'late' }] } : {}),

@@ -16,7 +16,7 @@ export function inspectUrdf(urdf: string): Promise<RobotInfo> {
 export async function startPoseProximity(config: SolverConfig): Promise<SolverState['proximity'] | null> {
   client ??= new SolverClient(takeInspectorWorker);
   await client.createSolver(config);
-  return (await client.solve({ time: 0 }))?.state.proximity ?? null;
+  return (await client.solve({ time: 0, proximity: true }))?.state.proximity ?? null;
 }
 
 export async function fetchBytes(url: string): Promise<ArrayBuffer> {
