@@ -196,12 +196,13 @@ fn pairs_overlapping_at_the_home_pose_are_not_checked() {
     assert!(world.self_pairs.checked.len() > base_pairs);
 }
 
-/// Pair set-up scales with the robot: a 1000-link chain with a sphere per link builds (the old
-/// set-up searched a list per body pair and never finished). Prints the time; no timing assertion.
+/// Pair set-up scales with the robot: a chain at the link limit (1000 links, 999 with a sphere)
+/// builds (the old set-up searched a list per body pair and never finished). Prints the time; no
+/// timing assertion.
 #[test]
 fn a_thousand_link_chain_builds_its_pairs() {
     let mut urdf = String::from(r#"<robot name="chain"><link name="l0"/>"#);
-    for i in 1..=1000 {
+    for i in 1..=999 {
         urdf += &format!(
             r#"<link name="l{i}"><collision><geometry><sphere radius="0.03"/></geometry></collision></link>
 <joint name="j{i}" type="revolute"><parent link="l{}"/><child link="l{i}"/><origin xyz="0 0 0.1"/><axis xyz="{}"/><limit lower="-0.3" upper="0.3" effort="1" velocity="1"/></joint>"#,
@@ -215,7 +216,7 @@ fn a_thousand_link_chain_builds_its_pairs() {
     let world = CollisionWorld::new(&model, &[], CollisionSettings::default(), 0).unwrap();
     eprintln!("1000-link chain: {} checked body pairs in {:?}", world.self_pair_count(), start.elapsed());
     let verdicts = world.pairs(&model);
-    assert_eq!(verdicts.len(), 1000 * 999 / 2);
-    assert_eq!(verdicts.iter().filter(|p| p.excluded == Some(PairExclusion::Adjacent)).count(), 999);
+    assert_eq!(verdicts.len(), 999 * 998 / 2);
+    assert_eq!(verdicts.iter().filter(|p| p.excluded == Some(PairExclusion::Adjacent)).count(), 998);
     assert!(world.self_pair_count() > 400_000);
 }
