@@ -64,7 +64,7 @@ describe('headless playback', () => {
     expect(() => parseArgs(['p.brio.json', '--duration', 'soon'])).toThrow('--duration must be a number above 0 and at most 3600, got "soon"');
     expect(() => parseArgs(['p.brio.json', '--duration', '1e9'])).toThrow('--duration must be a number above 0 and at most 3600');
     expect(() => parseArgs(['p.brio.json', '--duration', '1', '--rate', '1e7'])).toThrow('--rate must be a number above 0 and at most 1000');
-    expect(() => parseArgs(['p.brio.json', '--duration', '1', '--out', 'x.txt'])).toThrow('must end in .csv or .json');
+    expect(() => parseArgs(['p.brio.json', '--duration', '1', '--out', 'x.txt'])).toThrow('must end in .csv, .jsonl or .json');
     expect(() => parseArgs(['--duration', '1'])).toThrow('no program file');
   });
 

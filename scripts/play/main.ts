@@ -1,20 +1,24 @@
-// `npm run play -- <program.brio.json> --events <events.json> --duration <s> --out <file.csv|json>`
+// `npm run play -- <program.brio.json> --events <events.json> --duration <s> --out <file.csv|jsonl|json>`
 // Runs a program headless with the real wasm solver, as the studio plays it. Loaded by play.mjs.
+// Exit codes: 0 done, 1 a program, robot or solver problem, 2 bad arguments or unreadable files,
+// 130/143 stopped by SIGINT/SIGTERM (a .csv/.jsonl output keeps the frames solved until then).
 import { readFileSync, writeFileSync } from 'node:fs';
 import { extname, resolve } from 'node:path';
 import { compileForRobot } from '../../src/playback/compileForRobot';
 import { parseEvents, runHeadless, type HeadlessRun, type WorstFrameReport } from '../../src/playback/runHeadless';
+import type { TrajectoryLogEntry } from '../../src/playback/trajectory';
 import { trajectoryToCsv, trajectoryToJson, type Trajectory } from '../../src/playback/trajectory';
 import { parseProgram } from '../../src/program/parseProgram';
 import { loadRobot } from '../../src/robots/loadRobot';
 import { installNodeDomParser } from '../../src/robots/nodeDom';
 import { loadSolverApi, readServedFile } from './nodeSolver';
+import { openOut, SIGNAL_EXIT, streamRun } from './stream';
 
 export type PlayArgs = { program: string; events: string | null; duration: number; out: string | null; rate: number };
 
 export class UsageError extends Error {}
 
-const USAGE = 'usage: npm run play -- <program.brio.json> [--events <events.json>] --duration <seconds> [--out <file.csv|json>] [--rate <hz>]';
+const USAGE = 'usage: npm run play -- <program.brio.json> [--events <events.json>] --duration <seconds> [--out <file.csv|jsonl|json>] [--rate <hz>]';
 
 /** Longest run (seconds of playback) and highest frame rate (Hz): a run is at most 3.6 million frames. */
 export const MAX_DURATION = 3600;
@@ -26,7 +30,7 @@ export function parseArgs(argv: string[]): PlayArgs {
     const a = argv[i];
     const value = () => {
       const v = argv[++i];
-      if (v === undefined) throw new UsageError(`${a} needs a value\n${USAGE}`);
+      if (v === undefined) throw new UsageError(`${a} needs a value (${USAGE})`);
       return v;
     };
     if (a === '--events') args.events = value();
@@ -38,13 +42,13 @@ export function parseArgs(argv: string[]): PlayArgs {
       if (!Number.isFinite(n) || n <= 0 || n > max) throw new UsageError(`${a} must be a number above 0 and at most ${max}, got "${raw.slice(0, 40)}"`);
       if (a === '--duration') args.duration = n;
       else args.rate = n;
-    } else if (a.startsWith('--')) throw new UsageError(`unknown option ${a}\n${USAGE}`);
-    else if (args.program) throw new UsageError(`only one program file, got "${args.program}" and "${a}"\n${USAGE}`);
+    } else if (a.startsWith('--')) throw new UsageError(`unknown option ${a.slice(0, 40)} (${USAGE})`);
+    else if (args.program) throw new UsageError(`only one program file, got "${args.program}" and "${a}" (${USAGE})`);
     else args.program = a;
   }
-  if (!args.program) throw new UsageError(`no program file given\n${USAGE}`);
-  if (args.duration === undefined) throw new UsageError(`--duration is required\n${USAGE}`);
-  if (args.out && !['.csv', '.json'].includes(extname(args.out))) throw new UsageError(`--out must end in .csv or .json, got "${args.out}"`);
+  if (!args.program) throw new UsageError(`no program file given (${USAGE})`);
+  if (args.duration === undefined) throw new UsageError(`--duration is required (${USAGE})`);
+  if (args.out && !['.csv', '.jsonl', '.json'].includes(extname(args.out))) throw new UsageError(`--out must end in .csv, .jsonl or .json, got "${args.out.slice(0, 200)}"`);
   return args as PlayArgs;
 }
 
@@ -65,6 +69,21 @@ function readJson(path: string, what: string): unknown {
 
 /** Runs one program file and returns the trajectory (used by the CLI and the tests). */
 export async function playFile(args: PlayArgs, onWorstFrame?: HeadlessRun['onWorstFrame']): Promise<Trajectory> {
+  return runHeadless(await prepareRun(args, onWorstFrame));
+}
+
+/** Reads the events file: a bad one is a bad argument (exit 2), named with its first bad entry. */
+function readEvents(path: string) {
+  const raw = readJson(resolve(path), 'events file');
+  try {
+    return parseEvents(raw);
+  } catch (e) {
+    throw new UsageError(`bad events file ${path}: ${(e as Error).message}`);
+  }
+}
+
+/** Reads the program, events and robot of a run: everything but solving it. */
+export async function prepareRun(args: PlayArgs, onWorstFrame?: HeadlessRun['onWorstFrame']): Promise<HeadlessRun> {
   let text: string;
   try {
     text = readFileSync(resolve(args.program), 'utf8');
@@ -75,7 +94,7 @@ export async function playFile(args: PlayArgs, onWorstFrame?: HeadlessRun['onWor
   }
   const parsed = parseProgram(text);
   if (!parsed.ok) throw new Error(`${args.program} is not a valid program:\n${parsed.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}`);
-  const events = args.events ? parseEvents(readJson(resolve(args.events), 'events file')) : [];
+  const events = args.events ? readEvents(args.events) : [];
   const api = await loadSolverApi();
   // A program's own URDF (`{ urdf, name }`) is read with the browser's XML parser (link shapes, axes): jsdom's in Node.
   installNodeDomParser();
@@ -83,7 +102,7 @@ export async function playFile(args: PlayArgs, onWorstFrame?: HeadlessRun['onWor
     fetchBytes: async (url) => readServedFile(url),
     inspect: async (urdf) => api.inspectUrdf(urdf),
   });
-  return runHeadless({
+  return {
     makeSolver: (config) => new api.Solver(config),
     urdf: robot.urdf,
     program: compileForRobot(parsed.program, robot),
@@ -93,24 +112,48 @@ export async function playFile(args: PlayArgs, onWorstFrame?: HeadlessRun['onWor
     duration: args.duration,
     rate: args.rate,
     onWorstFrame,
-  });
+  };
 }
 
 /** The slowest solve of every 5 s, on stderr (stdout may carry the CSV), so a spike shows where it happens. */
 const printWorstFrame = (r: WorstFrameReport) =>
   process.stderr.write(`solve ${r.from.toFixed(1)}–${r.to.toFixed(1)} s: worst ${r.worstMs.toFixed(3)} ms at ${r.at.toFixed(2)} s\n`);
 
+const warnRejected = (log: TrajectoryLogEntry[]) => {
+  for (const e of log) if (e.kind === 'rejected') console.warn(`warning: at ${e.time.toFixed(3)} s ${e.message}`);
+};
+
+const summary = (frames: number, last: { t: number; state: string } | null | undefined, out: string) =>
+  `${frames} frames (${last ? last.t.toFixed(2) : 0} s, ended in ${last?.state ?? '—'}) to ${out}`;
+
+/** `--out x.csv|x.jsonl`: streamed as solved. */
+async function playStreamed(args: PlayArgs & { out: string }): Promise<number> {
+  const run = await prepareRun(args, printWorstFrame);
+  const fd = openOut(args.out);
+  if (typeof fd === 'string') throw new UsageError(`cannot write the output file ${args.out}: ${fd}`);
+  const r = await streamRun(run, fd, extname(args.out) === '.csv' ? 'csv' : 'jsonl', warnRejected);
+  if (r.stoppedBy) {
+    console.error(`play: stopped by ${r.stoppedBy}: wrote ${summary(r.frames, r.last, args.out)}`);
+    return SIGNAL_EXIT[r.stoppedBy as keyof typeof SIGNAL_EXIT];
+  }
+  console.log(`wrote ${summary(r.frames, r.last, args.out)}`);
+  return 0;
+}
+
 export async function main(argv: string[]): Promise<number> {
   try {
     const args = parseArgs(argv);
+    if (args.out && extname(args.out) !== '.json') return await playStreamed(args as PlayArgs & { out: string });
     const trajectory = await playFile(args, printWorstFrame);
-    for (const e of trajectory.log) if (e.kind === 'rejected') console.warn(`warning: at ${e.time.toFixed(3)} s ${e.message}`);
-    const text = args.out && extname(args.out) === '.json' ? trajectoryToJson(trajectory) : trajectoryToCsv(trajectory);
+    warnRejected(trajectory.log);
     if (args.out) {
-      writeFileSync(args.out, text);
-      const last = trajectory.frames.at(-1);
-      console.log(`wrote ${trajectory.frames.length} frames (${last ? last.t.toFixed(2) : 0} s, ended in ${last?.state ?? '—'}) to ${args.out}`);
-    } else process.stdout.write(text);
+      try {
+        writeFileSync(args.out, trajectoryToJson(trajectory));
+      } catch (e) {
+        throw new UsageError(`cannot write the output file ${args.out}: ${(e as Error).message}`);
+      }
+      console.log(`wrote ${summary(trajectory.frames.length, trajectory.frames.at(-1), args.out)}`);
+    } else process.stdout.write(trajectoryToCsv(trajectory));
     return 0;
   } catch (e) {
     console.error(`play: ${e instanceof Error ? e.message : String(e)}`);

@@ -7,15 +7,18 @@ import { TrajectoryRecorder, type Trajectory } from './trajectory';
 
 export type ScheduledEvent = { t: number; event: string };
 
-/** Checks an events file's content: a list of `{ "t": seconds ≥ 0, "event": label }`. */
+/** A short excerpt of a bad value for a one-line message. */
+const excerpt = (v: unknown) => (JSON.stringify(v) ?? String(v)).slice(0, 40);
+
+/** Checks an events file's content: a list of `{ "t": seconds ≥ 0, "event": label }`; errors name the first bad entry and field. */
 export function parseEvents(raw: unknown): ScheduledEvent[] {
-  if (!Array.isArray(raw)) throw new Error('the events file must hold a JSON list of { "t": seconds, "event": label }');
+  if (!Array.isArray(raw)) throw new Error('it must hold a JSON list of { "t": seconds, "event": label }');
   return raw.map((e, i) => {
     const where = `event [${i}]`;
     if (typeof e !== 'object' || e === null) throw new Error(`${where} must be an object { "t": seconds, "event": label }`);
     const { t, event } = e as Record<string, unknown>;
-    if (typeof t !== 'number' || !Number.isFinite(t) || t < 0) throw new Error(`${where}: "t" must be a number of seconds ≥ 0, got ${JSON.stringify(t)}`);
-    if (typeof event !== 'string' || !event) throw new Error(`${where}: "event" must be a non-empty label, got ${JSON.stringify(event)}`);
+    if (typeof t !== 'number' || !Number.isFinite(t) || t < 0) throw new Error(`${where}: "t" must be a number of seconds ≥ 0, got ${excerpt(t)}`);
+    if (typeof event !== 'string' || !event) throw new Error(`${where}: "event" must be a non-empty label, got ${excerpt(event)}`);
     return { t, event };
   });
 }
@@ -40,7 +43,20 @@ export type HeadlessRun = {
   now?: () => number;
 };
 
+/** Plays the run to its end and returns the whole trajectory. */
 export function runHeadless(run: HeadlessRun): Trajectory {
+  const steps = headlessSteps(run);
+  for (;;) {
+    const step = steps.next();
+    if (step.done) return step.value;
+  }
+}
+
+/**
+ * The run frame by frame: yields its recorder before the first frame and after each one (`takeFinal` gives what can be
+ * written out), returns the whole trajectory. Stopping early (`return()`) frees the solver.
+ */
+export function* headlessSteps(run: HeadlessRun): Generator<TrajectoryRecorder, Trajectory> {
   if (!(Number.isFinite(run.duration) && run.duration > 0)) throw new Error(`the duration must be a number of seconds > 0, got ${run.duration}`);
   const rate = run.rate ?? 60;
   const session = new PlaybackSession(run.makeSolver, run.urdf, run.program);
@@ -51,6 +67,7 @@ export function runHeadless(run: HeadlessRun): Trajectory {
     const recorder = new TrajectoryRecorder({ program: run.programName, robot: run.robotName, seed: run.program.seed, jointNames: robot.jointNames }, names);
     const events = [...run.events].sort((a, b) => a.t - b.t); // stable: same-time events keep file order
     session.play();
+    yield recorder;
     const clock = run.now ?? (() => performance.now());
     // Spans [from, to) of playback time; each report covers the frames since the previous one.
     const worst = new WorstFrameWindow();
@@ -81,6 +98,7 @@ export function runHeadless(run: HeadlessRun): Trajectory {
       lastTime = time;
       recorder.add(frame.playback!.time, frame.playback!.activeStateId, frame.log, frame.state);
       if (frame.mode === 'ended') break;
+      yield recorder;
     }
     if (lastTime !== null) report(lastTime);
     return recorder.result();

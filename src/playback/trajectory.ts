@@ -60,9 +60,11 @@ function named(e: PlaybackLogEntry, name: (stateId: string) => string): Trajecto
 export class TrajectoryRecorder {
   private frames: TrajectoryFrame[] = [];
   private log: TrajectoryLogEntry[] = [];
+  /** How many frames and log entries `takeFinal` has handed out. */
+  private taken = { frames: 0, log: 0 };
 
   constructor(
-    private readonly meta: { program: string; robot: string; seed: number; jointNames: string[] },
+    readonly meta: { program: string; robot: string; seed: number; jointNames: string[] },
     private readonly stateName: (stateId: string) => string = (id) => id,
   ) {}
 
@@ -93,6 +95,22 @@ export class TrajectoryRecorder {
     if (last) last.events.push(...log.map((e) => describeEntry(e, this.stateName)));
   }
 
+  /**
+   * The frames (and their log entries, in log order) that no later frame can change, since the
+   * previous call: all but the newest frame, whose events may still grow, or all with `all` (the
+   * run is over). For streaming a run as it goes.
+   */
+  takeFinal(all = false): { frames: TrajectoryFrame[]; log: TrajectoryLogEntry[] } {
+    const end = all ? this.frames.length : Math.max(this.taken.frames, this.frames.length - 1);
+    const frames = this.frames.slice(this.taken.frames, end);
+    // The log is the frames' events in frame order (after any entries from before the first
+    // frame): the entries of the frames still open are its tail.
+    const logEnd = this.log.length - this.frames.slice(end).reduce((n, f) => n + f.events.length, 0);
+    const log = this.log.slice(this.taken.log, logEnd);
+    this.taken = { frames: end, log: logEnd };
+    return { frames, log };
+  }
+
   result(): Trajectory {
     return { format: TRAJECTORY_FORMAT, version: 1, ...this.meta, frames: this.frames, log: this.log };
   }
@@ -105,13 +123,16 @@ const csvCell = (v: string | number) => {
 
 export const CSV_FIXED_COLUMNS = ['t', 'state', 'events', 'base_x', 'base_y', 'base_z', 'base_qx', 'base_qy', 'base_qz', 'base_qw'];
 
-/** One header row, then one row per frame; several events in a frame are joined with " | ". */
+/** The CSV header line (no line end). */
+export const csvHeader = (jointNames: string[]) => [...CSV_FIXED_COLUMNS, ...jointNames].map(csvCell).join(',');
+
+/** One frame's CSV line (no line end); several events in a frame are joined with " | ". */
+export const csvRow = (f: TrajectoryFrame) =>
+  [f.t, f.state, f.events.join(' | '), ...f.base.translation, ...f.base.rotation, ...f.joints].map(csvCell).join(',');
+
+/** One header row, then one row per frame. */
 export function trajectoryToCsv(t: Trajectory): string {
-  const rows = [[...CSV_FIXED_COLUMNS, ...t.jointNames].map(csvCell).join(',')];
-  for (const f of t.frames) {
-    rows.push([f.t, f.state, f.events.join(' | '), ...f.base.translation, ...f.base.rotation, ...f.joints].map(csvCell).join(','));
-  }
-  return rows.join('\n') + '\n';
+  return [csvHeader(t.jointNames), ...t.frames.map(csvRow)].join('\n') + '\n';
 }
 
 export function trajectoryToJson(t: Trajectory): string {
