@@ -101,7 +101,7 @@ describe('npm run play, exit codes', () => {
     const notObject = events('not-object', [3]);
     const cases: [string[], number, string | RegExp][] = [
       [[KIOSK, '--duration', '0.1', '--out', join(dir, 'ok.csv')], 0, /^wrote 7 frames \(0\.10 s, ended in Power On\) to /],
-      [['package.json', '--duration', '1'], 1, /^play: package.json is not a valid program:/],
+      [['package.json', '--duration', '1'], 1, 'play: package.json is not a valid program: $.format: must be "brio.program" (found undefined): this is not a Brio program'],
       [[KIOSK, '--duration', '1', '--rate', '1e7'], 2, 'play: --rate must be a number above 0 and at most 1000, got "1e7"'],
       [[KIOSK, '--duration', '1', '--speed', '2'], 2, /^play: unknown option --speed \(usage: npm run play -- /],
       [[KIOSK, '--duration', '1', '--out', 'x.txt'], 2, 'play: --out must end in .csv, .jsonl or .json, got "x.txt"'],
@@ -120,7 +120,8 @@ describe('npm run play, exit codes', () => {
       expect({ args, code: r.code }).toEqual({ args, code });
       if (code === 0) return expect(r.stdout).toMatch(line);
       const lines = r.stderr.trimEnd().split('\n');
-      if (typeof line === 'string') expect(lines).toEqual([line]);
+      expect(lines).toHaveLength(1);
+      if (typeof line === 'string') expect(lines[0]).toBe(line);
       else expect(lines[0]).toMatch(line);
     });
   }, 120_000);

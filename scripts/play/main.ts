@@ -93,7 +93,10 @@ export async function prepareRun(args: PlayArgs, onWorstFrame?: HeadlessRun['onW
     throw new UsageError(`cannot read the program file ${args.program}: ${why}`);
   }
   const parsed = parseProgram(text);
-  if (!parsed.ok) throw new Error(`${args.program} is not a valid program:\n${parsed.issues.map((i) => `  ${i.path}: ${i.message}`).join('\n')}`);
+  if (!parsed.ok) {
+    const [first, ...more] = parsed.issues;
+    throw new Error(`${args.program} is not a valid program: ${first.path}: ${first.message}${more.length ? ` (and ${more.length} more)` : ''}`);
+  }
   const events = args.events ? readEvents(args.events) : [];
   const api = await loadSolverApi();
   // A program's own URDF (`{ urdf, name }`) is read with the browser's XML parser (link shapes, axes): jsdom's in Node.
