@@ -19,9 +19,8 @@ export type LiveState = {
   lastState: SolverState | null;
   /** Playback time of the last frame (null when not playing). */
   playbackTime: number | null;
-  /** Moving average of the worker's solve time; frames received in the last second. */
+  /** Moving average of the worker's solve time. */
   solveMs: number;
-  framesPerSecond: number;
   lastFrameAt: number;
   /** The last overrun and when (performance.now()) it was seen. */
   overrun: (NonNullable<LoopFrame['overrun']> & { at: number }) | null;
@@ -38,7 +37,6 @@ export const liveStore = createStore<LiveState>(() => ({
   lastState: null,
   playbackTime: null,
   solveMs: 0,
-  framesPerSecond: 0,
   lastFrameAt: 0,
   overrun: null,
   joints: new FrameHistory(60 * HISTORY_SECONDS),
@@ -69,7 +67,7 @@ export function showRobotJoints(jointNames: string[]) {
 /** Records one frame from the worker's loop. */
 export function recordLoopFrame(frame: LoopFrame, now: number) {
   const s = liveStore.getState();
-  const fps = arrivals.tick(now);
+  arrivals.tick(now);
   s.joints.push(frame.solverTime, frame.state.jointValues);
   s.solveTimes.push(now, frame.solveMs);
   liveStore.setState({
@@ -78,7 +76,6 @@ export function recordLoopFrame(frame: LoopFrame, now: number) {
     lastState: frame.state,
     playbackTime: frame.status.playback?.time ?? null,
     solveMs: s.frame ? s.solveMs + SMOOTHING * (frame.solveMs - s.solveMs) : frame.solveMs,
-    framesPerSecond: fps,
     lastFrameAt: now,
     overrun: frame.overrun ? { ...frame.overrun, at: now } : s.overrun,
   });
