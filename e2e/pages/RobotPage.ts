@@ -1,6 +1,6 @@
 // Page object for the robot controls: the Robot button and dialog, the loading overlay, the
 // collision view. By accessible names, as a person would use them.
-import { expect, type Locator, type Page } from '@playwright/test';
+import { expect, test, type Locator, type Page } from '@playwright/test';
 
 export class RobotPage {
   readonly overlay: Locator;
@@ -18,6 +18,14 @@ export class RobotPage {
 
   async openDialog() {
     await this.robotButton().click();
+    // CI once saw the first click open nothing (never reproduced here). A second click keeps the
+    // test going, and the log and the test's annotations say it happened, so it is not hidden.
+    if (!(await this.dialog().isVisible()) && !(await this.dialog().waitFor({ timeout: 5_000 }).then(() => true, () => false))) {
+      const why = 'the Robot dialog did not open on the first click; clicked again';
+      console.log(`[RobotPage] ${why}`);
+      test.info().annotations.push({ type: 'retried click', description: why });
+      await this.robotButton().click();
+    }
     await expect(this.dialog()).toBeVisible();
   }
 

@@ -1,11 +1,11 @@
 // The top bar's robot control: shows the robot in use and opens the robot dialog.
-import { lazy, Suspense, useState } from 'react';
-import { Loading } from '../../app/Loading';
+import { useState } from 'react';
 import { useRobotStore } from '../../store/robotStore';
+import { RobotDialog } from './RobotDialog';
 import './robots.css';
 
-// The dialog (presets, URDF editor, file loading with its zip reader) is its own chunk.
-const RobotDialog = lazy(() => import('./RobotDialog').then((m) => ({ default: m.RobotDialog })));
+// The dialog is in the first chunk (a few KB): a click opens it in the same frame, with no loading
+// step that could be lost. Its zip reader loads when a file is opened.
 
 export function RobotButton() {
   const [open, setOpen] = useState(false);
@@ -17,11 +17,7 @@ export function RobotButton() {
         Robot: {name || '…'}
         {loading ? ' (loading)' : ''}
       </button>
-      {open && (
-        <Suspense fallback={<Loading what="the robot dialog" overlay />}>
-          <RobotDialog onClose={() => setOpen(false)} />
-        </Suspense>
-      )}
+      {open && <RobotDialog onClose={() => setOpen(false)} />}
     </>
   );
 }

@@ -4,7 +4,6 @@ import { useEffect, useRef, useState } from 'react';
 import { useDialogFocus } from '../../app/useDialogFocus';
 import { useProgramStore } from '../../store/programStore';
 import { useRobotStore } from '../../store/robotStore';
-import { openRobotFiles } from '../openRobotFiles';
 import { PresetPicker } from './PresetPicker';
 import { RootBoundsEditor } from './RootBoundsEditor';
 import { UrdfEditor } from './UrdfEditor';
@@ -41,6 +40,7 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
     if (!list?.length) return;
     setOpenError(null);
     try {
+      const { openRobotFiles } = await import('../openRobotFiles'); // with its zip reader
       const opened = await openRobotFiles([...list], (bytes) => URL.createObjectURL(new Blob([bytes as BlobPart])));
       const store = useRobotStore.getState();
       for (const url of store.userFiles.values()) URL.revokeObjectURL(url);
