@@ -1,7 +1,7 @@
 import { StrictMode } from 'react';
 import { createRoot } from 'react-dom/client';
 import { App } from './app/App';
-import { prewarmSolverWorkers } from './solver/workerPool';
+import { prewarmSolverWorkers } from './worker/workerPool';
 import './styles.css';
 
 prewarmSolverWorkers(); // the URDF inspector's and the solve loop's: wasm loads while the app starts

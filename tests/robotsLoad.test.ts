@@ -3,11 +3,11 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { applyRobot } from '../src/robots/applyRobot';
+import { applyRobot } from '../src/store/applyRobot';
 import { ROBOT_PRESETS } from '../src/robots/catalog';
 import { installNodeDomParser } from '../src/robots/nodeDom';
 import { decodeUrdfBytes } from '../src/robots/urdfText';
-import type { WasmApi } from '../src/solver/handleMessage';
+import type { WasmApi } from '../src/worker/handleMessage';
 import { useRobotStore } from '../src/store/robotStore';
 import { loadWasm } from './helpers/wasm';
 

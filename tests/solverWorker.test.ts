@@ -1,7 +1,7 @@
 // The worker's message handler driven with the real wasm solver and the real Panda URDF.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { createHandler } from '../src/solver/handleMessage';
-import type { FromSolver, ToSolver } from '../src/solver/protocol';
+import { createHandler } from '../src/worker/handleMessage';
+import type { FromSolver, ToSolver } from '../src/worker/protocol';
 import type { ObjectiveSpec, SolverState } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 

@@ -5,7 +5,7 @@ import { useProgramStore } from '../store/programStore';
 import { useUiStore } from '../store/uiStore';
 import { EXAMPLES, openExample, openFromLibrary, saveAs } from './fileActions';
 import { HelpOverlay } from './HelpOverlay';
-import { Modal } from './Modal';
+import { Modal } from '../ui/Modal';
 import { SettingsDialog } from './SettingsDialog';
 
 function OpenDialog({ onClose }: { onClose: () => void }) {

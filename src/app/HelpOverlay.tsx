@@ -1,5 +1,5 @@
 // The help overlay: how to build a program, and every keyboard shortcut.
-import { Modal } from './Modal';
+import { Modal } from '../ui/Modal';
 import { SHORTCUTS } from './shortcuts';
 
 export function HelpOverlay({ onClose }: { onClose: () => void }) {

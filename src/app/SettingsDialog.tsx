@@ -1,8 +1,8 @@
 // Program settings: the liveliness seed (the robot and root bounds live in the Robot dialog).
-import { NumberField } from '../inspector/NumberField';
+import { NumberField } from '../ui/NumberField';
 import type { Program } from '../program/types';
 import { useProgramStore } from '../store/programStore';
-import { Modal } from './Modal';
+import { Modal } from '../ui/Modal';
 
 export function SettingsDialog({ onClose }: { onClose: () => void }) {
   const program = useProgramStore((s) => s.program);

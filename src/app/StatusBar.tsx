@@ -2,7 +2,7 @@
 // frames seen, total cost, mesh loading, and — when it happens — a solve that overran its budget or a playback problem. It stays
 // one line: the messages share what is left and end in an ellipsis, the whole text in their title.
 import { useEffect, useState } from 'react';
-import { WORST_FRAME_WINDOW_MS } from '../solver/worstFrame';
+import { WORST_FRAME_WINDOW_MS } from '../playback/worstFrame';
 import { drawnPerSecond, liveStore, solvedPerSecond, type LiveState } from '../store/liveStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useRobotStore } from '../store/robotStore';

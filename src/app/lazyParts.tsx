@@ -1,7 +1,7 @@
 // The studio's heavy parts, each in its own chunk, loaded when first shown: the 3D view (three.js,
 // react-three-fiber, the robot loaders), the state canvas (React Flow) and the dialogs.
 import { lazy, Suspense, type ComponentType } from 'react';
-import { Loading } from './Loading';
+import { Loading } from '../ui/Loading';
 
 function part<P extends object>(load: () => Promise<ComponentType<P>>, what: string, overlay = false) {
   const Lazy = lazy(async () => ({ default: await load() }));

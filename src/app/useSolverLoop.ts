@@ -3,11 +3,11 @@
 // commands, and feeds the worker's fixed-rate frames to liveStore (fast) and playbackStore (changes).
 import { useEffect } from 'react';
 import { compileForRobot } from '../playback/compileForRobot';
-import { recordRunFrame, recordRunLog, type RecordingContext } from '../playback/runRecording';
+import { recordRunFrame, recordRunLog, type RecordingContext } from '../store/runRecording';
 import type { Program } from '../program/types';
-import { useObstacleCheck } from '../robots/useObstacleCheck';
-import { useRobotLoader } from '../robots/useRobotLoader';
-import { SolverClient } from '../solver/SolverClient';
+import { useObstacleCheck } from './useObstacleCheck';
+import { useRobotLoader } from './useRobotLoader';
+import { SolverClient } from '../worker/SolverClient';
 import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';

@@ -2,7 +2,7 @@
 // edited as roll/pitch/yaw degrees over the stored quaternion.
 import { DEG, eulerToQuat, quatToEuler } from '../program/rotation';
 import type { Goal, Quat, Vec3 } from '../solver/types';
-import { NumberField } from './NumberField';
+import { NumberField } from '../ui/NumberField';
 import { VectorField } from './VectorField';
 
 /** How a scalar (or size) goal is shown: metres, or radians as degrees. */

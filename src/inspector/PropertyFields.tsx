@@ -9,7 +9,7 @@ import type { ObjectiveKind } from '../solver/types';
 import { GoalEditor } from './GoalEditor';
 import { ItemOrderButtons } from './ItemOrderButtons';
 import { NamePicker } from './NamePicker';
-import { NumberField } from './NumberField';
+import { NumberField } from '../ui/NumberField';
 import { TextField } from './TextField';
 import { goalUnits } from './units';
 

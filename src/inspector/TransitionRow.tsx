@@ -4,7 +4,7 @@ import { removeTransition, updateTransition } from '../program/transitionEdits';
 import type { Program, Transition, Trigger } from '../program/types';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
-import { NumberField } from './NumberField';
+import { NumberField } from '../ui/NumberField';
 import { TextField } from './TextField';
 
 type Props = { transition: Transition; program: Program };

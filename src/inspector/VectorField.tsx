@@ -1,7 +1,7 @@
 // Three labelled numbers (x, y, z or roll, pitch, yaw) edited as one value. The unit is said once,
 // in the legend, so each of the three narrow inputs keeps its whole width for the number.
 import type { Vec3 } from '../solver/types';
-import { NumberField, type NumberRule } from './NumberField';
+import { NumberField, type NumberRule } from '../ui/NumberField';
 
 type Props = {
   label: string;

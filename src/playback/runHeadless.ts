@@ -1,7 +1,7 @@
 // Headless playback: the same session and solver as the studio, stepped at a fixed rate with
 // events from a list, recording the trajectory. Deterministic: same inputs and seed, same output.
 import type { CompiledProgram } from '../program/types';
-import { WORST_FRAME_WINDOW_MS, WorstFrameWindow } from '../solver/worstFrame';
+import { WORST_FRAME_WINDOW_MS, WorstFrameWindow } from './worstFrame';
 import { PlaybackSession, type SolverFactory } from './session';
 import { TrajectoryRecorder, type Trajectory } from './trajectory';
 

@@ -5,7 +5,7 @@ import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { addShape, ENVIRONMENT_KINDS, removeShape, type EnvironmentKind } from './environmentEdits';
 import { useSceneStore, type GizmoMode } from './sceneStore';
-import '../playback/playback.css';
+import '../playback/ui/playback.css';
 import './scene.css';
 
 const MODES: [GizmoMode, string][] = [['translate', 'Move'], ['rotate', 'Rotate'], ['scale', 'Resize']];

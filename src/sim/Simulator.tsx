@@ -3,7 +3,7 @@
 import { Grid, OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
 import * as THREE from 'three';
-import { EventButtons } from '../playback/EventButtons';
+import { EventButtons } from '../playback/ui/EventButtons';
 import { EnvironmentObjects } from './EnvironmentObjects';
 import { ExposeProjection } from './ExposeProjection';
 import { GoalGizmos } from './GoalGizmos';

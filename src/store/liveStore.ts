@@ -2,11 +2,11 @@
 // inside useFrame and by canvases, never bound to React state; the status bar samples it a few
 // times a second.
 import { createStore } from 'zustand/vanilla';
-import { FrameHistory } from '../plots/frameHistory';
-import type { LoopFrame } from '../solver/protocol';
+import { FrameHistory } from './frameHistory';
+import type { LoopFrame } from '../worker/protocol';
 import type { SolverState } from '../solver/types';
 import { RateCounter } from './rateCounter';
-import { WorstFrameWindow } from '../solver/worstFrame';
+import { WorstFrameWindow } from '../playback/worstFrame';
 
 /** Seconds of history kept for the plots (at 60 Hz). */
 export const HISTORY_SECONDS = 10;

@@ -1,5 +1,5 @@
 import { beforeEach, describe, expect, it } from 'vitest';
-import type { SessionStatus } from '../solver/protocol';
+import type { SessionStatus } from '../worker/protocol';
 import { usePlaybackStore } from './playbackStore';
 
 const status = (patch: Partial<SessionStatus>): SessionStatus => ({ mode: 'playing', previewStateId: null, speed: 1, rate: 60, playback: null, log: [], ...patch });

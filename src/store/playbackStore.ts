@@ -5,7 +5,7 @@ import { useEffect, useState } from 'react';
 import { create } from 'zustand';
 import type { PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
 import type { SessionMode } from '../playback/session';
-import type { PlaybackCommand, SessionStatus } from '../solver/protocol';
+import type { PlaybackCommand, SessionStatus } from '../worker/protocol';
 import { liveStore } from './liveStore';
 
 export type PlaybackController = (command: PlaybackCommand) => void;

@@ -1,11 +1,11 @@
 // Which robot is loaded, what the solver says about it, how its meshes are doing, and its
-// generated collision shapes. Filled by `useRobotLoader` (src/robots/); a failed load sets `error`
+// generated collision shapes. Filled by `useRobotLoader` (src/app/); a failed load sets `error`
 // and leaves the loaded robot as it was.
 import { create } from 'zustand';
 import type { LoadedRobot } from '../robots/loadRobot';
 import type { MeshResolver } from '../robots/meshUri';
 import type { TextPosition } from '../robots/urdfText';
-import type { SolverErrorData } from '../solver/protocol';
+import type { SolverErrorData } from '../worker/protocol';
 import type { RobotInfo, ShapeSpec } from '../solver/types';
 import type { ProgramRobot } from '../program/types';
 

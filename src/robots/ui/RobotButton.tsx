@@ -1,6 +1,6 @@
 // The top bar's robot control: shows the robot in use and opens the robot dialog.
 import { lazy, Suspense, useState } from 'react';
-import { Loading } from '../../app/Loading';
+import { Loading } from '../../ui/Loading';
 import { useRobotStore } from '../../store/robotStore';
 import './robots.css';
 

@@ -1,7 +1,7 @@
 // Robot settings: pick a preset, bring your own URDF (file, folder or zip, or edit the text with
 // live validation), and set the root bounds. Every choice goes into the program.
 import { useEffect, useRef, useState } from 'react';
-import { useDialogFocus } from '../../app/useDialogFocus';
+import { useDialogFocus } from '../../ui/useDialogFocus';
 import { useProgramStore } from '../../store/programStore';
 import { useRobotStore } from '../../store/robotStore';
 import { openRobotFiles } from '../openRobotFiles';

@@ -1,6 +1,6 @@
 // The program's root bounds: base x, y, z (m) and roll, pitch, yaw (shown in degrees), each value ± delta.
 import { useState } from 'react';
-import { formatNumber } from '../../inspector/NumberField';
+import { formatNumber } from '../../ui/NumberField';
 import { DEG } from '../../program/rotation';
 import type { RootBound } from '../../solver/types';
 

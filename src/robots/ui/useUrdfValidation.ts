@@ -2,7 +2,7 @@
 // the line they are about.
 import { useEffect, useState } from 'react';
 import type { RobotInfo } from '../../solver/types';
-import { inspectUrdf } from '../inspector';
+import { inspectUrdf } from '../../worker/urdfInspector';
 import { inspectWithLines, RobotLoadError } from '../loadRobot';
 import { stripUndeclaredPrefixedAttributes, type TextPosition } from '../urdfText';
 

@@ -6,7 +6,7 @@ use thiserror::Error;
 /// Everything that can go wrong when building or driving a [`crate::Solver`].
 ///
 /// [`SolverError::kind`] gives a stable, closed set of machine-readable names that the JS side
-/// mirrors in `src/solver/protocol.ts`.
+/// mirrors in `src/worker/protocol.ts`.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum SolverError {

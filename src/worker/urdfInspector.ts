@@ -1,8 +1,8 @@
 // The browser's way to ask the solver's own parser about a URDF, and its collision model about a
 // robot's start pose: one worker for the whole page, separate from the solving worker so checks
 // never wait behind a frame.
-import { SolverClient } from '../solver/SolverClient';
-import { takeInspectorWorker } from '../solver/workerPool';
+import { SolverClient } from './SolverClient';
+import { takeInspectorWorker } from './workerPool';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
 
 let client: SolverClient | null = null;

@@ -7,8 +7,8 @@ import { obstacleHits, startPoseConfig } from '../program/obstacles';
 import { useObstacleStore } from '../store/obstacleStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore } from '../store/robotStore';
-import { solverLinkShapes } from './collision/solverShapes';
-import { startPoseProximity } from './inspector';
+import { solverLinkShapes } from '../robots/collision/solverShapes';
+import { startPoseProximity } from '../worker/urdfInspector';
 
 const EDIT_SETTLE_MS = 300;
 

@@ -2,9 +2,9 @@
 // its 'start' log entry (which may come in the reply to Play, before any frame); log entries that
 // arrive outside a frame join the next frame's events.
 import type { CompiledProgram } from '../program/types';
-import type { LoopFrame } from '../solver/protocol';
-import type { PlaybackLogEntry } from './runtime';
-import { TrajectoryRecorder, type Trajectory } from './trajectory';
+import type { LoopFrame } from '../worker/protocol';
+import type { PlaybackLogEntry } from '../playback/runtime';
+import { TrajectoryRecorder, type Trajectory } from '../playback/trajectory';
 
 let recorder: TrajectoryRecorder | null = null;
 let pending: PlaybackLogEntry[] = [];

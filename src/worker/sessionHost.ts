@@ -4,7 +4,7 @@
 import { PlaybackSession, type SessionSolver } from '../playback/session';
 import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
 import type { WasmApi, WasmSolver } from './handleMessage';
-import type { SolverConfig, SolverState } from './types';
+import type { SolverConfig, SolverState } from '../solver/types';
 import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
 
 type Post = (msg: FromSolver) => void;

@@ -3,7 +3,7 @@
 import type { LoopClock } from './fixedRateLoop';
 import { assertNever, SOLVER_PROTOCOL_VERSION, toSolverError, type FromSolver, type ToSolver } from './protocol';
 import { createSessionHost, type SessionHostOptions } from './sessionHost';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
+import type { RobotInfo, SolveInput, SolverConfig, SolverState } from '../solver/types';
 
 /** The part of the generated `brio_wasm.js` module the worker uses. */
 export type WasmApi = {

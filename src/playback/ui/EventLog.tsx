@@ -1,8 +1,8 @@
 // Every transition of the run with its time, rejected events included, newest last.
 import { useEffect, useRef } from 'react';
-import { usePlaybackStore } from '../store/playbackStore';
-import { useProgramStore } from '../store/programStore';
-import { describeEntry } from './trajectory';
+import { usePlaybackStore } from '../../store/playbackStore';
+import { useProgramStore } from '../../store/programStore';
+import { describeEntry } from '../trajectory';
 
 export function EventLog() {
   const log = usePlaybackStore((s) => s.log);

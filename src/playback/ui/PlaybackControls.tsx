@@ -1,6 +1,6 @@
 // Play / Pause / Stop / Step and the speed, for the top bar's play-controls slot.
 import { useEffect } from 'react';
-import { selectIsRunning, usePlaybackStore } from '../store/playbackStore';
+import { selectIsRunning, usePlaybackStore } from '../../store/playbackStore';
 import { PauseIcon, PlayIcon, StepIcon, StopIcon } from './icons';
 import './playback.css';
 

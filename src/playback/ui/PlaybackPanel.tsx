@@ -1,9 +1,9 @@
 // The strip under the simulator: tabs for the joint plot, the per-property costs and the event
 // log, with the trajectory export always at hand.
 import { useState } from 'react';
-import { CostPlot } from '../plots/CostPlot';
-import { JointPlot } from '../plots/JointPlot';
-import { usePlaybackStore } from '../store/playbackStore';
+import { CostPlot } from '../../plots/CostPlot';
+import { JointPlot } from '../../plots/JointPlot';
+import { usePlaybackStore } from '../../store/playbackStore';
 import { EventLog } from './EventLog';
 import { TrajectoryExport } from './TrajectoryExport';
 import './playback.css';

@@ -13,7 +13,7 @@ import {
   type SolverErrorData,
   type ToSolver,
 } from './protocol';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
+import type { RobotInfo, SolveInput, SolverConfig, SolverState } from '../solver/types';
 import type { FireResult } from '../playback/runtime';
 import { takeSolverWorker } from './workerPool';
 

@@ -1,8 +1,8 @@
 // Loads a robot into robotStore. The newest request wins; a failure keeps the loaded robot and
 // shows the error (with its line in the URDF when known).
 import type { ProgramRobot } from '../program/types';
-import { useRobotStore } from '../store/robotStore';
-import { loadRobot, RobotLoadError, type RobotLoadDeps } from './loadRobot';
+import { useRobotStore } from './robotStore';
+import { loadRobot, RobotLoadError, type RobotLoadDeps } from '../robots/loadRobot';
 
 let generation = 0;
 

@@ -5,12 +5,12 @@
 import type { CompiledProgram } from '../program/types';
 import type { FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
 import type { SessionMode } from '../playback/session';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
+import type { RobotInfo, SolveInput, SolverConfig, SolverState } from '../solver/types';
 
 export const SOLVER_PROTOCOL_VERSION = 2;
 
 /**
- * The name of the worker that only inspects URDFs (src/robots/inspector.ts): it skips the solver's
+ * The name of the worker that only inspects URDFs (src/worker/urdfInspector.ts): it skips the solver's
  * warm-up, which only the solving worker needs (see `warmUp` in solver.worker.ts).
  */
 export const INSPECTOR_WORKER_NAME = 'urdf-inspector';

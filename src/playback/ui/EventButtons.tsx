@@ -1,8 +1,8 @@
 // The active state's event transitions as buttons (and number keys 1–9) to fire simulated events,
 // with each timed transition's countdown.
 import { useEffect, useMemo } from 'react';
-import { selectIsRunning, usePlaybackStore, useTimerRemaining } from '../store/playbackStore';
-import { useProgramStore } from '../store/programStore';
+import { selectIsRunning, usePlaybackStore, useTimerRemaining } from '../../store/playbackStore';
+import { useProgramStore } from '../../store/programStore';
 import { isTyping } from './PlaybackControls';
 
 export function EventButtons() {

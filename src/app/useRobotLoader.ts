@@ -1,9 +1,9 @@
 // Loads whatever robot the current program names into robotStore, again whenever it changes.
 import { useEffect } from 'react';
 import { useProgramStore } from '../store/programStore';
-import { applyRobot } from './applyRobot';
-import { fetchBytes, inspectUrdf } from './inspector';
-import { robotKey } from './loadRobot';
+import { applyRobot } from '../store/applyRobot';
+import { fetchBytes, inspectUrdf } from '../worker/urdfInspector';
+import { robotKey } from '../robots/loadRobot';
 
 export function useRobotLoader() {
   const robot = useProgramStore((s) => s.program.robot);
