@@ -8,7 +8,7 @@ import * as THREE from 'three';
 import { liveStore } from '../store/liveStore';
 import { useProgramStore } from '../store/programStore';
 import type { ShapeSpec, Vec3 } from '../solver/types';
-import { moveShape, resizeShape } from './environmentEdits';
+import { moveShape, resizeShape } from '../program/environmentEdits';
 import { applyGizmoEdit, beginGesture, endGesture } from './goalEdit';
 import { useSceneStore } from './sceneStore';
 import { shapeGeometry } from './shapeMesh';

@@ -3,7 +3,7 @@
 import { findItem } from '../program/itemEdits';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
-import { addShape, ENVIRONMENT_KINDS, removeShape, type EnvironmentKind } from './environmentEdits';
+import { addShape, ENVIRONMENT_KINDS, removeShape, type EnvironmentKind } from '../program/environmentEdits';
 import { useSceneStore, type GizmoMode } from './sceneStore';
 import '../playback/ui/playback.css';
 import './scene.css';

@@ -1,7 +1,7 @@
 // Edits of the program's environment objects (obstacles attached to the world), as pure functions
 // returning a new program or a refusal, applied through the program store (undoable).
-import type { EditResult } from '../program/stateEdits';
-import type { Program } from '../program/types';
+import type { EditResult } from './stateEdits';
+import type { Program } from './types';
 import type { ShapeSpec, Transform, Vec3 } from '../solver/types';
 
 export const ENVIRONMENT_KINDS = ['Box', 'Sphere', 'Cylinder', 'Capsule'] as const;

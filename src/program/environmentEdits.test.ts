@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { newProgram } from '../program/newProgram';
-import { isRefusal } from '../program/stateEdits';
-import type { Program } from '../program/types';
+import { newProgram } from './newProgram';
+import { isRefusal } from './stateEdits';
+import type { Program } from './types';
 import { addShape, moveShape, removeShape, resizeShape } from './environmentEdits';
 
 describe('environment edits', () => {
