@@ -6,7 +6,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { compileProgram, urdfHasCollision } from '../src/program/compile';
 import { parseProgram } from '../src/program/parseProgram';
 import { validateProgram } from '../src/program/validate';
-import type { WasmApi } from '../src/worker/handleMessage';
+import type { WasmApi } from '../src/solver/wasmApi';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 const root = new URL('../', import.meta.url);

@@ -1,7 +1,8 @@
 // The worker's message handler hosting the playback session: the real wasm solver, the real
 // fixed-rate loop on real timers, driven by protocol messages as the app sends them.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { createHandler, type WasmApi } from '../src/worker/handleMessage';
+import { createHandler } from '../src/worker/handleMessage';
+import type { WasmApi } from '../src/solver/wasmApi';
 import type { FromSolver, LoopFrame, ToSolver } from '../src/worker/protocol';
 import { greeterProgram, pandaKeyframes } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';

@@ -7,7 +7,7 @@ import { applyRobot } from '../src/store/applyRobot';
 import { ROBOT_PRESETS } from '../src/robots/catalog';
 import { installNodeDomParser } from '../src/robots/nodeDom';
 import { decodeUrdfBytes } from '../src/robots/urdfText';
-import type { WasmApi } from '../src/worker/handleMessage';
+import type { WasmApi } from '../src/solver/wasmApi';
 import { useRobotStore } from '../src/store/robotStore';
 import { loadWasm } from './helpers/wasm';
 

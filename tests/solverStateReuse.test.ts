@@ -2,7 +2,7 @@
 // gives exactly the values `solve` gives, proximity included; the worker's session uses it.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { PlaybackSession } from '../src/playback/session';
-import type { WasmApi } from '../src/worker/handleMessage';
+import type { WasmApi } from '../src/solver/wasmApi';
 import { reusingSolver } from '../src/worker/sessionHost';
 import type { ShapeSpec, SolveInput, SolverConfig, SolverState } from '../src/solver/types';
 import { greeterProgram } from './fixtures/compiledPrograms';

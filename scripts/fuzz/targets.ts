@@ -2,7 +2,7 @@
 // the contract: a typed, located error or a valid finite result, and after an error the next valid
 // frame bit-identical to a solver that never saw the bad call. Used by tests/fuzz.test.ts (1 000
 // cases per target) and by `npm run fuzz -- --count N`.
-import type { WasmApi, WasmSolver } from '../../src/worker/handleMessage';
+import type { WasmApi, WasmSolver } from '../../src/solver/wasmApi';
 import { isSolverErrorKind } from '../../src/worker/protocol';
 import type { SolveInput, SolverConfig, SolverState } from '../../src/solver/types';
 import { parseProgram } from '../../src/program/parseProgram';

@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import init, * as wasm from '../../solver-wasm/pkg/brio_wasm.js';
-import type { WasmApi } from '../../src/worker/handleMessage';
+import type { WasmApi } from '../../src/solver/wasmApi';
 
 const root = new URL('../../', import.meta.url);
 let loaded: Promise<WasmApi> | null = null;

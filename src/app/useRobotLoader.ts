@@ -2,8 +2,8 @@
 import { useEffect } from 'react';
 import { useProgramStore } from '../store/programStore';
 import { applyRobot } from '../store/applyRobot';
-import { fetchBytes, inspectUrdf } from '../worker/urdfInspector';
-import { robotKey } from '../robots/loadRobot';
+import { inspectUrdf } from '../worker/urdfInspector';
+import { fetchBytes, robotKey } from '../robots/loadRobot';
 
 export function useRobotLoader() {
   const robot = useProgramStore((s) => s.program.robot);

@@ -7,7 +7,8 @@ import { findPreset, presetCollisionUrl, presetConvertedUrl, presetResolver, pre
 import { readConvertedManifest, withConverted } from './meshes/converted';
 import { prefetchMeshes } from './meshPrefetch';
 import { fileSetResolver, type MeshResolver } from './meshUri';
-import { stripUndeclaredPrefixedAttributes, withLine, type TextPosition } from './urdfText';
+import type { TextPosition } from './textPosition';
+import { stripUndeclaredPrefixedAttributes, withLine } from './urdfText';
 
 export type LoadedRobot = {
   /** What was asked for (stored in the program). */
@@ -48,6 +49,13 @@ export type RobotLoadDeps = {
 };
 
 const KINDS = ['invalidUrdf', 'emptyRobot', 'unsupportedJoint'] as const;
+
+/** The browser's `RobotLoadDeps.fetchBytes`: a file served by the studio (Node callers read from disk). */
+export async function fetchBytes(url: string): Promise<ArrayBuffer> {
+  const res = await fetch(url);
+  if (!res.ok) throw new Error(`HTTP ${res.status}`);
+  return res.arrayBuffer();
+}
 
 /** Runs the solver's parser on `urdf`, turning its error into a RobotLoadError with a line number. */
 export async function inspectWithLines(urdf: string, inspect: RobotLoadDeps['inspect']): Promise<RobotInfo> {

@@ -1,6 +1,6 @@
 // Finds where a URDF error is when the parser did not say: the first badly nested tag, or the
 // joint that closes a cycle. Pure string scanning (no DOM), so it works on any text.
-import { positionOf, type TextPosition } from './urdfText';
+import { positionOf, type TextPosition } from './textPosition';
 
 export type Finding = { position: TextPosition; detail: string };
 

@@ -1,9 +1,8 @@
 // URDF text before it reaches a parser: decoding bytes, repairing known exporter quirks, and
 // pointing an error message at the line it is about. Pure functions (browser, Node, set-up).
 
+import { positionOf, type TextPosition } from './textPosition';
 import { findJointCycle, findUnbalancedTag, type Finding } from './urdfDiagnose';
-
-export type TextPosition = { line: number; column: number };
 
 /** Thrown for bytes that are not a URDF's text. */
 export class UrdfTextError extends Error {
@@ -51,13 +50,6 @@ export function stripUndeclaredPrefixedAttributes(text: string): { text: string;
     return '';
   });
   return { text: out, removed: [...removed] };
-}
-
-/** 1-based line and column of a character offset. */
-export function positionOf(text: string, offset: number): TextPosition {
-  const before = text.slice(0, offset);
-  const line = before.split('\n').length;
-  return { line, column: offset - before.lastIndexOf('\n') };
 }
 
 function escapeRegExp(s: string): string {

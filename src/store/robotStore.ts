@@ -4,7 +4,7 @@
 import { create } from 'zustand';
 import type { LoadedRobot } from '../robots/loadRobot';
 import type { MeshResolver } from '../robots/meshUri';
-import type { TextPosition } from '../robots/urdfText';
+import type { TextPosition } from '../robots/textPosition';
 import type { SolverErrorData } from '../worker/protocol';
 import type { RobotInfo, ShapeSpec } from '../solver/types';
 import type { ProgramRobot } from '../program/types';

@@ -3,22 +3,7 @@
 import type { LoopClock } from './fixedRateLoop';
 import { assertNever, SOLVER_PROTOCOL_VERSION, toSolverError, type FromSolver, type ToSolver } from './protocol';
 import { createSessionHost, type SessionHostOptions } from './sessionHost';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from '../solver/types';
-
-/** The part of the generated `brio_wasm.js` module the worker uses. */
-export type WasmApi = {
-  Solver: new (config: SolverConfig) => WasmSolver;
-  inspectUrdf: (urdf: string) => RobotInfo;
-  version: () => string;
-};
-export type WasmSolver = {
-  solve: (input: SolveInput) => SolverState;
-  /** `solve`, writing into `state` (a State this solver returned) in place; see brio-wasm's `solveInto`. */
-  solveInto: (input: SolveInput, state: SolverState | null) => SolverState;
-  robotInfo: () => RobotInfo;
-  objectiveNames: () => string[];
-  free: () => void;
-};
+import type { WasmApi, WasmSolver } from '../solver/wasmApi';
 
 export type Post = (msg: FromSolver) => void;
 

@@ -3,7 +3,7 @@
 // queues) and posts one `frame` per solve.
 import { PlaybackSession, type SessionSolver } from '../playback/session';
 import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
-import type { WasmApi, WasmSolver } from './handleMessage';
+import type { WasmApi, WasmSolver } from '../solver/wasmApi';
 import type { SolverConfig, SolverState } from '../solver/types';
 import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
 

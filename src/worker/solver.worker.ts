@@ -4,7 +4,8 @@
 // a test arm), so the engine has optimised the solver before the first real frame (issue 15,
 // docs/benchmarks.md); the URDF inspector's worker skips it.
 import init, * as wasm from '../../solver-wasm/pkg/brio_wasm.js';
-import { createHandler, type WasmApi } from './handleMessage';
+import { createHandler } from './handleMessage';
+import type { WasmApi } from '../solver/wasmApi';
 import { INSPECTOR_WORKER_NAME, type FromSolver, type ToSolver } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;

@@ -18,9 +18,3 @@ export async function startPoseProximity(config: SolverConfig): Promise<SolverSt
   await client.createSolver(config);
   return (await client.solve({ time: 0, proximity: true }))?.state.proximity ?? null;
 }
-
-export async function fetchBytes(url: string): Promise<ArrayBuffer> {
-  const res = await fetch(url);
-  if (!res.ok) throw new Error(`HTTP ${res.status}`);
-  return res.arrayBuffer();
-}

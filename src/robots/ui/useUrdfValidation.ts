@@ -4,7 +4,8 @@ import { useEffect, useState } from 'react';
 import type { RobotInfo } from '../../solver/types';
 import { inspectUrdf } from '../../worker/urdfInspector';
 import { inspectWithLines, RobotLoadError } from '../loadRobot';
-import { stripUndeclaredPrefixedAttributes, type TextPosition } from '../urdfText';
+import type { TextPosition } from '../textPosition';
+import { stripUndeclaredPrefixedAttributes } from '../urdfText';
 
 export type UrdfVerdict =
   | { state: 'checking' }
