@@ -1,6 +1,7 @@
 // The top bar: program name, robot (the robots' own button and dialog), undo/redo, the play controls (slot), settings, File, help.
 import type { ReactNode } from 'react';
 import { RobotButton } from '../robots/ui/RobotButton';
+import { redo, renameProgram, undo } from '../store/documentActions';
 import { selectCanRedo, selectCanUndo, useProgramStore } from '../store/programStore';
 import { useUiStore } from '../store/uiStore';
 import { FileMenu } from './FileMenu';
@@ -20,13 +21,13 @@ export function TopBar({ playControls }: { playControls?: ReactNode }) {
         className="program-name-input"
         aria-label="Program name"
         value={name}
-        onChange={(e) => useProgramStore.getState().setName(e.target.value)}
+        onChange={(e) => renameProgram(e.target.value)}
       />
       <span className="doc-state hint" aria-live="polite">{docName ? `saved as “${docName}” · autosaved` : 'autosaved'}</span>
       <RobotButton />
       <div className="button-group" role="group" aria-label="History">
-        <button type="button" aria-label="Undo" aria-keyshortcuts="Control+Z" title="Undo (Ctrl+Z)" disabled={!canUndo} onClick={() => useProgramStore.getState().undo()}>↶</button>
-        <button type="button" aria-label="Redo" aria-keyshortcuts="Control+Shift+Z" title="Redo (Ctrl+Shift+Z)" disabled={!canRedo} onClick={() => useProgramStore.getState().redo()}>↷</button>
+        <button type="button" aria-label="Undo" aria-keyshortcuts="Control+Z" title="Undo (Ctrl+Z)" disabled={!canUndo} onClick={undo}>↶</button>
+        <button type="button" aria-label="Redo" aria-keyshortcuts="Control+Shift+Z" title="Redo (Ctrl+Shift+Z)" disabled={!canRedo} onClick={redo}>↷</button>
       </div>
       <div className="play-controls" role="group" aria-label="Playback">{playControls}</div>
       <span className="spacer" />

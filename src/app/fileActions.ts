@@ -4,6 +4,7 @@ import { downloadText, fileStem } from '../playback/download';
 import { newProgram } from '../program/newProgram';
 import { parseProgram } from '../program/parseProgram';
 import type { Program } from '../program/types';
+import { openProgram, setDocName, startWithProgram } from '../store/documentActions';
 import { listLibrary, saveToLibrary } from '../store/programLibrary';
 import { selectDocumentName, useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
@@ -17,7 +18,7 @@ export const EXAMPLES = [
 const ui = () => useUiStore.getState();
 
 function open(program: Program, docName: string | null, message: string) {
-  useProgramStore.getState().replace(program, docName);
+  openProgram(program, docName);
   useSelectionStore.getState().select(null);
   ui().closeDialog();
   ui().notify(message);
@@ -42,13 +43,12 @@ export function saveDocument(): void {
 export function saveAs(name: string): void {
   const trimmed = name.trim();
   if (!trimmed) return ui().notify('Give the program a name to save it under.', 'error');
-  const store = useProgramStore.getState();
   try {
-    saveToLibrary(localStorage, trimmed, store.program);
+    saveToLibrary(localStorage, trimmed, useProgramStore.getState().program);
   } catch (e) {
     return ui().notify(`Could not save: ${(e as Error).message}. Export the program to keep it.`, 'error');
   }
-  store.setDocName(trimmed);
+  setDocName(trimmed);
   ui().closeDialog();
   ui().notify(`Saved as “${trimmed}”.`);
 }
@@ -109,6 +109,6 @@ export async function openWelcomeExample(): Promise<void> {
   const before = useProgramStore.getState().program;
   const program = await loadExample(WELCOME_EXAMPLE);
   if (!program || useProgramStore.getState().program !== before) return;
-  useProgramStore.setState((s) => ({ program, docName: null, past: [], future: [], loads: s.loads + 1 }));
+  startWithProgram(program);
   ui().notify(`Welcome! This is the ${program.name} example: press Play to run it. File → New starts an empty program.`);
 }

@@ -2,8 +2,8 @@
 // except undo/redo which then stay the field's own.
 import { useEffect } from 'react';
 import { arrangeStates } from '../editor/canvasView';
+import { redo, undo } from '../store/documentActions';
 import { copySelection, deleteSelection, duplicateSelection, pasteClipboard } from '../store/programActions';
-import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 import { saveDocument } from './fileActions';
@@ -21,9 +21,8 @@ export function useShortcuts() {
       const key = e.key.toLowerCase();
       if (mod && key === 's') return e.preventDefault(), saveDocument();
       if (ui.dialog !== null || typing(e.target)) return;
-      const store = useProgramStore.getState();
-      if (mod && key === 'z') return e.preventDefault(), e.shiftKey ? store.redo() : store.undo();
-      if (mod && key === 'y') return e.preventDefault(), store.redo();
+      if (mod && key === 'z') return e.preventDefault(), e.shiftKey ? redo() : undo();
+      if (mod && key === 'y') return e.preventDefault(), redo();
       if (mod && key === 'c') return copySelection();
       if (mod && key === 'v') return e.preventDefault(), pasteClipboard();
       if (mod && key === 'd') return e.preventDefault(), duplicateSelection();

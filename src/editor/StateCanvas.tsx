@@ -4,8 +4,8 @@ import { Background, Controls, MarkerType, ReactFlow, useReactFlow, useStore, ty
 import '@xyflow/react/dist/style.css';
 import { useEffect, useMemo, useState } from 'react';
 import { transitionLabel } from '../program/layout';
-import { KIND_LABEL, moveState } from '../program/stateEdits';
-import { connect } from '../store/programActions';
+import { KIND_LABEL } from '../program/stateEdits';
+import { connect, moveStatesTo } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
@@ -91,15 +91,12 @@ export function StateCanvas() {
     }
     const ended = changes.filter((c): c is Extract<NodeChange<StateNodeType>, { type: 'position' }> => c.type === 'position' && c.dragging === false);
     if (ended.length > 0) {
-      let next = useProgramStore.getState().program;
+      const positions: Record<string, { x: number; y: number }> = {};
       for (const c of ended) {
         const pos = c.position ?? dragging[c.id];
-        if (pos) {
-          const moved = moveState(next, c.id, pos);
-          if (!('refused' in moved)) next = moved;
-        }
+        if (pos) positions[c.id] = pos;
       }
-      useProgramStore.getState().apply(next);
+      moveStatesTo(positions);
       setDragging({});
     }
   };

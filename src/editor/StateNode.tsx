@@ -2,10 +2,10 @@
 // weights. Power On has only an outgoing handle, Power Off only an incoming one.
 import { Handle, Position, type NodeProps, type Node } from '@xyflow/react';
 import { useMemo, useState } from 'react';
-import { KIND_LABEL, renameState, setCollapsed } from '../program/stateEdits';
+import { KIND_LABEL } from '../program/stateEdits';
 import type { ProgramState } from '../program/types';
 import { inferWeights } from '../program/weights';
-import { useProgramStore } from '../store/programStore';
+import { renameStateTo, setStateCollapsed } from '../store/programActions';
 import { usePlaybackStore } from '../store/playbackStore';
 import { GroupRow } from './GroupRow';
 import { dropTarget } from './itemDrag';
@@ -18,7 +18,7 @@ function InlineName({ state }: { state: ProgramState }) {
   const [text, setText] = useState(state.name);
   const commit = () => {
     setEditing(false);
-    if (text.trim() && text !== state.name) useProgramStore.getState().apply(renameState(useProgramStore.getState().program, state.id, text));
+    if (text.trim() && text !== state.name) renameStateTo(state.id, text);
     else setText(state.name);
   };
   if (editing)
@@ -67,7 +67,7 @@ export function StateNode({ data, selected }: NodeProps<StateNodeType>) {
             className="icon-button nodrag"
             aria-label={`${state.collapsed ? 'Expand' : 'Collapse'} ${state.name}`}
             aria-expanded={!state.collapsed}
-            onClick={(e) => (e.stopPropagation(), useProgramStore.getState().apply(setCollapsed(useProgramStore.getState().program, state.id, !state.collapsed)))}
+            onClick={(e) => (e.stopPropagation(), setStateCollapsed(state.id, !state.collapsed))}
           >
             {state.collapsed ? '▸' : '▾'}
           </button>

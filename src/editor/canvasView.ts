@@ -1,9 +1,9 @@
 // The state canvas's view for the controls outside it (block picker, shortcuts, the canvas toolbar):
 // the mounted canvas registers what it shows; new states are placed in view and shown, the
 // automatic layout is applied and fitted.
-import { autoLayout, estimateStateSize, placeStates, type Point, type Size } from '../program/layout';
+import { autoLayout, estimateStateSize, type Point, type Size } from '../program/layout';
 import type { ProgramState, StateKind } from '../program/types';
-import { addStateAt, addStateWithBehavior } from '../store/programActions';
+import { addStateAt, addStateWithBehavior, placeStatesAt } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
 import type { ObjectiveKindName } from '../solver/types';
@@ -64,8 +64,7 @@ export function addBehaviorStateInView(kind: ObjectiveKindName, near: Point): vo
 
 /** The automatic layout (dagre), as one undoable edit, then the view fitted to it. */
 export function arrangeStates(): void {
-  const store = useProgramStore.getState();
   const visible = view?.visible() ?? { x: 0, y: 0, width: 800, height: 600 };
-  const { positions } = autoLayout(store.program, view?.sizes() ?? {}, visible);
-  if (store.apply(placeStates(store.program, positions))) setTimeout(() => view?.fit(), 0);
+  const { positions } = autoLayout(useProgramStore.getState().program, view?.sizes() ?? {}, visible);
+  if (placeStatesAt(positions)) setTimeout(() => view?.fit(), 0);
 }

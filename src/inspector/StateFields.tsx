@@ -1,14 +1,12 @@
 // The inspector for a state: name, kind, collapse, duplicate/delete, and its transitions.
-import { KIND_LABEL, renameState, setCollapsed } from '../program/stateEdits';
+import { KIND_LABEL } from '../program/stateEdits';
 import type { Program, ProgramState } from '../program/types';
-import { deleteSelection, duplicateSelection } from '../store/programActions';
-import { useProgramStore } from '../store/programStore';
+import { deleteSelection, duplicateSelection, renameStateTo, setStateCollapsed } from '../store/programActions';
 import { CapturePoseFields } from './CapturePoseFields';
 import { TextField } from './TextField';
 import { TransitionWidget } from './TransitionWidget';
 
 export function StateFields({ state, program }: { state: ProgramState; program: Program }) {
-  const apply = useProgramStore.getState().apply;
   return (
     <>
       <section className="inspector-section" aria-label={`State ${state.name}`}>
@@ -18,10 +16,10 @@ export function StateFields({ state, program }: { state: ProgramState; program: 
             <p className="hint">{KIND_LABEL[state.kind]}{state.kind === 'state' ? ` · ${state.items.length} item${state.items.length === 1 ? '' : 's'}` : ''}</p>
           </div>
         </header>
-        <TextField label="State name" value={state.name} onCommit={(name) => apply(renameState(useProgramStore.getState().program, state.id, name), `${state.id}.name`)} />
+        <TextField label="State name" value={state.name} onCommit={(name) => renameStateTo(state.id, name, `${state.id}.name`)} />
         <div className="button-row">
           {state.kind === 'state' && (
-            <button type="button" onClick={() => apply(setCollapsed(useProgramStore.getState().program, state.id, !state.collapsed))}>{state.collapsed ? 'Expand' : 'Collapse'}</button>
+            <button type="button" onClick={() => setStateCollapsed(state.id, !state.collapsed)}>{state.collapsed ? 'Expand' : 'Collapse'}</button>
           )}
           <button type="button" onClick={duplicateSelection}>Duplicate</button>
           {state.kind !== 'powerOn' && <button type="button" className="danger" onClick={deleteSelection}>Delete state</button>}

@@ -1,8 +1,7 @@
 // Edits one transition: target, trigger (event label or seconds), blend, delete.
 import { KIND_LABEL } from '../program/stateEdits';
-import { removeTransition, updateTransition } from '../program/transitionEdits';
 import type { Program, Transition, Trigger } from '../program/types';
-import { useProgramStore } from '../store/programStore';
+import { deleteTransition, editTransition } from '../store/programActions';
 import { useSelectionStore } from '../store/selectionStore';
 import { NumberField } from '../ui/NumberField';
 import { TextField } from './TextField';
@@ -10,8 +9,7 @@ import { TextField } from './TextField';
 type Props = { transition: Transition; program: Program };
 
 export function TransitionRow({ transition, program }: Props) {
-  const apply = (patch: Parameters<typeof updateTransition>[2], key?: string) =>
-    useProgramStore.getState().apply(updateTransition(useProgramStore.getState().program, transition.id, patch), key && `${transition.id}.${key}`);
+  const apply = (patch: Parameters<typeof editTransition>[1], key?: string) => editTransition(transition.id, patch, key);
   const from = program.states.find((s) => s.id === transition.from);
   const targets = program.states.filter((s) => s.id !== transition.from && s.kind !== 'powerOn');
   const t = transition.trigger;
@@ -42,7 +40,7 @@ export function TransitionRow({ transition, program }: Props) {
         <NumberField label="After" value={t.seconds} unit="s" step={0.1} rule={{ min: 0, minExclusive: true }} onCommit={(seconds) => apply({ trigger: { type: 'timer', seconds } }, 'seconds')} />
       )}
       <NumberField label="Blend" value={transition.blend} unit="s" step={0.1} rule={{ min: 0 }} onCommit={(blend) => apply({ blend }, 'blend')} />
-      <button type="button" className="danger" aria-label={`Delete transition ${name}`} onClick={() => useProgramStore.getState().apply(removeTransition(useProgramStore.getState().program, transition.id))}>
+      <button type="button" className="danger" aria-label={`Delete transition ${name}`} onClick={() => deleteTransition(transition.id)}>
         Delete
       </button>
     </li>

@@ -4,7 +4,7 @@ import { TransformControls } from '@react-three/drei';
 import { useLayoutEffect, useState } from 'react';
 import type * as THREE from 'three';
 import type { Quat, Vec3 } from '../solver/types';
-import { beginGesture, endGesture, setGoal } from './goalEdit';
+import { beginGesture, commitGesture, setGoal } from '../store/programActions';
 import { useSceneStore } from './sceneStore';
 
 type Ellipse = { translation: Vec3; rotation: Quat; size: Vec3 };
@@ -33,7 +33,7 @@ export function EllipseGoal({ propertyId, goal }: { propertyId: string; goal: El
         <sphereGeometry args={[1, 40, 24]} />
         <meshStandardMaterial color="#34d399" transparent opacity={0.18} depthWrite={false} />
       </mesh>
-      {solid && <TransformControls onMouseDown={beginGesture} onMouseUp={endGesture} object={solid} mode={mode} size={0.7} onObjectChange={write} />}
+      {solid && <TransformControls onMouseDown={beginGesture} onMouseUp={commitGesture} object={solid} mode={mode} size={0.7} onObjectChange={write} />}
     </>
   );
 }

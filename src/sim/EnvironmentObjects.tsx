@@ -1,6 +1,6 @@
 // The program's environment objects in the scene: click one to select it, then move, rotate or
-// resize it with the gizmo. Every change goes through the program store (undoable) and so reaches
-// the solver as shape updates.
+// resize it with the gizmo. Every change goes through the program's actions (undoable; a drag is one
+// step) and so reaches the solver as shape updates.
 import { TransformControls } from '@react-three/drei';
 import { useFrame, type ThreeEvent } from '@react-three/fiber';
 import { useLayoutEffect, useMemo, useRef, useState } from 'react';
@@ -8,8 +8,7 @@ import * as THREE from 'three';
 import { liveStore } from '../store/liveStore';
 import { useProgramStore } from '../store/programStore';
 import type { ShapeSpec, Vec3 } from '../solver/types';
-import { moveShape, resizeShape } from '../program/environmentEdits';
-import { applyGizmoEdit, beginGesture, endGesture } from './goalEdit';
+import { beginGesture, commitGesture, moveObstacle, resizeObstacle } from '../store/programActions';
 import { useSceneStore } from './sceneStore';
 import { shapeGeometry } from './shapeMesh';
 
@@ -57,19 +56,18 @@ function EnvironmentObject({ shape, selected }: { shape: ShapeSpec; selected: bo
     world.multiply(local.current).decompose(mesh.position, mesh.quaternion, mesh.scale);
   });
 
-  const key = `env:${shape.name}`;
   const onChange = () => {
     if (!mesh || mode === 'scale') return;
     const pose = { translation: mesh.position.toArray() as Vec3, rotation: mesh.quaternion.toArray() as [number, number, number, number] };
-    applyGizmoEdit(moveShape(useProgramStore.getState().program, shape.name, pose), key);
+    moveObstacle(shape.name, pose);
   };
   const onRelease = () => {
     if (mesh && mode === 'scale') {
       const factor = mesh.scale.toArray() as Vec3;
       mesh.scale.set(1, 1, 1);
-      applyGizmoEdit(resizeShape(useProgramStore.getState().program, shape.name, factor), key);
+      resizeObstacle(shape.name, factor);
     }
-    endGesture();
+    commitGesture();
   };
   const onClick = (e: ThreeEvent<MouseEvent>) => {
     e.stopPropagation();

@@ -6,7 +6,7 @@ import { useEffect, useMemo, useRef, useState } from 'react';
 import * as THREE from 'three';
 import type { JointInfo } from '../solver/types';
 import { liveStore } from '../store/liveStore';
-import { beginGesture, endGesture, setGoal } from './goalEdit';
+import { beginGesture, commitGesture, setGoal } from '../store/programActions';
 import { linkWorld } from './linkWorld';
 
 const RADIUS = 0.11;
@@ -75,7 +75,7 @@ export function JointArc({ propertyId, joint, axis, value, delta }: Props) {
   const up = (e: ThreeEvent<PointerEvent>) => {
     (e.target as Element).releasePointerCapture?.(e.pointerId);
     if (controls) controls.enabled = true;
-    if (dragging) endGesture();
+    if (dragging) commitGesture();
     setDragging(false);
   };
 

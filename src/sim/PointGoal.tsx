@@ -3,7 +3,7 @@ import { TransformControls } from '@react-three/drei';
 import { useLayoutEffect, useState } from 'react';
 import type * as THREE from 'three';
 import type { Vec3 } from '../solver/types';
-import { beginGesture, endGesture, setGoal } from './goalEdit';
+import { beginGesture, commitGesture, setGoal } from '../store/programActions';
 
 export function PointGoal({ propertyId, value }: { propertyId: string; value: Vec3 }) {
   const [marker, setMarker] = useState<THREE.Mesh | null>(null);
@@ -17,7 +17,7 @@ export function PointGoal({ propertyId, value }: { propertyId: string; value: Ve
         <meshStandardMaterial color="#f59e0b" emissive="#b45309" />
       </mesh>
       {marker && (
-        <TransformControls onMouseDown={beginGesture} onMouseUp={endGesture} object={marker} mode="translate" size={0.75}
+        <TransformControls onMouseDown={beginGesture} onMouseUp={commitGesture} object={marker} mode="translate" size={0.75}
           onObjectChange={() => setGoal(propertyId, { type: 'Translation', value: marker.position.toArray() as Vec3 })} />
       )}
     </>

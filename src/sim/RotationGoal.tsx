@@ -5,7 +5,7 @@ import { useFrame } from '@react-three/fiber';
 import { useLayoutEffect, useState } from 'react';
 import type * as THREE from 'three';
 import type { Goal, Quat } from '../solver/types';
-import { beginGesture, endGesture, setGoal } from './goalEdit';
+import { beginGesture, commitGesture, setGoal } from '../store/programActions';
 import { linkWorld } from './linkWorld';
 
 export function RotationGoal({ propertyId, link, rotation, delta }: { propertyId: string; link: string; rotation: Quat; delta?: number }) {
@@ -34,7 +34,7 @@ export function RotationGoal({ propertyId, link, rotation, delta }: { propertyId
           </mesh>
         )}
       </group>
-      {handle && <TransformControls onMouseDown={beginGesture} onMouseUp={endGesture} object={handle} mode="rotate" size={0.7} onObjectChange={onChange} />}
+      {handle && <TransformControls onMouseDown={beginGesture} onMouseUp={commitGesture} object={handle} mode="rotate" size={0.7} onObjectChange={onChange} />}
     </>
   );
 }

@@ -3,7 +3,8 @@
 import { findItem } from '../program/itemEdits';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
-import { addShape, ENVIRONMENT_KINDS, removeShape, type EnvironmentKind } from '../program/environmentEdits';
+import { ENVIRONMENT_KINDS, type EnvironmentKind } from '../program/environmentEdits';
+import { addObstacle, removeObstacle } from '../store/programActions';
 import { useSceneStore, type GizmoMode } from './sceneStore';
 import '../playback/ui/playback.css';
 import './scene.css';
@@ -18,14 +19,12 @@ export function SceneToolbar() {
   const found = selection?.kind === 'item' ? findItem(program, selection.itemId) : undefined;
   const boundingSelected = found?.item.type === 'property' && found.item.behavior.kind === 'PositionBounding';
   const add = (kind: EnvironmentKind) => {
-    const store = useProgramStore.getState();
-    const { program, name } = addShape(store.program, kind);
-    if (store.apply(program)) selectShape(name);
+    const name = addObstacle(kind);
+    if (name) selectShape(name);
   };
   const remove = () => {
     if (!selectedShape) return;
-    const store = useProgramStore.getState();
-    if (store.apply(removeShape(store.program, selectedShape))) selectShape(null);
+    if (removeObstacle(selectedShape)) selectShape(null);
   };
   return (
     <div className="scene-toolbar" role="toolbar" aria-label="Scene">

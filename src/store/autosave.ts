@@ -9,7 +9,7 @@ import { useUiStore } from './uiStore';
  */
 export function restoreAutosave(storage: KeyValueStorage): boolean {
   const { save, issues } = readAutosave(storage);
-  if (save) useProgramStore.setState((s) => ({ program: save.program, docName: save.docName, past: [], future: [], loads: s.loads + 1 }));
+  if (save) useProgramStore.getState().restore(save.program, save.docName);
   if (issues.length > 0)
     useUiStore.getState().notify(`The autosaved program could not be read (${issues[0].path}: ${issues[0].message}); it is kept aside and a new program was started.`, 'error');
   return save !== null || issues.length > 0;

@@ -1,12 +1,15 @@
 // What the editor's controls do: each action runs a pure edit on the current program, commits it
-// through the program store (undoable) and selects what it made. One place for the UI to call.
+// through the program store (undoable) and selects what it made. The one place the UI changes the
+// program's content through (the program as a whole: documentActions.ts).
 import { captureJointPose, captureLinkPose } from '../program/capturePose';
+import { addShape, moveShape, removeShape, resizeShape, type EnvironmentKind } from '../program/environmentEdits';
 import { addGroup, addProperty, moveItem, nudgeItem, removeItem, updateItem, type Place } from '../program/itemEdits';
-import { addState, deleteStates, duplicateStates, findState, isRefusal, pasteStates } from '../program/stateEdits';
-import { addTransition, removeTransition } from '../program/transitionEdits';
+import { placeStates } from '../program/layout';
+import { addState, deleteStates, duplicateStates, findState, isRefusal, moveState, pasteStates, renameState, setCollapsed } from '../program/stateEdits';
+import { addTransition, removeTransition, updateTransition } from '../program/transitionEdits';
 import type { RobotNames } from '../program/behaviors';
 import type { ProgramState, StateKind, Transition } from '../program/types';
-import type { ObjectiveKindName } from '../solver/types';
+import type { Goal, ObjectiveKindName, Transform, Vec3 } from '../solver/types';
 import { liveStore } from './liveStore';
 import { useProgramStore } from './programStore';
 import { useRobotStore } from './robotStore';
@@ -37,6 +40,67 @@ export function robotNames(): RobotNames {
 /** An inspector edit of a property or group; quick edits with the same `key` merge into one undo step. */
 export function editItem(itemId: string, patch: Parameters<typeof updateItem>[2], key?: string): void {
   apply(updateItem(program(), itemId, patch), key && `${itemId}.${key}`);
+}
+
+/** A gizmo's goal for a property; a drag's changes merge (and make one undo step inside a gesture). */
+export function setGoal(propertyId: string, goal: Goal): void {
+  apply(updateItem(program(), propertyId, { goal }), `gizmo:${propertyId}`);
+}
+
+/** A drag in the 3D view starts: its edits apply at once (the solver follows) and undo as one step. */
+export const beginGesture = () => useProgramStore.getState().beginGesture();
+/** The drag ends: its edits become one undo step. */
+export const commitGesture = () => useProgramStore.getState().commitGesture();
+
+export function renameStateTo(stateId: string, name: string, key?: string): void {
+  apply(renameState(program(), stateId, name), key);
+}
+
+export function setStateCollapsed(stateId: string, collapsed: boolean): void {
+  apply(setCollapsed(program(), stateId, collapsed));
+}
+
+/** States dragged on the canvas, in one undo step; a position the state refuses is left out. */
+export function moveStatesTo(positions: Record<string, { x: number; y: number }>): void {
+  let next = program();
+  for (const [id, position] of Object.entries(positions)) {
+    const moved = moveState(next, id, position);
+    if (!isRefusal(moved)) next = moved;
+  }
+  apply(next);
+}
+
+/** Every state placed as an automatic layout says, as one undo step. */
+export function placeStatesAt(positions: Record<string, { x: number; y: number }>): boolean {
+  return apply(placeStates(program(), positions));
+}
+
+export function editTransition(transitionId: string, patch: Parameters<typeof updateTransition>[2], key?: string): void {
+  apply(updateTransition(program(), transitionId, patch), key && `${transitionId}.${key}`);
+}
+
+export function deleteTransition(transitionId: string): void {
+  apply(removeTransition(program(), transitionId));
+}
+
+/** A new obstacle in front of the robot; returns its name (null when refused). */
+export function addObstacle(kind: EnvironmentKind): string | null {
+  const { program: next, name } = addShape(program(), kind);
+  return apply(next) ? name : null;
+}
+
+export function removeObstacle(name: string): boolean {
+  return apply(removeShape(program(), name));
+}
+
+/** An obstacle dragged (moved or turned) in the 3D view; the drag's changes merge. */
+export function moveObstacle(name: string, pose: Transform): void {
+  apply(moveShape(program(), name, pose), `env:${name}`);
+}
+
+/** An obstacle scaled in the 3D view by `factor` along its axes. */
+export function resizeObstacle(name: string, factor: Vec3): void {
+  apply(resizeShape(program(), name, factor), `env:${name}`);
 }
 
 export function addStateAt(kind: StateKind, position: { x: number; y: number }): string | null {

@@ -11,7 +11,7 @@ const idleId = () => store().program.states.find((s) => s.kind === 'state')!.id;
 beforeEach(() => {
   const withIdle = addState(newProgram(), 'state', { x: 200, y: 0 }, 'Idle');
   if ('refused' in withIdle) throw new Error(withIdle.refused);
-  useProgramStore.setState({ program: withIdle.program, past: [], future: [], docName: null, lastEdit: null });
+  useProgramStore.setState({ program: withIdle.program, past: [], future: [], docName: null, lastEdit: null, gesture: null });
   useUiStore.setState({ notice: null });
 });
 
@@ -79,6 +79,94 @@ describe('program store: undo / redo', () => {
     store().undo();
     store().undo();
     expect(store().program.robot).toEqual({ preset: 'panda' });
+  });
+});
+
+describe('program store: gestures (a drag is one undo step)', () => {
+  const rename = (name: string) => store().apply(renameState(store().program, idleId(), name), 'gizmo:idle');
+  const idleName = () => store().program.states.find((s) => s.kind === 'state')!.name;
+
+  it('applies every edit of a gesture at once and undoes them as one step', () => {
+    const start = store().program;
+    store().apply(renameState(store().program, idleId(), 'Before'));
+    const before = store().program;
+    store().beginGesture();
+    for (const name of ['d1', 'd2', 'd3']) {
+      rename(name);
+      expect(idleName()).toBe(name); // live, for the solver
+    }
+    expect(store().past).toEqual([start]); // nothing recorded until the commit
+    store().commitGesture();
+    expect(store().past).toEqual([start, before]);
+    store().undo();
+    expect(store().program).toBe(before);
+    store().redo();
+    expect(idleName()).toBe('d3');
+  });
+
+  it('records nothing for a gesture that changed nothing, and nothing for a refused edit in one', () => {
+    store().beginGesture();
+    expect(store().apply(renameState(store().program, idleId(), '  '))).toBe(false);
+    store().commitGesture();
+    expect(store().past).toHaveLength(0);
+    expect(store().gesture).toBeNull();
+  });
+
+  it('keeps two gestures apart, even with the same key in quick succession', () => {
+    for (const name of ['a', 'b']) {
+      store().beginGesture();
+      rename(name);
+      store().commitGesture();
+    }
+    expect(store().past).toHaveLength(2);
+    store().undo();
+    expect(idleName()).toBe('a');
+  });
+
+  it('closes an open gesture before undo, redo, a replacement or a new gesture', () => {
+    const start = store().program;
+    store().beginGesture();
+    rename('dragged');
+    store().undo(); // the drag is committed, then undone
+    expect(store().program).toBe(start);
+    expect(store().gesture).toBeNull();
+    store().beginGesture();
+    rename('first');
+    store().beginGesture(); // the first one's release never came
+    rename('second');
+    store().commitGesture();
+    expect(store().past).toHaveLength(2);
+    store().beginGesture();
+    rename('third');
+    store().replace(newProgram(), null);
+    expect(store().gesture).toBeNull();
+    store().undo();
+    expect(idleName()).toBe('third');
+  });
+
+  it('drops the redo future on the first change of a gesture, and keeps the history bounded', () => {
+    rename('x');
+    store().undo();
+    store().beginGesture();
+    rename('y');
+    expect(store().future).toEqual([]);
+    store().commitGesture();
+    useProgramStore.setState({ past: Array.from({ length: HISTORY_LIMIT }, () => store().program) });
+    store().beginGesture();
+    rename('z');
+    store().commitGesture();
+    expect(store().past).toHaveLength(HISTORY_LIMIT);
+  });
+});
+
+describe('program store: restore', () => {
+  it('replaces the program and forgets the history (where a session starts)', () => {
+    store().apply(renameState(store().program, idleId(), 'Edited'));
+    expect(store().past).toHaveLength(1);
+    const loads = store().loads;
+    const restored = newProgram({ preset: 'ur5' }, 'Restored');
+    store().restore(restored, 'Saved name');
+    expect(store()).toMatchObject({ program: restored, docName: 'Saved name', past: [], future: [], loads: loads + 1 });
   });
 });
 

@@ -1,5 +1,7 @@
 // The program being edited, with undo/redo over every edit. Edits are the pure functions of
-// src/program/*Edits.ts; a refused edit changes nothing and shows its reason as a notice.
+// src/program/*Edits.ts, called by the actions (programActions.ts, documentActions.ts); a refused
+// edit changes nothing and shows its reason as a notice. A gesture (a drag) applies every change at
+// once, so the solver follows live, and commits them together as one undo step.
 import { create } from 'zustand';
 import { newProgram } from '../program/newProgram';
 import { isRefusal, type EditResult } from '../program/stateEdits';
@@ -19,10 +21,18 @@ export type ProgramStore = {
   lastEdit: { key: string; at: number } | null;
   /** Counts whole-program replacements (New, Open, Import, undo past one): the canvas re-fits its view. */
   loads: number;
+  /** The gesture in progress (between `beginGesture` and `commitGesture`): the program when it began. */
+  gesture: { before: Program } | null;
   /** Applies an edit's result: a new program is committed (undoable), a refusal is shown. */
   apply: (result: EditResult, key?: string) => boolean;
   /** Replaces the whole program (New, Open, Import, example); undoable. */
   replace: (program: Program, docName: string | null) => void;
+  /** Replaces the whole program and forgets the history: where a session starts (the autosave, the welcome example). */
+  restore: (program: Program, docName: string | null) => void;
+  /** Starts a gesture: the edits until `commitGesture` apply at once but make one undo step together. */
+  beginGesture: () => void;
+  /** Ends the gesture: its edits become a single undo step (none when it changed nothing). */
+  commitGesture: () => void;
   setDocName: (docName: string | null) => void;
   setRobot: (robot: ProgramRobot) => void;
   setName: (name: string) => void;
@@ -40,31 +50,47 @@ export const useProgramStore = create<ProgramStore>()((set, get) => ({
   docName: null,
   lastEdit: null,
   loads: 0,
+  gesture: null,
   apply: (result, key) => {
     if (isRefusal(result)) {
       useUiStore.getState().notify(result.refused, 'error');
       return false;
     }
-    const { program, past, lastEdit } = get();
+    const { program, past, lastEdit, gesture } = get();
     if (result === program) return true;
+    if (gesture) return set({ program: result, future: [], lastEdit: null }), true; // the gesture's commit records the undo step
     const now = Date.now();
     const merge = key !== undefined && lastEdit?.key === key && now - lastEdit.at < COALESCE_MS && past.length > 0;
     set({ program: result, past: merge ? past : [...past, program].slice(-HISTORY_LIMIT), future: [], lastEdit: key ? { key, at: now } : null });
     return true;
   },
   replace: (program, docName) => {
+    get().commitGesture();
     get().apply(program);
     set({ docName, loads: get().loads + 1 });
+  },
+  restore: (program, docName) => set((s) => ({ program, docName, past: [], future: [], lastEdit: null, gesture: null, loads: s.loads + 1 })),
+  beginGesture: () => {
+    get().commitGesture(); // one left open (its release never came) ends here
+    set({ gesture: { before: get().program } });
+  },
+  commitGesture: () => {
+    const { gesture, program, past } = get();
+    if (!gesture) return;
+    if (program === gesture.before) return set({ gesture: null });
+    set({ gesture: null, past: [...past, gesture.before].slice(-HISTORY_LIMIT), lastEdit: null });
   },
   setDocName: (docName) => set({ docName }),
   setRobot: (robot) => get().apply({ ...get().program, robot }),
   setName: (name) => get().apply({ ...get().program, name }, 'program-name'),
   undo: () => {
+    get().commitGesture();
     const { past, program, future } = get();
     if (past.length === 0) return;
     set({ program: past[past.length - 1], past: past.slice(0, -1), future: [program, ...future], lastEdit: null });
   },
   redo: () => {
+    get().commitGesture();
     const { past, program, future } = get();
     if (future.length === 0) return;
     set({ program: future[0], past: [...past, program], future: future.slice(1), lastEdit: null });

@@ -2,6 +2,7 @@
 // live validation), and set the root bounds. Every choice goes into the program.
 import { useEffect, useRef, useState } from 'react';
 import { useDialogFocus } from '../../ui/useDialogFocus';
+import { setRobot, setRootBounds } from '../../store/documentActions';
 import { useProgramStore } from '../../store/programStore';
 import { useRobotStore } from '../../store/robotStore';
 import { openRobotFiles } from '../openRobotFiles';
@@ -14,8 +15,6 @@ import './robots.css';
 export function RobotDialog({ onClose }: { onClose: () => void }) {
   const program = useProgramStore((s) => s.program);
   const current = 'preset' in program.robot ? program.robot.preset : null;
-  const setRobot = useProgramStore((s) => s.setRobot);
-  const apply = useProgramStore((s) => s.apply);
   const loadedUrdf = useRobotStore((s) => s.urdf);
   const loadedName = useRobotStore((s) => s.name);
   const [text, setText] = useState(loadedUrdf ?? '');
@@ -87,7 +86,7 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
               <input ref={folderInput} type="file" hidden aria-label="Robot folder" onChange={(e) => void openFiles(e.target.files)} />
               {openError && <div className="root-bounds-error" role="alert">{openError}</div>}
             </div>
-            <RootBoundsEditor bounds={program.rootBounds} onChange={(rootBounds) => apply({ ...program, rootBounds }, 'root-bounds')} />
+            <RootBoundsEditor bounds={program.rootBounds} onChange={setRootBounds} />
           </div>
           <div className="robot-dialog-main">
             <p className="robot-section-title">URDF</p>
