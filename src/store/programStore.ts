@@ -58,7 +58,10 @@ export const useProgramStore = create<ProgramStore>()((set, get) => ({
     }
     const { program, past, lastEdit, gesture } = get();
     if (result === program) return true;
-    if (gesture) return set({ program: result, future: [], lastEdit: null }), true; // the gesture's commit records the undo step
+    if (gesture) {
+      set({ program: result, future: [], lastEdit: null }); // the gesture's commit records its undo step
+      return true;
+    }
     const now = Date.now();
     const merge = key !== undefined && lastEdit?.key === key && now - lastEdit.at < COALESCE_MS && past.length > 0;
     set({ program: result, past: merge ? past : [...past, program].slice(-HISTORY_LIMIT), future: [], lastEdit: key ? { key, at: now } : null });
@@ -77,8 +80,8 @@ export const useProgramStore = create<ProgramStore>()((set, get) => ({
   commitGesture: () => {
     const { gesture, program, past } = get();
     if (!gesture) return;
-    if (program === gesture.before) return set({ gesture: null });
-    set({ gesture: null, past: [...past, gesture.before].slice(-HISTORY_LIMIT), lastEdit: null });
+    const changed = program !== gesture.before;
+    set({ gesture: null, ...(changed && { past: [...past, gesture.before].slice(-HISTORY_LIMIT), lastEdit: null }) });
   },
   setDocName: (docName) => set({ docName }),
   setRobot: (robot) => get().apply({ ...get().program, robot }),
