@@ -1,8 +1,8 @@
 // The browser's way to ask the solver's own parser about a URDF, and its collision model about a
 // robot's start pose: one worker for the whole page, separate from the solving worker so checks
 // never wait behind a frame.
-import { SolverClient } from '../solver/SolverClient';
-import { takeInspectorWorker } from '../solver/workerPool';
+import { SolverClient } from './SolverClient';
+import { takeInspectorWorker } from './workerPool';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
 
 let client: SolverClient | null = null;
@@ -17,10 +17,4 @@ export async function startPoseProximity(config: SolverConfig): Promise<SolverSt
   client ??= new SolverClient(takeInspectorWorker);
   await client.createSolver(config);
   return (await client.solve({ time: 0, proximity: true }))?.state.proximity ?? null;
-}
-
-export async function fetchBytes(url: string): Promise<ArrayBuffer> {
-  const res = await fetch(url);
-  if (!res.ok) throw new Error(`HTTP ${res.status}`);
-  return res.arrayBuffer();
 }
