@@ -13,6 +13,7 @@ import { usePlaybackStore } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore, type RobotStoreState } from '../store/robotStore';
 import { selectSelectedStateId, useSelectionStore } from '../store/selectionStore';
+import { useSceneStore } from '../sim/sceneStore';
 
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
@@ -97,9 +98,12 @@ export function useSolverLoop() {
       );
     });
 
+    const proximity = () => void client.setProximity(useSceneStore.getState().showProximity).catch(() => {});
+    proximity();
     load();
     const unsubProgram = useProgramStore.subscribe((s, prev) => s.program !== prev.program && load());
     const unsubRobot = useRobotStore.subscribe((s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info) && load());
+    const unsubScene = useSceneStore.subscribe((s, prev) => s.showProximity !== prev.showProximity && proximity());
     const unsubSelection = useSelectionStore.subscribe((s, prev) => selectSelectedStateId(s) !== selectSelectedStateId(prev) && preview());
 
     return () => {
@@ -107,6 +111,7 @@ export function useSolverLoop() {
       unsubProgram();
       unsubRobot();
       unsubSelection();
+      unsubScene();
       playback.setController(null);
       client.dispose();
     };

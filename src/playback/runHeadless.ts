@@ -60,7 +60,6 @@ export function* headlessSteps(run: HeadlessRun): Generator<TrajectoryRecorder, 
   if (!(Number.isFinite(run.duration) && run.duration > 0)) throw new Error(`the duration must be a number of seconds > 0, got ${run.duration}`);
   const rate = run.rate ?? 60;
   const session = new PlaybackSession(run.makeSolver, run.urdf, run.program);
-  session.proximity = false; // the trajectory does not record it
   try {
     const { robot } = session.robot();
     const names = (id: string) => run.program.states[id]?.name ?? id;

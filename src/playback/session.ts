@@ -66,8 +66,8 @@ export class PlaybackSession {
   previewStateId: string | null = null;
   speed = 1;
   solverTime = 0;
-  /** Whether frames list the proximity pairs (the studio's proximity lines); the solver skips them otherwise. */
-  proximity = true;
+  /** Whether frames list the proximity pairs (the studio's proximity lines, when shown); the solver skips them otherwise. */
+  proximity = false;
 
   constructor(private readonly makeSolver: SolverFactory, urdf: string, program: CompiledProgram) {
     this.urdf = urdf;

@@ -32,6 +32,8 @@ export class SolverClient {
   private program: { urdf: string; program: CompiledProgram } | null = null;
   private needsRecreate = false;
   private needsReload = false;
+  /** Sent with every program load (a restarted worker gets it again) and on change. */
+  private proximity = false;
   private readonly solves = new LatestOnly((input: SolveInput) => this.runSolve(input));
   private readonly loads = new LatestOnly((p: { urdf: string; program: CompiledProgram }) => this.runLoad(p));
   private readonly makeWorker: () => Worker;
@@ -140,7 +142,7 @@ export class SolverClient {
   }
 
   private async runLoad(p: { urdf: string; program: CompiledProgram }): Promise<ProgramLoaded> {
-    const msg = await this.expect({ type: 'loadProgram', ...p }, 'programLoaded');
+    const msg = await this.expect({ type: 'loadProgram', ...p, proximity: this.proximity }, 'programLoaded');
     this.program = p;
     this.needsReload = false;
     return { robot: msg.robot, objectiveNames: msg.objectiveNames, status: msg.status };
@@ -151,6 +153,13 @@ export class SolverClient {
     if (this.needsReload && this.program) await this.runLoad(this.program);
     const msg = await this.expect({ type: 'control', command }, 'controlled');
     return { status: msg.status, ...(msg.fired ? { fired: msg.fired } : {}) };
+  }
+
+  /** Whether the loop's frames list proximity pairs (only while something shows them: they cost distance queries). */
+  async setProximity(on: boolean): Promise<void> {
+    if (on === this.proximity) return;
+    this.proximity = on;
+    if (this.program && !this.needsReload) await this.control({ type: 'proximity', on });
   }
 
   dispose() {

@@ -28,7 +28,9 @@ export type PlaybackCommand =
   | { type: 'step' }
   | { type: 'speed'; speed: number }
   | { type: 'fire'; label: string }
-  | { type: 'rate'; hz: number };
+  | { type: 'rate'; hz: number }
+  /** Whether frames list proximity pairs (the studio's proximity lines); off, the solver skips the distance queries. */
+  | { type: 'proximity'; on: boolean };
 
 /** Where the session is; sent with every frame and in reply to every command. */
 export type SessionStatus = {
@@ -80,7 +82,8 @@ export type ToSolver =
   | { type: 'solve'; id: number; input: SolveInput }
   | { type: 'inspectUrdf'; id: number; urdf: string }
   /** Builds the playback session (or updates it after an edit) and starts the solve loop. */
-  | { type: 'loadProgram'; id: number; urdf: string; program: CompiledProgram }
+  /** `proximity`: as the `proximity` command, for the loaded session (default false). */
+  | { type: 'loadProgram'; id: number; urdf: string; program: CompiledProgram; proximity?: boolean }
   | { type: 'control'; id: number; command: PlaybackCommand };
 
 export type FromSolver =

@@ -78,6 +78,9 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
       case 'stop': return s.stop();
       case 'speed': return s.setSpeed(c.speed);
       case 'rate': return loop.setRate(c.hz);
+      case 'proximity':
+        s.proximity = c.on;
+        return;
       case 'step':
         if (s.mode === 'preview') s.play(); // Step from a stop starts a run at Power On, paused
         s.pause();
@@ -98,6 +101,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
         dispose();
         throw e;
       }
+      session!.proximity = msg.proximity ?? false;
       loop.start();
       post({ type: 'programLoaded', id: msg.id, ...loaded, status: status(session) });
       return true;
