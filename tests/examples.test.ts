@@ -6,7 +6,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { compileProgram, urdfHasCollision } from '../src/program/compile';
 import { parseProgram } from '../src/program/parseProgram';
 import { validateProgram } from '../src/program/validate';
-import type { WasmApi } from '../src/solver/handleMessage';
+import type { WasmApi } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 const root = new URL('../', import.meta.url);
@@ -37,19 +37,12 @@ describe.each(cases)('example $file', ({ file, preset, urdf }) => {
     expect(validateProgram(parsed.program, info)).toEqual([]);
   });
 
-  it.skipIf(!robotInstalled(urdf))(`compiles to objectives the real solver builds and solves for every state`, (ctx) => {
+  it.skipIf(!robotInstalled(urdf))(`compiles to objectives the real solver builds and solves for every state`, () => {
     if (!parsed.ok) throw new Error('does not parse');
     const text = readRobotFile(urdf);
     const compiled = compileProgram(parsed.program, { robotHasCollision: urdfHasCollision(text) });
     expect(Object.keys(compiled.states)).toEqual(parsed.program.states.map((s) => s.id));
-    let solver;
-    try {
-      solver = new wasm.Solver({ urdf: text, objectives: compiled.objectives, rootBounds: compiled.rootBounds, shapes: compiled.shapes });
-    } catch (e) {
-      // The solver issue adds the objective kinds one by one; until the built wasm has them all, say so.
-      if (/unknown variant/.test(String(e))) return ctx.skip(`the built solver lacks an objective kind: ${String(e)}`);
-      throw e;
-    }
+    const solver = new wasm.Solver({ urdf: text, objectives: compiled.objectives, rootBounds: compiled.rootBounds, shapes: compiled.shapes });
     for (const state of Object.values(compiled.states)) {
       const solved = solver.solve({ time: 0.1, goals: state.goals, weights: state.weights });
       expect(solved.jointValues.every(Number.isFinite)).toBe(true);

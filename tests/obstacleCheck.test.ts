@@ -6,7 +6,8 @@ import { describe, expect, it } from 'vitest';
 import { obstacleHits, startPoseConfig } from '../src/program/obstacles';
 import { parseProgram } from '../src/program/parseProgram';
 import { solverLinkShapes } from '../src/robots/collision/solverShapes';
-import type { SolverState } from '../src/solver/types';
+import { createHandler } from '../src/solver/handleMessage';
+import type { FromSolver } from '../src/solver/protocol';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 const root = new URL('../', import.meta.url);
@@ -15,15 +16,16 @@ const kiosk = parseProgram(readFileSync(fileURLToPath(new URL('public/examples/k
 
 async function hitsOn(dir: string, urdf: string) {
   if (!kiosk.ok) throw new Error('the Kiosk example does not parse');
-  const wasm = (await loadWasm()) as unknown as { Solver: new (c: unknown) => { solve: (i: unknown) => SolverState; free: () => void } };
   const linkShapes = solverLinkShapes(JSON.parse(readRobotFile(`${dir}/collision-shapes.json`)).shapes);
-  const solver = new wasm.Solver(startPoseConfig(readRobotFile(urdf), linkShapes, kiosk.program.environment));
-  try {
-    const state = solver.solve({ time: 0, proximity: true });
-    return obstacleHits(kiosk.program.environment, state.proximity);
-  } finally {
-    solver.free();
-  }
+  const config = startPoseConfig(readRobotFile(urdf), linkShapes, kiosk.program.environment);
+  // The inspector worker's request, as the studio's check sends it.
+  const replies: FromSolver[] = [];
+  const handler = createHandler(await loadWasm());
+  handler.handle({ type: 'measureProximity', id: 1, config }, (m) => replies.push(m));
+  handler.dispose();
+  const [reply] = replies;
+  if (reply?.type !== 'proximityMeasured') throw new Error(JSON.stringify(reply));
+  return obstacleHits(kiosk.program.environment, reply.proximity);
 }
 
 describe('obstacles at the start pose (real solver)', () => {

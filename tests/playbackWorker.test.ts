@@ -1,8 +1,9 @@
 // The worker's message handler hosting the playback session: the real wasm solver, the real
 // fixed-rate loop on real timers, driven by protocol messages as the app sends them.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
-import { createHandler, type WasmApi } from '../src/solver/handleMessage';
+import { createHandler } from '../src/solver/handleMessage';
 import type { FromSolver, LoopFrame, ToSolver } from '../src/solver/protocol';
+import type { WasmApi } from '../src/solver/types';
 import { greeterProgram, pandaKeyframes } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 

@@ -5,8 +5,7 @@ import URDFLoader from 'urdf-loader';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { ROBOT_PRESETS } from '../src/robots/catalog';
 import { installNodeDomParser } from '../src/robots/nodeDom';
-import type { WasmApi } from '../src/solver/handleMessage';
-import type { RobotInfo, SolverState } from '../src/solver/types';
+import type { RobotInfo, SolverState, WasmApi } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 let api: WasmApi;

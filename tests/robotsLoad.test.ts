@@ -7,7 +7,7 @@ import { applyRobot } from '../src/robots/applyRobot';
 import { ROBOT_PRESETS } from '../src/robots/catalog';
 import { installNodeDomParser } from '../src/robots/nodeDom';
 import { decodeUrdfBytes } from '../src/robots/urdfText';
-import type { WasmApi } from '../src/solver/handleMessage';
+import type { WasmApi } from '../src/solver/types';
 import { useRobotStore } from '../src/store/robotStore';
 import { loadWasm } from './helpers/wasm';
 

@@ -1,6 +1,7 @@
-// `solver.forward(joints)` and `solver.collisionPairs()` through the built wasm package.
+// The solver class through the built wasm package: solving frames, `forward(joints)` and
+// `collisionPairs()`.
 import { describe, expect, it } from 'vitest';
-import type { CollisionPair, LinkFrame, SolverApi, SolverConfig } from '../src/solver/types';
+import type { CollisionPair, LinkFrame, ObjectiveSpec, Solver, SolverConfig, Vec3 } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 const ready = { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 };
@@ -12,7 +13,63 @@ const config = (): SolverConfig => ({
   ],
   initialJoints: ready,
 });
-const make = async (): Promise<SolverApi> => new (await loadWasm()).Solver(config()) as unknown as SolverApi;
+const make = async (): Promise<Solver> => new (await loadWasm()).Solver(config());
+
+const reachObjectives: ObjectiveSpec[] = [
+  { name: 'reach', kind: 'PositionMatch', link: 'panda_hand', weight: 50, goal: { type: 'Translation', value: [0.45, 0.15, 0.45] } },
+  { name: 'joint limits', kind: 'JointLimits', weight: 10 },
+  { name: 'smoothness', kind: 'JointVelocityMinimization', weight: 5 },
+];
+const reacher = async () => new (await loadWasm()).Solver({ urdf: readRobotFile('panda/urdf/panda.urdf'), objectives: reachObjectives });
+const thrown = (f: () => unknown): Error => {
+  try {
+    f();
+  } catch (e) {
+    return e as Error;
+  }
+  throw new Error('expected an error');
+};
+
+describe('solving frames', () => {
+  it('announces the actuated joints and the objectives in order', async () => {
+    const solver = await reacher();
+    expect(solver.jointNames().slice(0, 7)).toEqual([1, 2, 3, 4, 5, 6, 7].map((i) => `panda_joint${i}`));
+    expect(solver.objectiveNames()).toEqual(['reach', 'joint limits', 'smoothness']);
+    solver.free();
+  });
+
+  it('moves the hand onto a reachable target over a few frames', async () => {
+    const solver = await reacher();
+    const target: Vec3 = [0.4, 0.1, 0.5];
+    const states = Array.from({ length: 60 }, (_, i) => solver.solve({ time: i / 60, goals: { reach: { type: 'Translation', value: target } } }));
+    const hand = states[59].frames.find((f) => f.link === 'panda_hand')!.world.translation;
+    expect(Math.hypot(...hand.map((v, k) => v - target[k]))).toBeLessThan(0.01);
+    solver.free();
+  });
+
+  it('rejects a NaN goal and changes nothing: the next frame is bit-identical', async () => {
+    const run = async (withBadGoal: boolean) => {
+      const solver = await reacher();
+      solver.solve({ time: 0 });
+      if (withBadGoal) {
+        const bad = () => solver.solve({ time: 0.1, goals: { reach: { type: 'Translation', value: [NaN, 0, 0] } } });
+        expect(thrown(bad).name).toBe('invalidNumber');
+      }
+      const next = solver.solve({ time: 0.1 }).jointValues;
+      solver.free();
+      return next;
+    };
+    expect(await run(true)).toEqual(await run(false));
+  });
+
+  it('names the closest links when an objective’s link is unknown', async () => {
+    const { Solver } = await loadWasm();
+    const e = thrown(() => new Solver({ urdf: readRobotFile('panda/urdf/panda.urdf'), objectives: [{ name: 'x', kind: 'PositionMatch', link: 'panda_hnd' }] }));
+    expect(e.name).toBe('unknownLink');
+    expect(e.message).toContain("unknown link 'panda_hnd'");
+    expect(e.message).toContain('panda_hand');
+  });
+});
 
 describe('forward kinematics without a solve', () => {
   it('gives the frames a solve at the same joints gives, and changes nothing', async () => {

@@ -8,8 +8,7 @@ import { loadWasm } from './helpers/wasm';
 
 describe('solver limits', () => {
   it('src/solver/limits.ts mirrors limits() of the wasm build', async () => {
-    const api = (await loadWasm()) as unknown as { limits: () => Record<string, number> };
-    expect(api.limits()).toEqual(SOLVER_LIMITS);
+    expect((await loadWasm()).limits()).toEqual(SOLVER_LIMITS);
   });
 
   it('the schema refuses goals, weights, frequencies and sizes beyond them', () => {

@@ -2,9 +2,8 @@
 // gives exactly the values `solve` gives, proximity included; the worker's session uses it.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { PlaybackSession } from '../src/playback/session';
-import type { WasmApi } from '../src/solver/handleMessage';
 import { reusingSolver } from '../src/solver/sessionHost';
-import type { ShapeSpec, SolveInput, SolverConfig, SolverState } from '../src/solver/types';
+import type { ShapeSpec, SolveInput, SolverConfig, SolverState, WasmApi } from '../src/solver/types';
 import { greeterProgram } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 

@@ -1,11 +1,10 @@
 // The package's warm-up (issue 15): it runs every objective kind and shape type without error, and a
 // solver built after it gives exactly the values it gives without it (the warm-up has its own solver).
 import { describe, expect, it } from 'vitest';
+import type { WasmApi } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
-type Api = Awaited<ReturnType<typeof loadWasm>> & { warmUp: (frames?: number) => number };
-
-const trajectory = (api: Api) => {
+const trajectory = (api: WasmApi) => {
   const solver = new api.Solver({
     urdf: readRobotFile('panda/urdf/panda.urdf'),
     objectives: [
@@ -22,7 +21,7 @@ const trajectory = (api: Api) => {
 
 describe('warmUp', () => {
   it('solves its scenario (every objective kind, every shape type, shape updates) and changes no later result', async () => {
-    const api = (await loadWasm()) as Api;
+    const api = await loadWasm();
     const before = trajectory(api);
     expect(Number.isFinite(api.warmUp(200))).toBe(true);
     expect(trajectory(api)).toEqual(before);

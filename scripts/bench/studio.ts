@@ -9,11 +9,10 @@
 import { readFileSync } from 'node:fs';
 import { compileForRobot } from '../../src/playback/compileForRobot';
 import { runHeadless } from '../../src/playback/runHeadless';
-import type { SessionSolver } from '../../src/playback/session';
 import { parseProgram } from '../../src/program/parseProgram';
 import { loadRobot } from '../../src/robots/loadRobot';
 import { solverLinkShapes } from '../../src/robots/collision/solverShapes';
-import type { ShapeSpec, SolveInput, SolverConfig } from '../../src/solver/types';
+import type { ShapeSpec, SolveInput, Solver, SolverConfig } from '../../src/solver/types';
 import { loadSolverApi, readServedFile } from '../play/nodeSolver';
 
 const root = new URL('../../', import.meta.url);
@@ -65,19 +64,16 @@ export async function exampleRow(name: 'kiosk' | 'cobot', duration: number): Pro
   const robot = await load(parsed.program.robot as { preset: string });
   const configs: SolverConfig[] = [];
   let frames: { time: number; input: SolveInput }[] = [];
-  const makeSolver = (config: SolverConfig): SessionSolver => {
+  const makeSolver = (config: SolverConfig): Solver => {
     const solver = new api.Solver(config);
     configs.push(config);
     frames = []; // a run starts from a fresh solver: keep the last one's inputs
-    return {
-      solve: (input: SolveInput) => {
-        frames.push({ time: input.time, input: structuredClone(input) });
-        return solver.solve(input);
-      },
-      robotInfo: () => solver.robotInfo(),
-      objectiveNames: () => solver.objectiveNames(),
-      free: () => solver.free(),
-    } as SessionSolver;
+    const solve = solver.solve.bind(solver);
+    solver.solve = (input) => {
+      frames.push({ time: input.time, input: structuredClone(input) });
+      return solve(input);
+    };
+    return solver;
   };
   const program = compileForRobot(parsed.program, robot);
   runHeadless({ makeSolver, urdf: robot.urdf, program, programName: name, robotName: robot.name, events, duration });

@@ -2,9 +2,8 @@
 // the contract: a typed, located error or a valid finite result, and after an error the next valid
 // frame bit-identical to a solver that never saw the bad call. Used by tests/fuzz.test.ts (1 000
 // cases per target) and by `npm run fuzz -- --count N`.
-import type { WasmApi, WasmSolver } from '../../src/solver/handleMessage';
 import { isSolverErrorKind } from '../../src/solver/protocol';
-import type { SolveInput, SolverConfig, SolverState } from '../../src/solver/types';
+import type { SolveInput, Solver, SolverConfig, SolverState, WasmApi } from '../../src/solver/types';
 import { parseProgram } from '../../src/program/parseProgram';
 import { mutate, mutateText, Rng } from './generate';
 
@@ -73,7 +72,7 @@ function run(target: string, count: number, body: (i: number, fail: (why: string
 /** `solve()` with a mutated frame; after an error, the probed and a clean solver stay bit-identical. */
 export function fuzzSolve(api: WasmApi, seed: number, count: number): FuzzReport {
   const rng = new Rng(seed);
-  let probed: WasmSolver, clean: WasmSolver, time: number;
+  let probed: Solver, clean: Solver, time: number;
   const fresh = () => {
     probed?.free();
     clean?.free();
@@ -113,7 +112,7 @@ export function fuzzSolve(api: WasmApi, seed: number, count: number): FuzzReport
 export function fuzzConstruct(api: WasmApi, seed: number, count: number): FuzzReport {
   const rng = new Rng(seed);
   return run('new Solver()', count, (_, fail) => {
-    let solver: WasmSolver | null = null;
+    let solver: Solver | null = null;
     try {
       solver = new api.Solver(mutate(rng, armConfig()) as SolverConfig);
       if (!finiteDeep(solver.solve({ time: 0 } as SolveInput))) fail('accepted with a non-finite State');

@@ -1,8 +1,8 @@
 // Toolchain set-up steps: npm packages, the wasm32 target, wasm-bindgen-cli, Chromium, the wasm build.
-import { createHash } from 'node:crypto';
-import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
+import { existsSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { probe, run, StepError } from './run.mjs';
+import { SOURCE_STAMP, solverSourceDigest } from './solverSources.mjs';
 
 export const WASM_BINDGEN_VERSION = '0.2.130';
 
@@ -40,25 +40,12 @@ export function chromium() {
   return 'installed from Debian packages';
 }
 
-function sourceFiles(dir) {
-  const out = [];
-  for (const name of readdirSync(dir).sort()) {
-    const p = join(dir, name);
-    if (name === 'target' || name === 'pkg') continue;
-    if (statSync(p).isDirectory()) out.push(...sourceFiles(p));
-    else if (/\.(rs|toml|lock)$/.test(name)) out.push(p);
-  }
-  return out;
-}
-
 /** Release build of the solver to wasm32 plus the wasm-bindgen glue, skipped if sources are unchanged. */
 export function wasmBuild(root) {
   const ws = join(root, 'solver-wasm');
   const pkg = join(ws, 'pkg');
-  const hash = createHash('sha256');
-  for (const f of sourceFiles(ws)) hash.update(f).update(readFileSync(f));
-  const digest = hash.digest('hex');
-  const stamp = join(pkg, '.source-hash');
+  const digest = solverSourceDigest(root);
+  const stamp = join(root, SOURCE_STAMP);
   if (existsSync(stamp) && readFileSync(stamp, 'utf8') === digest && existsSync(join(pkg, 'brio_wasm_bg.wasm'))) {
     return 'up to date';
   }

@@ -3,15 +3,15 @@
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import init, * as wasm from '../../solver-wasm/pkg/brio_wasm.js';
-import type { WasmApi } from '../../src/solver/handleMessage';
+import type { WasmApi } from '../../src/solver/types';
 
 const root = new URL('../../', import.meta.url);
 let loaded: Promise<WasmApi> | null = null;
 
 export function loadSolverApi(): Promise<WasmApi> {
-  loaded ??= init({ module_or_path: readFileSync(new URL('solver-wasm/pkg/brio_wasm_bg.wasm', root)) }).then(() => {
+  loaded ??= init({ module_or_path: readFileSync(new URL('solver-wasm/pkg/brio_wasm_bg.wasm', root)) }).then((): WasmApi => {
     wasm.warmUp();
-    return wasm as unknown as WasmApi;
+    return wasm;
   });
   return loaded;
 }

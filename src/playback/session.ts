@@ -5,18 +5,12 @@
 // `playing` advances playback time (× speed) and follows the program; `paused` holds;
 // `ended` is reached SETTLE_SECONDS after Power Off's blend finished (the robot has settled).
 import type { CompiledProgram } from '../program/types';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from '../solver/types';
+import type { RobotInfo, SolveInput, Solver, SolverConfig, SolverState } from '../solver/types';
 import type { Targets } from './blend';
 import { PlaybackRuntime, type FireResult, type PlaybackLogEntry, type RuntimeSnapshot } from './runtime';
 import { diffShapes } from './shapeDiff';
 
-export type SessionSolver = {
-  solve: (input: SolveInput) => SolverState;
-  robotInfo: () => RobotInfo;
-  objectiveNames: () => string[];
-  free: () => void;
-};
-export type SolverFactory = (config: SolverConfig) => SessionSolver;
+export type SolverFactory = (config: SolverConfig) => Solver;
 
 export type SessionMode = 'preview' | 'playing' | 'paused' | 'ended';
 
@@ -51,7 +45,7 @@ const structureKey = (urdf: string, p: CompiledProgram) =>
   JSON.stringify([urdf.length, p.objectives.map(({ weight: _w, goal: _g, ...rest }) => rest), p.rootBounds, p.seed]) + urdf;
 
 export class PlaybackSession {
-  private solver: SessionSolver;
+  private solver: Solver;
   private urdf: string;
   private program: CompiledProgram;
   private key: string;

@@ -15,8 +15,7 @@ export function inspectUrdf(urdf: string): Promise<RobotInfo> {
 /** The solver's proximity report for `config`'s robot at its start pose (null if a newer check replaced it). */
 export async function startPoseProximity(config: SolverConfig): Promise<SolverState['proximity'] | null> {
   client ??= new SolverClient(takeInspectorWorker);
-  await client.createSolver(config);
-  return (await client.solve({ time: 0, proximity: true }))?.state.proximity ?? null;
+  return client.measureProximity(config);
 }
 
 export async function fetchBytes(url: string): Promise<ArrayBuffer> {

@@ -1,7 +1,7 @@
 // The only code that posts to the solver worker. Maps request ids to promises, keeps at most one
-// request of each latest-wins kind waiting (solves, program loads: stale ones resolve to null), hands
-// the worker loop's frames to `onFrame`, and turns a dead or crashed worker into a clear error,
-// respawning it (and reloading the solver or program) on the next request.
+// request of each latest-wins kind waiting (proximity checks, program loads: stale ones resolve to
+// null), hands the worker loop's frames to `onFrame`, and turns a dead or crashed worker into a clear
+// error, respawning it (and reloading the program) on the next request.
 import type { CompiledProgram } from '../program/types';
 import { LatestOnly } from './latestOnly';
 import {
@@ -13,13 +13,12 @@ import {
   type SolverErrorData,
   type ToSolver,
 } from './protocol';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
+import type { RobotInfo, SolverConfig, SolverState } from './types';
 import type { FireResult } from '../playback/runtime';
 import { takeSolverWorker } from './workerPool';
 
 type Pending = { resolve: (m: FromSolver) => void; reject: (e: SolverRequestError) => void };
 type DistributiveOmit<T, K extends keyof T> = T extends unknown ? Omit<T, K> : never;
-export type Solved = { state: SolverState; solveMs: number };
 export type ProgramLoaded = { robot: RobotInfo; objectiveNames: string[]; status: SessionStatus };
 export type Controlled = { status: SessionStatus; fired?: FireResult };
 
@@ -28,11 +27,9 @@ export class SolverClient {
   private worker: Worker | null = null;
   private nextId = 1;
   private pending = new Map<number, Pending>();
-  private config: SolverConfig | null = null;
   private program: { urdf: string; program: CompiledProgram } | null = null;
-  private needsRecreate = false;
   private needsReload = false;
-  private readonly solves = new LatestOnly((input: SolveInput) => this.runSolve(input));
+  private readonly proximities = new LatestOnly((config: SolverConfig) => this.runProximity(config));
   private readonly loads = new LatestOnly((p: { urdf: string; program: CompiledProgram }) => this.runLoad(p));
   private readonly makeWorker: () => Worker;
   /** Called with every worker-level failure (load error, crash), for the UI to show. */
@@ -61,7 +58,6 @@ export class SolverClient {
   private lose(error: SolverErrorData) {
     this.worker?.terminate();
     this.worker = null;
-    this.needsRecreate = this.config !== null;
     this.needsReload = this.program !== null;
     for (const p of this.pending.values()) p.reject(new SolverRequestError(error));
     this.pending.clear();
@@ -107,28 +103,22 @@ export class SolverClient {
     return reply as Extract<FromSolver, { type: T }>;
   }
 
-  /** Builds (or replaces) the one-shot solver. Rejects with a typed error for a bad URDF or objective. */
-  async createSolver(config: SolverConfig): Promise<{ robot: RobotInfo; objectiveNames: string[] }> {
-    const msg = await this.expect({ type: 'createSolver', config }, 'solverCreated');
-    this.config = config;
-    this.needsRecreate = false;
-    return { robot: msg.robot, objectiveNames: msg.objectiveNames };
-  }
-
   /** Describes a URDF using the solver's own parser (for live validation). */
   async inspectUrdf(urdf: string): Promise<RobotInfo> {
     return (await this.expect({ type: 'inspectUrdf', urdf }, 'urdfInspected')).robot;
   }
 
-  /** Solves one frame on the one-shot solver; a newer call replaces a waiting one (which resolves to null). */
-  solve(input: SolveInput): Promise<Solved | null> {
-    return this.solves.run(input);
+  /**
+   * The proximity report of `config`'s robot at its start pose, from a solver the worker builds for
+   * this request alone. Rejects with a typed error for a bad URDF or shape; a newer call replaces a
+   * waiting one (which resolves to null).
+   */
+  measureProximity(config: SolverConfig): Promise<SolverState['proximity'] | null> {
+    return this.proximities.run(config);
   }
 
-  private async runSolve(input: SolveInput): Promise<Solved> {
-    if (this.needsRecreate && this.config) await this.createSolver(this.config);
-    const msg = await this.expect({ type: 'solve', input }, 'solved');
-    return { state: msg.state, solveMs: msg.solveMs };
+  private async runProximity(config: SolverConfig): Promise<SolverState['proximity']> {
+    return (await this.expect({ type: 'measureProximity', config }, 'proximityMeasured')).proximity;
   }
 
   /**
@@ -156,7 +146,7 @@ export class SolverClient {
   dispose() {
     this.worker?.terminate();
     this.worker = null;
-    this.solves.drop();
+    this.proximities.drop();
     this.loads.drop();
     for (const p of this.pending.values()) p.reject(new SolverRequestError({ kind: 'workerLost', message: 'the solver was closed' }));
     this.pending.clear();

@@ -3,32 +3,25 @@
 import type { LoopClock } from './fixedRateLoop';
 import { assertNever, SOLVER_PROTOCOL_VERSION, toSolverError, type FromSolver, type ToSolver } from './protocol';
 import { createSessionHost, type SessionHostOptions } from './sessionHost';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
-
-/** The part of the generated `brio_wasm.js` module the worker uses. */
-export type WasmApi = {
-  Solver: new (config: SolverConfig) => WasmSolver;
-  inspectUrdf: (urdf: string) => RobotInfo;
-  version: () => string;
-};
-export type WasmSolver = {
-  solve: (input: SolveInput) => SolverState;
-  /** `solve`, writing into `state` (a State this solver returned) in place; see brio-wasm's `solveInto`. */
-  solveInto: (input: SolveInput, state: SolverState | null) => SolverState;
-  robotInfo: () => RobotInfo;
-  objectiveNames: () => string[];
-  free: () => void;
-};
+import type { SolverConfig, SolverState, WasmApi } from './types';
 
 export type Post = (msg: FromSolver) => void;
 
+/** The proximity report of `config`'s robot at its start pose, from a solver built for it alone. */
+function measureProximity(api: WasmApi, config: SolverConfig): SolverState['proximity'] {
+  const solver = new api.Solver(config);
+  try {
+    return solver.solve({ time: 0, proximity: true }).proximity;
+  } finally {
+    solver.free();
+  }
+}
+
 /**
- * Creates the message handler. It owns at most one one-shot solver (`createSolver` / `solve`, the
- * Develop-level API; a new `createSolver` replaces it) and the playback session with its
- * fixed-rate loop (`loadProgram` / `control`, see sessionHost.ts).
+ * Creates the message handler: the playback session with its fixed-rate loop (`loadProgram` /
+ * `control`, see sessionHost.ts) and the stateless requests (`inspectUrdf`, `measureProximity`).
  */
-export function createHandler(api: WasmApi, now: () => number = () => performance.now(), clock?: LoopClock, options: SessionHostOptions = {}) {
-  let solver: WasmSolver | null = null;
+export function createHandler(api: WasmApi, clock?: LoopClock, options: SessionHostOptions = {}) {
   const host = createSessionHost(api, clock, options);
 
   const handle = (msg: ToSolver, post: Post): void => {
@@ -38,23 +31,9 @@ export function createHandler(api: WasmApi, now: () => number = () => performanc
         case 'control':
           host.handle(msg, post);
           return;
-        case 'createSolver': {
-          const next = new api.Solver(msg.config);
-          solver?.free();
-          solver = next;
-          post({ type: 'solverCreated', id: msg.id, robot: next.robotInfo(), objectiveNames: next.objectiveNames() });
+        case 'measureProximity':
+          post({ type: 'proximityMeasured', id: msg.id, proximity: measureProximity(api, msg.config) });
           return;
-        }
-        case 'solve': {
-          if (!solver) {
-            post({ type: 'failed', id: msg.id, error: { kind: 'noSolver', message: 'no solver: create one first' } });
-            return;
-          }
-          const t0 = now();
-          const state = solver.solve(msg.input);
-          post({ type: 'solved', id: msg.id, state, solveMs: now() - t0 });
-          return;
-        }
         case 'inspectUrdf':
           post({ type: 'urdfInspected', id: msg.id, robot: api.inspectUrdf(msg.urdf) });
           return;

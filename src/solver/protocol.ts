@@ -5,9 +5,9 @@
 import type { CompiledProgram } from '../program/types';
 import type { FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
 import type { SessionMode } from '../playback/session';
-import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
+import type { RobotInfo, SolverConfig, SolverState } from './types';
 
-export const SOLVER_PROTOCOL_VERSION = 2;
+export const SOLVER_PROTOCOL_VERSION = 3;
 
 /**
  * The name of the worker that only inspects URDFs (src/robots/inspector.ts): it skips the solver's
@@ -65,7 +65,7 @@ export const SOLVER_ERROR_KINDS = [
   'invalidInput',
   /** An input beyond one of the solver's limits (`limits()`, `src/solver/limits.ts`): URDF size or nesting, counts. */
   'tooLarge',
-  /** No solver has been created yet (or its creation failed). */
+  /** No program has been loaded yet (or its solver could not be built). */
   'noSolver',
   /** The wasm module trapped; the worker is restarted. */
   'panic',
@@ -76,18 +76,17 @@ export type SolverErrorKind = (typeof SOLVER_ERROR_KINDS)[number];
 export type SolverErrorData = { kind: SolverErrorKind; message: string };
 
 export type ToSolver =
-  | { type: 'createSolver'; id: number; config: SolverConfig }
-  | { type: 'solve'; id: number; input: SolveInput }
   | { type: 'inspectUrdf'; id: number; urdf: string }
+  /** Builds a solver for `config`, solves its first frame with the proximity report and frees it. */
+  | { type: 'measureProximity'; id: number; config: SolverConfig }
   /** Builds the playback session (or updates it after an edit) and starts the solve loop. */
   | { type: 'loadProgram'; id: number; urdf: string; program: CompiledProgram }
   | { type: 'control'; id: number; command: PlaybackCommand };
 
 export type FromSolver =
   | { type: 'ready'; protocolVersion: number; solverVersion: string }
-  | { type: 'solverCreated'; id: number; robot: RobotInfo; objectiveNames: string[] }
-  | { type: 'solved'; id: number; state: SolverState; solveMs: number }
   | { type: 'urdfInspected'; id: number; robot: RobotInfo }
+  | { type: 'proximityMeasured'; id: number; proximity: SolverState['proximity'] }
   | { type: 'failed'; id: number; error: SolverErrorData }
   | { type: 'programLoaded'; id: number; robot: RobotInfo; objectiveNames: string[]; status: SessionStatus }
   | { type: 'controlled'; id: number; status: SessionStatus; fired?: FireResult }

@@ -1,10 +1,9 @@
 // Hosts the playback session inside the worker: builds it from `loadProgram`, runs the fixed-rate
 // solve loop, applies commands at once (the loop always solves the latest state of things; nothing
 // queues) and posts one `frame` per solve.
-import { PlaybackSession, type SessionSolver } from '../playback/session';
+import { PlaybackSession } from '../playback/session';
 import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
-import type { WasmApi, WasmSolver } from './handleMessage';
-import type { SolverConfig, SolverState } from './types';
+import type { Solver, SolverConfig, SolverState, WasmApi } from './types';
 import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
 
 type Post = (msg: FromSolver) => void;
@@ -18,19 +17,15 @@ export type SessionHostOptions = {
   reuseState?: boolean;
 };
 
-/** A session solver whose every solve writes into the State of the solve before. */
-export function reusingSolver(s: WasmSolver): SessionSolver {
+/** `s`, its `solve` turned into one that writes into the State of the solve before. */
+export function reusingSolver(s: Solver): Solver {
   let last: SolverState | null = null;
-  return {
-    solve: (input) => (last = s.solveInto(input, last)),
-    robotInfo: () => s.robotInfo(),
-    objectiveNames: () => s.objectiveNames(),
-    free: () => s.free(),
-  };
+  s.solve = (input) => (last = s.solveInto(input, last));
+  return s;
 }
 
 export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, options: SessionHostOptions = {}) {
-  const makeSolver = (config: SolverConfig): SessionSolver => (options.reuseState ? reusingSolver(new api.Solver(config)) : new api.Solver(config));
+  const makeSolver = (config: SolverConfig): Solver => (options.reuseState ? reusingSolver(new api.Solver(config)) : new api.Solver(config));
   let session: PlaybackSession | null = null;
   let post: Post = () => {};
   const loop = new FixedRateLoop((dt, dropped) => tick(dt, dropped), DEFAULT_SOLVE_RATE, clock);

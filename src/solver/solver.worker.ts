@@ -4,7 +4,7 @@
 // a test arm), so the engine has optimised the solver before the first real frame (issue 15,
 // docs/benchmarks.md); the URDF inspector's worker skips it.
 import init, * as wasm from '../../solver-wasm/pkg/brio_wasm.js';
-import { createHandler, type WasmApi } from './handleMessage';
+import { createHandler } from './handleMessage';
 import { INSPECTOR_WORKER_NAME, type FromSolver, type ToSolver } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -13,7 +13,7 @@ const post = (msg: FromSolver) => self.postMessage(msg);
 const ready = init().then(() => {
   if (self.name !== INSPECTOR_WORKER_NAME) wasm.warmUp();
   // postMessage copies every frame at once, so the session may reuse one State (no garbage per frame).
-  const handler = createHandler(wasm as unknown as WasmApi, undefined, undefined, { reuseState: true });
+  const handler = createHandler(wasm, undefined, { reuseState: true });
   post(handler.ready());
   return handler;
 });

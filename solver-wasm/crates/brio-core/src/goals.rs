@@ -11,6 +11,7 @@ use crate::SolverError;
 
 /// A goal, as sent by callers. Call [`Goal::validated`] before use.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(tag = "type")]
 pub enum Goal {
     /// A point in metres, robot base frame.

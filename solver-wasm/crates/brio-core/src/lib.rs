@@ -24,17 +24,19 @@ mod solve;
 mod solver;
 mod state;
 
-pub use collision::{barrier, CollisionPair, CollisionSettings, PairExclusion, CollisionWorld, ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
+// The solver, what it is built from and what it returns: the types of the wasm boundary (each
+// with its TypeScript declaration under the `typescript` feature).
+pub use collision::{CollisionPair, CollisionSettings, PairExclusion, ShapeGeometry, ShapeSpec, ShapeUpdate};
 pub use error::SolverError;
-pub use goals::{Goal, GoalType};
-pub use objectives::test_arm_urdf::TEST_ARM_URDF;
-pub use objectives::{EvalContext, Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};
-pub use robot::{
-    add_joint_gradient, add_point_gradient, add_point_gradients, add_rotation_gradient, CollisionGeometry, Joint, JointDrive, JointKind,
-    JointInfo, Kinematics, Link, LinkCollision, RobotInfo, RobotModel, ROOT_VARS,
-};
-pub use solve::{Lbfgsb, MinimizeReport, RootBound, RootBounds, SolveOptions};
-pub use noise::{gradient_noise, TimeNoise};
-pub use random::SplitMix64;
+pub use goals::Goal;
+pub use objectives::{ObjectiveKind, ObjectiveSpec};
+pub use robot::{JointInfo, JointKind, RobotInfo};
+pub use solve::{RootBound, RootBounds, SolveOptions};
 pub use solver::{SolveInput, Solver, SolverConfig};
-pub use state::{History, LinkFrame, NamedValue, ObjectiveCost, Proximity, State, Transform, NOMINAL_STEP};
+pub use state::{LinkFrame, NamedValue, ObjectiveCost, Proximity, State, Transform};
+
+// The kinematic model on its own (`inspectUrdf`; forward kinematics checked by the tests), the
+// warm-up's robot and the seeded generator the tests draw poses from.
+pub use objectives::test_arm_urdf::TEST_ARM_URDF;
+pub use random::SplitMix64;
+pub use robot::{JointDrive, Kinematics, RobotModel, ROOT_VARS};

@@ -42,6 +42,7 @@ pub const MAX_RETRIES: usize = 100;
 
 /// The table above, for JS.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct Limits {
     pub max_urdf_bytes: usize,

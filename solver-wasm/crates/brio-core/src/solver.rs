@@ -17,6 +17,7 @@ use crate::SolverError;
 
 /// Everything needed to build a [`Solver`].
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct SolverConfig {
     /// URDF text.
@@ -25,6 +26,7 @@ pub struct SolverConfig {
     pub objectives: Vec<ObjectiveSpec>,
     /// Root bounds (x, y, z, roll, pitch, yaw); a fixed base at the origin when absent.
     #[serde(default)]
+    #[cfg_attr(feature = "typescript", tsify(optional))]
     pub root_bounds: Option<RootBounds>,
     /// Initial joint values by joint name (actuated joints only); 0 (clamped into limits) otherwise.
     #[serde(default)]
@@ -39,6 +41,7 @@ pub struct SolverConfig {
 /// One frame's request: its time, goal and weight changes (partial; they persist) and changes to
 /// the collision shapes.
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct SolveInput {
     /// Seconds; never decreasing from one solve to the next.

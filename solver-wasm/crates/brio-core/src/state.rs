@@ -6,6 +6,7 @@ pub use crate::history::{History, NOMINAL_STEP};
 
 /// A rigid transform at the boundary: metres and an `[x, y, z, w]` unit quaternion.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 pub struct Transform {
     pub translation: [f64; 3],
     pub rotation: [f64; 4],
@@ -19,6 +20,7 @@ impl From<&nalgebra::Isometry3<f64>> for Transform {
 
 /// One link's pose in the world and relative to its parent link.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 pub struct LinkFrame {
     pub link: String,
     pub world: Transform,
@@ -27,6 +29,7 @@ pub struct LinkFrame {
 
 /// A named value (joint positions including mimics).
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 pub struct NamedValue {
     pub name: String,
     pub value: f64,
@@ -34,6 +37,7 @@ pub struct NamedValue {
 
 /// The closest approach of two collision bodies (links or environment shapes).
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct Proximity {
     pub shape1: String,
@@ -46,6 +50,7 @@ pub struct Proximity {
 
 /// One objective's contribution to the last solve.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 pub struct ObjectiveCost {
     pub name: String,
     /// Unweighted cost (0 = satisfied).
@@ -55,6 +60,7 @@ pub struct ObjectiveCost {
 
 /// The result of a solve (paper Table 2, plus a solve report).
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct State {
     pub time: f64,

@@ -51,13 +51,13 @@ fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
 }
 
 /// The solver's input limits (`brio_core::limits`), for the app's schema and messages.
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "Limits")]
 pub fn limits() -> Result<JsValue, JsValue> {
     to_js(&brio_core::limits::LIMITS)
 }
 
 /// Parses URDF text and describes the robot (links, joints, limits), or throws a typed error.
-#[wasm_bindgen(js_name = inspectUrdf)]
+#[wasm_bindgen(js_name = inspectUrdf, unchecked_return_type = "RobotInfo")]
 pub fn inspect_urdf(urdf: &str) -> Result<JsValue, JsValue> {
     let model = RobotModel::from_urdf_str(urdf).map_err(solver_error)?;
     to_js(&RobotInfo::from(&model))
@@ -74,7 +74,7 @@ pub struct Solver {
 impl Solver {
     /// `config`: `{ urdf, objectives, rootBounds?, initialJoints?, shapes?, options? }`.
     #[wasm_bindgen(constructor)]
-    pub fn new(config: JsValue) -> Result<Solver, JsValue> {
+    pub fn new(#[wasm_bindgen(unchecked_param_type = "SolverConfig")] config: JsValue) -> Result<Solver, JsValue> {
         let config: SolverConfig = input::read("solver config", &config)?;
         Ok(Solver { inner: brio_core::Solver::new(&config).map_err(solver_error)?, state: StateWriter::default() })
     }
@@ -86,7 +86,7 @@ impl Solver {
     }
 
     /// The robot's links and joints.
-    #[wasm_bindgen(js_name = robotInfo)]
+    #[wasm_bindgen(js_name = robotInfo, unchecked_return_type = "RobotInfo")]
     pub fn robot_info(&self) -> Result<JsValue, JsValue> {
         to_js(&RobotInfo::from(self.inner.model()))
     }
@@ -97,7 +97,8 @@ impl Solver {
     }
 
     /// `input`: `{ time, goals?, weights?, shapeUpdates? }`. Returns the solved State.
-    pub fn solve(&mut self, input: JsValue) -> Result<JsValue, JsValue> {
+    #[wasm_bindgen(unchecked_return_type = "State")]
+    pub fn solve(&mut self, #[wasm_bindgen(unchecked_param_type = "SolveInput")] input: JsValue) -> Result<JsValue, JsValue> {
         self.solve_into(input, JsValue::NULL)
     }
 
@@ -105,8 +106,12 @@ impl Solver {
     /// place and returned: no new object tree per frame, so no garbage collection in the frame loop
     /// (the worker's path; its frames are copied by `postMessage`). A missing or foreign `state`
     /// gives a new object, as `solve` does. Same values as `solve`.
-    #[wasm_bindgen(js_name = solveInto)]
-    pub fn solve_into(&mut self, input: JsValue, state: JsValue) -> Result<JsValue, JsValue> {
+    #[wasm_bindgen(js_name = solveInto, unchecked_return_type = "State")]
+    pub fn solve_into(
+        &mut self,
+        #[wasm_bindgen(unchecked_param_type = "SolveInput")] input: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "State | null")] state: JsValue,
+    ) -> Result<JsValue, JsValue> {
         let input: SolveInput = input::read("solve input", &input)?;
         let solved = self.inner.solve(&input).map_err(solver_error)?;
         Ok(self.state.to_js(&solved, &state))
@@ -117,13 +122,14 @@ impl Solver {
 impl Solver {
     /// Link poses for the actuated joint values `joints` (`Float64Array`, `jointNames()` order):
     /// the State's `frames`, without solving and without changing the solver.
+    #[wasm_bindgen(unchecked_return_type = "LinkFrame[]")]
     pub fn forward(&self, joints: &[f64]) -> Result<JsValue, JsValue> {
         to_js(&self.inner.forward(joints).map_err(solver_error)?)
     }
 
     /// Every pair of links that both have collision bodies: `{ link1, link2, checked, excluded }`,
     /// `excluded` saying why an unchecked pair is not checked.
-    #[wasm_bindgen(js_name = collisionPairs)]
+    #[wasm_bindgen(js_name = collisionPairs, unchecked_return_type = "CollisionPair[]")]
     pub fn collision_pairs(&self) -> Result<JsValue, JsValue> {
         to_js(&self.inner.collision_pairs())
     }

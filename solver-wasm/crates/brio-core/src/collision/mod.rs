@@ -14,8 +14,7 @@ mod world;
 #[cfg(test)]
 mod tests;
 
-pub use barrier::barrier;
 pub use pairs::{CollisionPair, PairExclusion};
 pub use settings::CollisionSettings;
-pub use shape::{ShapeGeometry, ShapeSpec, ShapeUpdate, WORLD_FRAME};
+pub use shape::{ShapeGeometry, ShapeSpec, ShapeUpdate};
 pub use world::CollisionWorld;

@@ -22,6 +22,7 @@ pub(crate) const SAMPLES: usize = 100;
 
 /// Why a link pair is not checked for self-collision.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub enum PairExclusion {
     /// Joined by fixed joints: they never move relative to each other.
@@ -50,6 +51,7 @@ pub(crate) struct SelfPairs {
 
 /// A link pair as `Solver::collision_pairs` reports it.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct CollisionPair {
     pub link1: String,

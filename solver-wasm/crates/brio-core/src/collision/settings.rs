@@ -7,6 +7,7 @@ use crate::SolverError;
 
 /// Distances in metres.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase", default)]
 pub struct CollisionSettings {
     /// Link–environment pairs closer than this are pushed apart by Collision Avoidance.

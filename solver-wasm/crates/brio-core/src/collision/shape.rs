@@ -17,6 +17,7 @@ pub const WORLD_FRAME: &str = "world";
 
 /// A shape's geometry. JSON: `{ "type": "Box", "size": [x, y, z] }`, …
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(tag = "type")]
 pub enum ShapeGeometry {
     /// Full edge lengths.
@@ -33,16 +34,19 @@ pub enum ShapeGeometry {
 /// A named shape attached to the world (`frame: "world"`) or to a link (`frame: <link>`), placed by
 /// `pose` relative to that frame. A link-attached shape counts as part of that link.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 pub struct ShapeSpec {
     pub name: String,
     pub frame: String,
     pub pose: Transform,
     #[serde(flatten)]
+    #[cfg_attr(feature = "typescript", tsify(type = "ShapeGeometry"))]
     pub geometry: ShapeGeometry,
 }
 
 /// A change to the collision world on a solve.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(tag = "op", rename_all = "camelCase")]
 pub enum ShapeUpdate {
     Add { shape: ShapeSpec },

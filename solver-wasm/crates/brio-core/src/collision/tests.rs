@@ -1,5 +1,6 @@
 //! Collision world tests on the test arm: gradients, monotonicity, pairs, updates and errors.
 
+use super::shape::WORLD_FRAME;
 use super::*;
 use crate::objectives::testing::{check_in, eval_in, random_x, test_arm};
 use crate::objectives::Objective;

@@ -6,7 +6,7 @@ use super::{EvalContext, Objective};
 /// margin) and every link–environment pair (with the margin), where `d` is the parry signed
 /// distance and [`crate::collision::barrier`] is 0 beyond the margin, strictly decreasing in `d`
 /// below it (it never pulls links toward anything), 10 at contact and steep in penetration.
-/// The gradient goes through the closest points and normal ([`crate::add_point_gradient`]).
+/// The gradient goes through the closest points and normal ([`crate::robot::add_point_gradient`]).
 /// The bodies and pairs live in the solver's collision world (`EvalContext::collision`).
 #[derive(Debug, Default)]
 pub struct CollisionAvoidance;

@@ -24,6 +24,7 @@ fn default_weight() -> f64 {
 /// An objective as callers describe it: `{ "name": "reach", "weight": 50, "kind": "PositionMatch",
 /// "link": "panda_hand", "goal": { "type": "Translation", "value": [0.4, 0, 0.5] } }`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct ObjectiveSpec {
     /// Unique name; goals and weights are keyed by it.
@@ -31,9 +32,11 @@ pub struct ObjectiveSpec {
     #[serde(default = "default_weight")]
     pub weight: f64,
     #[serde(flatten)]
+    #[cfg_attr(feature = "typescript", tsify(type = "ObjectiveKind"))]
     pub kind: ObjectiveKind,
     /// Optional initial goal.
     #[serde(default)]
+    #[cfg_attr(feature = "typescript", tsify(optional))]
     pub goal: Option<Goal>,
 }
 
@@ -44,6 +47,7 @@ fn yes() -> bool {
 /// Which objective, with its link and joint parameters (JSON: `"kind": "<variant>"` plus the fields).
 /// The goal type of each is in its doc and in `OBJECTIVE_GOAL_TYPES` of `src/solver/types.ts`.
 #[derive(Debug, Clone, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(tag = "kind")]
 pub enum ObjectiveKind {
     /// Basic. Keeps links apart from each other and from environment shapes. No goal.

@@ -6,20 +6,23 @@ use super::model::{JointDrive, JointKind, RobotModel};
 
 /// One joint as the UI sees it.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct JointInfo {
     pub name: String,
-    /// "revolute" | "continuous" | "prismatic" | "fixed"
-    pub kind: &'static str,
+    pub kind: JointKind,
     pub parent: String,
     pub child: String,
     /// Position limits (radians or metres) and velocity limit; serialised as `null` when there is
     /// none (a continuous joint's ±∞, a URDF without a velocity limit), never as ±∞.
     #[serde(serialize_with = "finite_or_null")]
+    #[cfg_attr(feature = "typescript", tsify(type = "number | null"))]
     pub lower: f64,
     #[serde(serialize_with = "finite_or_null")]
+    #[cfg_attr(feature = "typescript", tsify(type = "number | null"))]
     pub upper: f64,
     #[serde(serialize_with = "finite_or_null")]
+    #[cfg_attr(feature = "typescript", tsify(type = "number | null"))]
     pub max_velocity: f64,
     /// True for joints that are optimisation variables (movable, not mimic).
     pub actuated: bool,
@@ -37,6 +40,7 @@ fn finite_or_null<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error
 
 /// The robot's name, links and joints.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase")]
 pub struct RobotInfo {
     pub name: String,
@@ -54,12 +58,7 @@ impl From<&RobotModel> for RobotInfo {
             .iter()
             .map(|j| JointInfo {
                 name: j.name.clone(),
-                kind: match j.kind {
-                    JointKind::Revolute => "revolute",
-                    JointKind::Continuous => "continuous",
-                    JointKind::Prismatic => "prismatic",
-                    JointKind::Fixed => "fixed",
-                },
+                kind: j.kind,
                 parent: m.links[j.parent_link].name.clone(),
                 child: m.links[j.child_link].name.clone(),
                 lower: j.lower,

@@ -11,4 +11,4 @@ mod xml_scan;
 pub use fk::Kinematics;
 pub use info::{JointInfo, RobotInfo};
 pub use jacobian::{add_joint_gradient, add_point_gradient, add_point_gradients, add_rotation_gradient};
-pub use model::{CollisionGeometry, Joint, JointDrive, JointKind, Link, LinkCollision, RobotModel, ROOT_VARS};
+pub use model::{CollisionGeometry, JointDrive, JointKind, RobotModel, ROOT_VARS};

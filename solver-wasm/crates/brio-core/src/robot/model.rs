@@ -1,9 +1,12 @@
 //! The kinematic model: flat arrays of links and joints, with every name resolved to an index.
 
 use nalgebra::{Isometry3, Point3, Unit, Vector3};
+use serde::Serialize;
 
-/// How a joint moves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// How a joint moves. JSON: `"revolute"`, `"continuous"`, `"prismatic"`, `"fixed"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
+#[serde(rename_all = "lowercase")]
 pub enum JointKind {
     /// Rotates about its axis between finite limits.
     Revolute,

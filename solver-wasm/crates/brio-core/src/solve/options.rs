@@ -9,6 +9,7 @@ use crate::SolverError;
 
 /// Options of the per-frame optimisation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(rename_all = "camelCase", default)]
 pub struct SolveOptions {
     /// Most quasi-Newton iterations per solve.
@@ -50,12 +51,14 @@ impl SolveOptions {
 
 /// One root degree of freedom: it may move within `value ± delta` (metres or radians).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 pub struct RootBound {
     pub value: f64,
     pub delta: f64,
 }
 
 /// The six root bounds, in order x, y, z, roll, pitch, yaw. All-zero (the default) fixes the base.
+#[cfg_attr(feature = "typescript", tsify::declare)]
 pub type RootBounds = [RootBound; 6];
 
 pub(crate) fn validate_root_bounds(bounds: &RootBounds) -> Result<RootBounds, SolverError> {

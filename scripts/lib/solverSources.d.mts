@@ -1,0 +1,2 @@
+export function solverSourceDigest(root: string): string;
+export const SOURCE_STAMP: string;
