@@ -35,11 +35,12 @@ describe('located input errors', () => {
     const api = await loadWasm();
     const make = (config: unknown) => thrown(() => new api.Solver(config as SolverConfig));
     const base = armConfig();
+    const [reach, turn] = base.objectives ?? [];
     expect(make({ ...base, rootBounds: Array(7).fill({ value: 0, delta: 0 }) })).toBe('invalidInput: solver config rootBounds: has more elements than it takes');
-    expect(make({ ...base, objectives: [{ ...base.objectives[0], goal: { type: 'Translation', value: [0, 0] } }] })).toBe(
+    expect(make({ ...base, objectives: [{ ...reach, goal: { type: 'Translation', value: [0, 0] } }] })).toBe(
       'invalidInput: solver config objectives[0].goal: invalid length 2, expected an array of length 3',
     );
-    expect(make({ ...base, objectives: [base.objectives[0], { ...base.objectives[1], weight: 'x' }] })).toBe(
+    expect(make({ ...base, objectives: [reach, { ...turn, weight: 'x' }] })).toBe(
       'invalidInput: solver config objectives[1].weight: invalid type: string "x", expected f64',
     );
     const urdf = (text: string) => thrown(() => api.inspectUrdf(text));

@@ -31,7 +31,7 @@ export function armConfig(): SolverConfig {
     initialJoints: { j2: 0.3 },
     shapes: [{ name: 'post', frame: 'world', type: 'Box', size: [0.1, 0.1, 0.5], pose: { translation: [0.4, 0, 0.25], rotation: [0, 0, 0, 1] } }],
     options: { seed: 3 },
-  } as SolverConfig;
+  };
 }
 
 function validInput(time: number): SolveInput {
@@ -40,7 +40,7 @@ function validInput(time: number): SolveInput {
     goals: { reach: { type: 'Translation', value: [0.2, 0.1 * Math.sin(time), 0.3] } },
     weights: { sway: 5 },
     shapeUpdates: [{ op: 'move', name: 'post', pose: { translation: [0.4, 0, 0.25], rotation: [0, 0, 0, 1] } }],
-  } as SolveInput;
+  };
 }
 
 const finiteDeep = (v: unknown, depth = 0): boolean =>

@@ -1,6 +1,9 @@
 // The solver's input limits, mirrored from `solver-wasm/crates/brio-core/src/limits.rs` (the one
-// source; `tests/solverLimits.test.ts` checks this copy against the wasm build's `limits()`). The
-// program schema takes its bounds from here, so every file the schema accepts can play.
+// source; its generated `Limits` type keeps the keys in step, `tests/solverLimits.test.ts` the values
+// against the wasm build's `limits()`). The program schema takes its bounds from here, at import
+// time (before any wasm is loaded), so every file the schema accepts can play.
+import type { Limits } from './types';
+
 export const SOLVER_LIMITS = {
   maxUrdfBytes: 4 * 1024 * 1024,
   maxXmlDepth: 32,
@@ -20,4 +23,4 @@ export const SOLVER_LIMITS = {
   maxFrequency: 1e3,
   maxIterations: 10_000,
   maxRetries: 100,
-} as const;
+} as const satisfies Limits;
