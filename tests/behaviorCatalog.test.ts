@@ -9,7 +9,7 @@ import { compileProgram, urdfHasCollision } from '../src/program/compile';
 import { newProgram } from '../src/program/newProgram';
 import { findPreset } from '../src/robots/catalog';
 import { liveStore } from '../src/store/liveStore';
-import { addBehaviorAt } from '../src/store/programActions';
+import { addBehaviorAt, addStateAt } from '../src/store/programActions';
 import { useProgramStore } from '../src/store/programStore';
 import { useRobotStore } from '../src/store/robotStore';
 import { OBJECTIVE_GOAL_TYPES, type Goal, type GoalType, type ObjectiveKindName, type WasmApi } from '../src/solver/types';
@@ -29,11 +29,11 @@ beforeAll(async () => {
   useRobotStore.setState({ info: api.inspectUrdf(urdf), endEffector: preset.endEffector });
 });
 
-/** The program after the editor adds `kind` to Power On, compiled for the solver. */
+/** A new program after the editor adds a state and `kind` into it, compiled for the solver. */
 function programWith(kind: ObjectiveKindName) {
-  const program = newProgram({ preset: preset.id });
-  useProgramStore.setState({ program });
-  const id = addBehaviorAt(kind, { stateId: program.states[0].id, groupId: null });
+  useProgramStore.setState({ program: newProgram({ preset: preset.id }) });
+  const stateId = addStateAt('state', { x: 260, y: 120 });
+  const id = stateId && addBehaviorAt(kind, { stateId, groupId: null });
   if (!id) throw new Error(`the editor refused to add ${kind}`);
   const compiled = compileProgram(useProgramStore.getState().program, { robotHasCollision: urdfHasCollision(urdf) });
   return { id, compiled };
