@@ -2,8 +2,8 @@
 // fixed-rate loop on real timers, driven by protocol messages as the app sends them.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { createHandler } from '../src/worker/handleMessage';
-import type { WasmApi } from '../src/solver/wasmApi';
 import type { FromSolver, LoopFrame, ToSolver } from '../src/worker/protocol';
+import type { WasmApi } from '../src/solver/types';
 import { greeterProgram, pandaKeyframes } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 

@@ -2,7 +2,7 @@
 // off by default (no distance queries per frame), on with the `proximity` command or with the flag
 // every load carries (SolverClient sends its current setting with each load and after a restart).
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { WasmApi } from '../src/solver/wasmApi';
+import type { WasmApi } from '../src/solver/types';
 import type { FromSolver, ToSolver } from '../src/worker/protocol';
 import { createSessionHost } from '../src/worker/sessionHost';
 import type { LoopClock } from '../src/worker/fixedRateLoop';

@@ -5,7 +5,6 @@
 // docs/benchmarks.md); the URDF inspector's worker skips it.
 import init, * as wasm from '../../solver-wasm/pkg/brio_wasm.js';
 import { createHandler } from './handleMessage';
-import type { WasmApi } from '../solver/wasmApi';
 import { INSPECTOR_WORKER_NAME, type FromSolver, type ToSolver } from './protocol';
 
 declare const self: DedicatedWorkerGlobalScope;
@@ -14,7 +13,7 @@ const post = (msg: FromSolver) => self.postMessage(msg);
 const ready = init().then(() => {
   if (self.name !== INSPECTOR_WORKER_NAME) wasm.warmUp();
   // postMessage copies every frame at once, so the session may reuse one State (no garbage per frame).
-  const handler = createHandler(wasm as unknown as WasmApi, undefined, undefined, { reuseState: true });
+  const handler = createHandler(wasm, undefined, { reuseState: true });
   post(handler.ready());
   return handler;
 });
