@@ -32,16 +32,23 @@ export function RobotOverlay() {
         {meshes.failed.length > 0 && (
           <div className="robot-warnings" role="status" aria-label="Mesh warnings">
             {meshes.failed.length} mesh{meshes.failed.length === 1 ? '' : 'es'} could not be loaded (shown as red boxes):
-            <ul>{meshes.failed.map((f) => <li key={f}>{f}</li>)}</ul>
+            <ul>{countedLines(meshes.failed).map(([f, n]) => <li key={f}>{n > 1 ? `${f} (×${n})` : f}</li>)}</ul>
           </div>
         )}
         {notices.length > 0 && (
           <div className="robot-warnings notice" role="status" aria-label="Robot notices">
             Loaded with changes:
-            <ul>{notices.map((n) => <li key={n}>{n}</li>)}</ul>
+            <ul>{countedLines(notices).map(([text, n]) => <li key={text}>{n > 1 ? `${text} (×${n})` : text}</li>)}</ul>
           </div>
         )}
       </div>
     </>
   );
+}
+
+/** Each distinct line once, with how often it came (a mesh used by two links fails twice with one message). */
+function countedLines(lines: string[]): [string, number][] {
+  const counts = new Map<string, number>();
+  for (const line of lines) counts.set(line, (counts.get(line) ?? 0) + 1);
+  return [...counts];
 }
