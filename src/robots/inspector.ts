@@ -13,7 +13,7 @@ export function inspectUrdf(urdf: string): Promise<RobotInfo> {
 }
 
 /** The solver's proximity report for `config`'s robot at its start pose (null if a newer check replaced it). */
-export async function startPoseProximity(config: SolverConfig): Promise<SolverState['proximity'] | null> {
+export function startPoseProximity(config: SolverConfig): Promise<SolverState['proximity'] | null> {
   client ??= new SolverClient(takeInspectorWorker);
   return client.measureProximity(config);
 }

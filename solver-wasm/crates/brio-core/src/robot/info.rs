@@ -80,3 +80,19 @@ impl From<&RobotModel> for RobotInfo {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn joint_kinds_serialise_as_lowercase_names() {
+        let model = RobotModel::from_urdf_str(crate::TEST_ARM_URDF).unwrap();
+        let info = serde_json::to_value(RobotInfo::from(&model)).unwrap();
+        let mut kinds: Vec<&str> = info["joints"].as_array().unwrap().iter().map(|j| j["kind"].as_str().unwrap()).collect();
+        kinds.sort_unstable();
+        kinds.dedup();
+        // The test arm has one joint of every kind.
+        assert_eq!(kinds, ["continuous", "fixed", "prismatic", "revolute"]);
+    }
+}
