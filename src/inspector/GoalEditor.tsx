@@ -5,7 +5,7 @@ import type { Goal, Quat, Vec3 } from '../solver/types';
 import { NumberField } from './NumberField';
 import { VectorField } from './VectorField';
 
-/** How a scalar (or size) goal is shown: metres, or radians as degrees. */
+/** How a goal's scalar, range or size numbers are shown: metres, or radians as degrees. */
 export type Unit = { unit: string; scale: number; step: number };
 export const METRES: Unit = { unit: 'm', scale: 1, step: 0.01 };
 export const DEGREES: Unit = { unit: '°', scale: 1 / DEG, step: 1 };
@@ -16,9 +16,9 @@ function RotationField({ label, value, onCommit }: { label: string; value: Quat;
   return <VectorField label={label} axes={RPY} value={quatToEuler(value)} unit="°" scale={1 / DEG} step={1} onCommit={(e) => onCommit(eulerToQuat(e))} />;
 }
 
-type Props = { goal: Goal; scalar: Unit; size: Unit; onCommit: (goal: Goal) => void };
+type Props = { goal: Goal; unit: Unit; onCommit: (goal: Goal) => void };
 
-export function GoalEditor({ goal, scalar, size, onCommit }: Props) {
+export function GoalEditor({ goal, unit, onCommit }: Props) {
   const nonNeg = { min: 0 };
   switch (goal.type) {
     case 'Translation':
@@ -26,9 +26,9 @@ export function GoalEditor({ goal, scalar, size, onCommit }: Props) {
     case 'Rotation':
       return <RotationField label="Rotation" value={goal.value} onCommit={(value) => onCommit({ ...goal, value })} />;
     case 'Scalar':
-      return <NumberField label="Value" value={goal.value} unit={scalar.unit} scale={scalar.scale} step={scalar.step} onCommit={(value) => onCommit({ ...goal, value })} />;
+      return <NumberField label="Value" value={goal.value} unit={unit.unit} scale={unit.scale} step={unit.step} onCommit={(value) => onCommit({ ...goal, value })} />;
     case 'Size':
-      return <VectorField label="Amplitude" value={goal.value} unit={size.unit} scale={size.scale} step={size.step} rule={nonNeg} onCommit={(value: Vec3) => onCommit({ ...goal, value })} />;
+      return <VectorField label="Amplitude" value={goal.value} unit={unit.unit} scale={unit.scale} step={unit.step} rule={nonNeg} onCommit={(value: Vec3) => onCommit({ ...goal, value })} />;
     case 'Ellipse':
       return (
         <>
@@ -47,8 +47,8 @@ export function GoalEditor({ goal, scalar, size, onCommit }: Props) {
     case 'ScalarRange':
       return (
         <>
-          <NumberField label="Centre" value={goal.value} unit={scalar.unit} scale={scalar.scale} step={scalar.step} onCommit={(value) => onCommit({ ...goal, value })} />
-          <NumberField label="Allowed range ±" value={goal.delta} unit={scalar.unit} scale={scalar.scale} step={scalar.step} rule={nonNeg} onCommit={(delta) => onCommit({ ...goal, delta })} />
+          <NumberField label="Centre" value={goal.value} unit={unit.unit} scale={unit.scale} step={unit.step} onCommit={(value) => onCommit({ ...goal, value })} />
+          <NumberField label="Allowed range ±" value={goal.delta} unit={unit.unit} scale={unit.scale} step={unit.step} rule={nonNeg} onCommit={(delta) => onCommit({ ...goal, delta })} />
         </>
       );
   }

@@ -11,7 +11,7 @@ import { ItemOrderButtons } from './ItemOrderButtons';
 import { NamePicker } from './NamePicker';
 import { NumberField } from './NumberField';
 import { TextField } from './TextField';
-import { goalUnits } from './units';
+import { goalUnit } from './units';
 
 type Props = { property: PropertyItem; inferred: number };
 
@@ -23,7 +23,6 @@ export function PropertyFields({ property, inferred }: Props) {
   const params = property.behavior as unknown as Record<string, unknown>;
   const edit = (patch: Parameters<typeof editItem>[1], key?: string) => editItem(property.id, patch, key);
   const setParam = (key: string, value: unknown, coalesce = false) => edit({ behavior: { ...property.behavior, [key]: value } as ObjectiveKind }, coalesce ? key : undefined);
-  const units = goalUnits(property.behavior, info);
   const style = CATEGORY_STYLE[behavior.category];
 
   return (
@@ -48,7 +47,7 @@ export function PropertyFields({ property, inferred }: Props) {
           </label>
         );
       })}
-      {property.goal && <GoalEditor goal={property.goal} scalar={units.scalar} size={units.size} onCommit={(goal) => edit({ goal }, 'goal')} />}
+      {property.goal && <GoalEditor goal={property.goal} unit={goalUnit(property.behavior, info)} onCommit={(goal) => edit({ goal }, 'goal')} />}
       <fieldset className="weight-fields">
         <legend>Weight</legend>
         <p className="hint" aria-label="Inferred weight">Inferred from its place: <strong>{formatWeight(inferred)}</strong></p>

@@ -1,4 +1,6 @@
-// Which unit a property's scalar and size goals are in, from its behaviour and the robot's joints.
+// How a property's Scalar, ScalarRange and Size goal numbers are shown: the unit its catalog
+// record names, a `joint` unit resolved against the robot (metres if prismatic, else degrees).
+import { BEHAVIORS } from '../program/behaviors';
 import type { ObjectiveKind, RobotInfo } from '../solver/types';
 import { DEGREES, METRES, type Unit } from './GoalEditor';
 
@@ -7,9 +9,11 @@ function jointUnit(name: string | undefined, robot: RobotInfo | null): Unit {
   return joint?.kind === 'prismatic' ? METRES : DEGREES;
 }
 
-export function goalUnits(behavior: ObjectiveKind, robot: RobotInfo | null): { scalar: Unit; size: Unit } {
-  const b = behavior as ObjectiveKind & { joint?: string; joint1?: string };
-  const scalar = b.joint !== undefined || b.joint1 !== undefined ? jointUnit(b.joint ?? b.joint1, robot) : METRES;
-  const size = behavior.kind === 'OrientationLiveliness' ? DEGREES : METRES;
-  return { scalar, size };
+export function goalUnit(behavior: ObjectiveKind, robot: RobotInfo | null): Unit {
+  const unit = BEHAVIORS[behavior.kind].goal?.unit ?? 'metres';
+  if (unit === 'joint') {
+    const b = behavior as ObjectiveKind & { joint?: string; joint1?: string };
+    return jointUnit(b.joint ?? b.joint1, robot);
+  }
+  return unit === 'degrees' ? DEGREES : METRES;
 }

@@ -1,13 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { OBJECTIVE_GOAL_TYPES } from '../solver/types';
-import { BEHAVIOR_LIST, CATEGORIES, behaviorsIn, defaultBehavior, defaultGoal, newBehavior } from './behaviors';
+import { BEHAVIOR_LIST, BEHAVIORS, CATEGORIES, behaviorsIn, defaultBehavior, defaultGoal, newBehavior } from './behaviors';
 import { behaviorSchema, goalSchema } from './schema';
 
 describe('behavior catalog', () => {
   it('holds the paper’s 24 properties in six categories, plus the Extend example', () => {
     expect(CATEGORIES).toHaveLength(6);
     expect(BEHAVIOR_LIST.filter((b) => !b.extension)).toHaveLength(24);
-    expect(BEHAVIOR_LIST.map((b) => b.kind).sort()).toEqual(Object.keys(OBJECTIVE_GOAL_TYPES).sort());
+    expect(BEHAVIOR_LIST.map((b) => b.kind)).toEqual(Object.keys(BEHAVIORS));
     expect(behaviorsIn('Liveliness').map((b) => b.label)).toEqual(['Position Liveliness', 'Orientation Liveliness', 'Joint Liveliness', 'Relative Motion Liveliness']);
   });
 
@@ -47,5 +46,15 @@ describe('behavior catalog', () => {
     expect(newBehavior('PositionLiveliness', names).goal).toEqual({ type: 'Size', value: [0.03, 0.03, 0.03] });
     // no solved pose yet: the fixed defaults
     expect(newBehavior('PositionMatch', { links: ['hand'], joints: [] }).goal).toEqual({ type: 'Translation', value: [0.4, 0, 0.5] });
+  });
+
+  it('names the unit and the simulator handle of each goal where they matter', () => {
+    const handles = BEHAVIOR_LIST.filter((b) => b.goal?.gizmo).map((b) => `${b.kind}:${b.goal?.gizmo}`);
+    expect(handles).toEqual(['PositionBounding:ellipse', 'OrientationBounding:rotation', 'JointBounding:jointArc', 'PositionMatch:point', 'OrientationMatch:rotation', 'JointMatch:jointArc', 'CenterOfMass:point']);
+    const units = BEHAVIOR_LIST.filter((b) => b.goal?.unit).map((b) => `${b.kind}:${b.goal?.unit}`);
+    expect(units).toEqual([
+      'JointBounding:joint', 'JointMatch:joint', 'DistanceMatch:metres', 'JointMirroring:joint',
+      'PositionLiveliness:metres', 'OrientationLiveliness:degrees', 'JointLiveliness:joint', 'RelativeMotionLiveliness:metres',
+    ]);
   });
 });

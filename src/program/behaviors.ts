@@ -1,7 +1,6 @@
 // The Behavior Property catalog: every objective kind the solver knows, grouped in the paper's six
 // categories, with what the editor needs to show and edit it. Pure data, no React.
-import type { Goal, GoalType, ObjectiveKind, ObjectiveKindName, Transform } from '../solver/types';
-import { OBJECTIVE_GOAL_TYPES } from '../solver/types';
+import type { Goal, GoalType, ObjectiveKind, ObjectiveKindName, Quat, Transform, Vec3 } from '../solver/types';
 
 export const CATEGORIES = ['Basic', 'Bounding', 'Matching', 'Mirroring', 'Liveliness', 'Force'] as const;
 export type Category = (typeof CATEGORIES)[number];
@@ -23,12 +22,35 @@ export type BehaviorParam =
   | { key: 'frequency'; type: 'frequency'; label: string }
   | { key: 'joints' | 'origin' | 'links'; type: 'flag'; label: string };
 
+/** Where the robot is now: the pose of the property's link and the value of its joint, when known. */
+export type CurrentPose = { link?: Transform | null; joint?: number | null };
+
+type GoalOf<T extends GoalType> = Extract<Goal, { type: T }>;
+
+/** The simulator handles that edit a goal in 3D, by the goal types each can edit. */
+type GizmoFor = { Translation: 'point'; Rotation: 'rotation'; RotationRange: 'rotation'; Ellipse: 'ellipse'; Scalar: 'jointArc'; ScalarRange: 'jointArc'; Size: never };
+export type GizmoKind = GizmoFor[GoalType];
+
+/** The unit of a goal's Scalar, ScalarRange or Size numbers; `joint`: the unit of the property's joint. */
+export type GoalUnit = 'metres' | 'degrees' | 'joint';
+
+/**
+ * What a behaviour's goal is: its type; `start`, the goal a new property starts from; the unit of
+ * its numbers (metres when absent); and the handle that edits it in the simulator (none when the
+ * goal is not a place: an offset, an amplitude, a distance).
+ */
+export type GoalInfo = { [T in GoalType]: { type: T; start: (now: CurrentPose) => GoalOf<T>; unit?: GoalUnit; gizmo?: GizmoFor[T] } }[GoalType];
+
+/** Everything the editor knows of one behaviour: the picker, the inspector and the gizmos read it here. */
 export type BehaviorInfo = {
   kind: ObjectiveKindName;
   category: Category;
   label: string;
   description: string;
   params: BehaviorParam[];
+  /** The goal it takes, or null. */
+  goal: GoalInfo | null;
+  /** `goal.type`, or null. */
   goalType: GoalType | null;
   /** Not one of the paper's 24 (the Extend-level worked example). */
   extension?: boolean;
@@ -51,37 +73,79 @@ const parts: BehaviorParam[] = [
   { key: 'links', type: 'flag', label: 'Links' },
 ];
 
-function b(kind: ObjectiveKindName, category: Category, label: string, description: string, params: BehaviorParam[] = [], extension = false): BehaviorInfo {
-  return { kind, category, label, description, params, goalType: OBJECTIVE_GOAL_TYPES[kind], ...(extension ? { extension } : {}) };
-}
+// Goals that name a place or a value the robot already has start where the link or joint is now,
+// so a new property costs ~0 before any edit; otherwise zero offsets, small amplitudes, a pose in
+// front of the robot.
+const IN_FRONT: Vec3 = [0.4, 0, 0.5];
+const identity = (): Quat => [0, 0, 0, 1];
+const linkPosition = (now: CurrentPose): Vec3 => (now.link ? [...now.link.translation] : [...IN_FRONT]);
+const linkRotation = (now: CurrentPose): Quat => (now.link ? [...now.link.rotation] : identity());
+const jointValue = (now: CurrentPose): number => now.joint ?? 0;
+const scalar = (value: number, unit: GoalUnit): GoalInfo => ({ type: 'Scalar', start: () => ({ type: 'Scalar', value }), unit });
+const size = (amplitude: number, unit: GoalUnit): GoalInfo => ({ type: 'Size', start: () => ({ type: 'Size', value: [amplitude, amplitude, amplitude] }), unit });
+const pointAtLink: GoalInfo = { type: 'Translation', start: (now) => ({ type: 'Translation', value: linkPosition(now) }), gizmo: 'point' };
 
-export const BEHAVIORS: Record<ObjectiveKindName, BehaviorInfo> = {
-  CollisionAvoidance: b('CollisionAvoidance', 'Basic', 'Collision Avoidance', 'Keeps links away from each other and from obstacles'),
-  JointLimits: b('JointLimits', 'Basic', 'Joint Limits', 'Penalises joints near the ends of their range'),
-  JointVelocityMinimization: b('JointVelocityMinimization', 'Basic', 'Joint Velocity Minimization', 'Discourages fast joint motion'),
-  JointAccelerationMinimization: b('JointAccelerationMinimization', 'Basic', 'Joint Acceleration Minimization', 'Discourages sudden changes of joint speed'),
-  JointJerkMinimization: b('JointJerkMinimization', 'Basic', 'Joint Jerk Minimization', 'Discourages jerky joint motion'),
-  OriginVelocityMinimization: b('OriginVelocityMinimization', 'Basic', 'Origin Velocity Minimization', 'Discourages fast motion of the robot base'),
-  OriginAccelerationMinimization: b('OriginAccelerationMinimization', 'Basic', 'Origin Acceleration Minimization', 'Discourages sudden changes of base speed'),
-  OriginJerkMinimization: b('OriginJerkMinimization', 'Basic', 'Origin Jerk Minimization', 'Discourages jerky base motion'),
-  SmoothnessMacro: b('SmoothnessMacro', 'Basic', 'Smoothness Macro', 'Velocity, acceleration and jerk of joints, base and links together', parts),
-  PositionBounding: b('PositionBounding', 'Bounding', 'Position Bounding', 'Keeps a link inside an ellipsoid', [link]),
-  OrientationBounding: b('OrientationBounding', 'Bounding', 'Orientation Bounding', 'Keeps a link within an angle of an orientation', [link]),
-  JointBounding: b('JointBounding', 'Bounding', 'Joint Bounding', 'Keeps a joint within a range around a value', [joint]),
-  PositionMatch: b('PositionMatch', 'Matching', 'Position Match', 'Moves a link to a position', [link]),
-  OrientationMatch: b('OrientationMatch', 'Matching', 'Orientation Match', 'Turns a link to an orientation', [link]),
-  JointMatch: b('JointMatch', 'Matching', 'Joint Match', 'Drives a joint to a value', [joint]),
-  DistanceMatch: b('DistanceMatch', 'Matching', 'Distance Match', 'Holds two links at a distance', linkPair),
-  PositionMirroring: b('PositionMirroring', 'Mirroring', 'Position Mirroring', 'Makes one link follow another at an offset', linkPair),
-  OrientationMirroring: b('OrientationMirroring', 'Mirroring', 'Orientation Mirroring', 'Makes one link turn like another, with an offset', linkPair),
-  JointMirroring: b('JointMirroring', 'Mirroring', 'Joint Mirroring', 'Makes one joint follow another, with an offset', jointPair),
-  PositionLiveliness: b('PositionLiveliness', 'Liveliness', 'Position Liveliness', 'Adds smooth wandering to a link position', [link, frequency]),
-  OrientationLiveliness: b('OrientationLiveliness', 'Liveliness', 'Orientation Liveliness', 'Adds smooth wandering to a link orientation', [link, frequency]),
-  JointLiveliness: b('JointLiveliness', 'Liveliness', 'Joint Liveliness', 'Adds smooth wandering to one joint', [joint, frequency]),
-  RelativeMotionLiveliness: b('RelativeMotionLiveliness', 'Liveliness', 'Relative Motion Liveliness', 'Varies the distance between two links smoothly', [...linkPair, frequency]),
-  Gravity: b('Gravity', 'Force', 'Gravity', 'Pulls a link downwards as if it were heavy', [link]),
-  CenterOfMass: b('CenterOfMass', 'Force', 'Center of Mass', 'Moves the robot’s centre of mass to a point (Extend-level example)', [], true),
+/** A catalog entry as written below (no parameters and no goal when left out). */
+type Entry = Omit<BehaviorInfo, 'kind' | 'goalType' | 'goal' | 'params'> & { params?: BehaviorParam[]; goal?: GoalInfo };
+
+const ENTRIES: Record<ObjectiveKindName, Entry> = {
+  CollisionAvoidance: { category: 'Basic', label: 'Collision Avoidance', description: 'Keeps links away from each other and from obstacles' },
+  JointLimits: { category: 'Basic', label: 'Joint Limits', description: 'Penalises joints near the ends of their range' },
+  JointVelocityMinimization: { category: 'Basic', label: 'Joint Velocity Minimization', description: 'Discourages fast joint motion' },
+  JointAccelerationMinimization: { category: 'Basic', label: 'Joint Acceleration Minimization', description: 'Discourages sudden changes of joint speed' },
+  JointJerkMinimization: { category: 'Basic', label: 'Joint Jerk Minimization', description: 'Discourages jerky joint motion' },
+  OriginVelocityMinimization: { category: 'Basic', label: 'Origin Velocity Minimization', description: 'Discourages fast motion of the robot base' },
+  OriginAccelerationMinimization: { category: 'Basic', label: 'Origin Acceleration Minimization', description: 'Discourages sudden changes of base speed' },
+  OriginJerkMinimization: { category: 'Basic', label: 'Origin Jerk Minimization', description: 'Discourages jerky base motion' },
+  SmoothnessMacro: { category: 'Basic', label: 'Smoothness Macro', description: 'Velocity, acceleration and jerk of joints, base and links together', params: parts },
+  PositionBounding: {
+    category: 'Bounding', label: 'Position Bounding', description: 'Keeps a link inside an ellipsoid', params: [link],
+    goal: { type: 'Ellipse', start: (now) => ({ type: 'Ellipse', translation: linkPosition(now), rotation: identity(), size: [0.2, 0.2, 0.2] }), gizmo: 'ellipse' },
+  },
+  OrientationBounding: {
+    category: 'Bounding', label: 'Orientation Bounding', description: 'Keeps a link within an angle of an orientation', params: [link],
+    goal: { type: 'RotationRange', start: (now) => ({ type: 'RotationRange', rotation: linkRotation(now), delta: 0.5 }), gizmo: 'rotation' },
+  },
+  JointBounding: {
+    category: 'Bounding', label: 'Joint Bounding', description: 'Keeps a joint within a range around a value', params: [joint],
+    goal: { type: 'ScalarRange', start: (now) => ({ type: 'ScalarRange', value: jointValue(now), delta: 0.5 }), unit: 'joint', gizmo: 'jointArc' },
+  },
+  PositionMatch: { category: 'Matching', label: 'Position Match', description: 'Moves a link to a position', params: [link], goal: pointAtLink },
+  OrientationMatch: {
+    category: 'Matching', label: 'Orientation Match', description: 'Turns a link to an orientation', params: [link],
+    goal: { type: 'Rotation', start: (now) => ({ type: 'Rotation', value: linkRotation(now) }), gizmo: 'rotation' },
+  },
+  JointMatch: {
+    category: 'Matching', label: 'Joint Match', description: 'Drives a joint to a value', params: [joint],
+    goal: { type: 'Scalar', start: (now) => ({ type: 'Scalar', value: jointValue(now) }), unit: 'joint', gizmo: 'jointArc' },
+  },
+  DistanceMatch: { category: 'Matching', label: 'Distance Match', description: 'Holds two links at a distance', params: linkPair, goal: scalar(0.2, 'metres') },
+  PositionMirroring: {
+    category: 'Mirroring', label: 'Position Mirroring', description: 'Makes one link follow another at an offset', params: linkPair,
+    goal: { type: 'Translation', start: () => ({ type: 'Translation', value: [0, 0, 0] }) },
+  },
+  OrientationMirroring: {
+    category: 'Mirroring', label: 'Orientation Mirroring', description: 'Makes one link turn like another, with an offset', params: linkPair,
+    goal: { type: 'Rotation', start: () => ({ type: 'Rotation', value: identity() }) },
+  },
+  JointMirroring: { category: 'Mirroring', label: 'Joint Mirroring', description: 'Makes one joint follow another, with an offset', params: jointPair, goal: scalar(0, 'joint') },
+  PositionLiveliness: { category: 'Liveliness', label: 'Position Liveliness', description: 'Adds smooth wandering to a link position', params: [link, frequency], goal: size(0.03, 'metres') },
+  OrientationLiveliness: { category: 'Liveliness', label: 'Orientation Liveliness', description: 'Adds smooth wandering to a link orientation', params: [link, frequency], goal: size(0.1, 'degrees') },
+  JointLiveliness: { category: 'Liveliness', label: 'Joint Liveliness', description: 'Adds smooth wandering to one joint', params: [joint, frequency], goal: scalar(0.1, 'joint') },
+  RelativeMotionLiveliness: {
+    category: 'Liveliness', label: 'Relative Motion Liveliness', description: 'Varies the distance between two links smoothly', params: [...linkPair, frequency], goal: scalar(0.1, 'metres'),
+  },
+  Gravity: { category: 'Force', label: 'Gravity', description: 'Pulls a link downwards as if it were heavy', params: [link] },
+  CenterOfMass: { category: 'Force', label: 'Center of Mass', description: 'Moves the robot’s centre of mass to a point (Extend-level example)', goal: pointAtLink, extension: true },
 };
+
+/** The catalog: one record per objective kind the solver builds (`tests/catalog.test.ts` checks both ways against the real wasm). */
+export const BEHAVIORS = Object.fromEntries(
+  (Object.keys(ENTRIES) as ObjectiveKindName[]).map((kind): [ObjectiveKindName, BehaviorInfo] => {
+    const { params = [], goal = null, ...rest } = ENTRIES[kind];
+    return [kind, { ...rest, kind, params, goal, goalType: goal?.type ?? null }];
+  }),
+) as Record<ObjectiveKindName, BehaviorInfo>;
 
 export const BEHAVIOR_LIST: BehaviorInfo[] = Object.values(BEHAVIORS);
 
@@ -89,41 +153,9 @@ export function behaviorsIn(category: Category): BehaviorInfo[] {
   return BEHAVIOR_LIST.filter((x) => x.category === category);
 }
 
-const IDENTITY: [number, number, number, number] = [0, 0, 0, 1];
-
-/** Where the robot is now: the pose of the property's link and the value of its joint, when known. */
-export type CurrentPose = { link?: Transform | null; joint?: number | null };
-
-/**
- * A goal to start from. Goals that name a place or a value the robot already has (Position and
- * Orientation Match and Bounding, Joint Match and Bounding) start where the link or joint is now,
- * so a new property costs ~0 before any edit; otherwise zero offsets, small amplitudes, a pose in
- * front of the robot.
- */
+/** The goal a new property of `kind` starts from (see `GoalInfo.start`); undefined if it takes none. */
 export function defaultGoal(kind: ObjectiveKindName, now: CurrentPose = {}): Goal | undefined {
-  const at = now.link ?? null;
-  const value = now.joint ?? 0;
-  switch (BEHAVIORS[kind].goalType) {
-    case null:
-      return undefined;
-    case 'Translation':
-      if (kind === 'PositionMirroring') return { type: 'Translation', value: [0, 0, 0] };
-      return { type: 'Translation', value: at ? [...at.translation] : [0.4, 0, 0.5] };
-    case 'Rotation':
-      return { type: 'Rotation', value: kind === 'OrientationMatch' && at ? [...at.rotation] : IDENTITY };
-    case 'Scalar':
-      if (kind === 'DistanceMatch') return { type: 'Scalar', value: 0.2 };
-      if (kind === 'JointLiveliness' || kind === 'RelativeMotionLiveliness') return { type: 'Scalar', value: 0.1 };
-      return { type: 'Scalar', value: kind === 'JointMatch' ? value : 0 };
-    case 'Size':
-      return { type: 'Size', value: kind === 'OrientationLiveliness' ? [0.1, 0.1, 0.1] : [0.03, 0.03, 0.03] };
-    case 'Ellipse':
-      return { type: 'Ellipse', translation: at ? [...at.translation] : [0.4, 0, 0.5], rotation: IDENTITY, size: [0.2, 0.2, 0.2] };
-    case 'RotationRange':
-      return { type: 'RotationRange', rotation: at ? [...at.rotation] : IDENTITY, delta: 0.5 };
-    case 'ScalarRange':
-      return { type: 'ScalarRange', value, delta: 0.5 };
-  }
+  return BEHAVIORS[kind].goal?.start(now);
 }
 
 /** What a new property is filled from: the robot's names, its end effector and, when solved, its pose. */

@@ -1,5 +1,6 @@
 // Over the simulator: the proximity-lines toggle (the collision view toggle is the robot
 // overlay's), adding environment objects, and the gizmo mode and delete for the selected object.
+import { BEHAVIORS } from '../program/behaviors';
 import { findItem } from '../program/itemEdits';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
@@ -12,11 +13,11 @@ const MODES: [GizmoMode, string][] = [['translate', 'Move'], ['rotate', 'Rotate'
 
 export function SceneToolbar() {
   const { showProximity, setShowProximity, selectedShape, selectShape, gizmoMode, setGizmoMode } = useSceneStore();
-  // The gizmo modes matter for an environment object and a bounding region only.
+  // The gizmo modes matter for an environment object and an ellipse goal (a bounding region) only.
   const selection = useSelectionStore((s) => s.selection);
   const program = useProgramStore((s) => s.program);
   const found = selection?.kind === 'item' ? findItem(program, selection.itemId) : undefined;
-  const boundingSelected = found?.item.type === 'property' && found.item.behavior.kind === 'PositionBounding';
+  const boundingSelected = found?.item.type === 'property' && BEHAVIORS[found.item.behavior.kind].goal?.gizmo === 'ellipse';
   const add = (kind: EnvironmentKind) => {
     const store = useProgramStore.getState();
     const { program, name } = addShape(store.program, kind);

@@ -24,7 +24,7 @@ export type ObjectiveSpec = {
 } & ObjectiveKind;
 
 /**
- * Which Behavior Property, with its parameters. Goal types: see `OBJECTIVE_GOAL_TYPES`.
+ * Which Behavior Property, with its parameters. Goal types: see `BEHAVIORS` in `src/program/behaviors.ts`.
  * Link and joint names are resolved when the solver is built (unknown names are errors).
  */
 export type ObjectiveKind =
@@ -62,35 +62,6 @@ export type ObjectiveKind =
   | { kind: 'CenterOfMass' };
 
 export type ObjectiveKindName = ObjectiveKind['kind'];
-
-/** The goal type each objective takes (null: no goal). */
-export const OBJECTIVE_GOAL_TYPES: Record<ObjectiveKindName, GoalType | null> = {
-  CollisionAvoidance: null,
-  JointLimits: null,
-  JointVelocityMinimization: null,
-  JointAccelerationMinimization: null,
-  JointJerkMinimization: null,
-  OriginVelocityMinimization: null,
-  OriginAccelerationMinimization: null,
-  OriginJerkMinimization: null,
-  SmoothnessMacro: null,
-  PositionBounding: 'Ellipse',
-  OrientationBounding: 'RotationRange',
-  JointBounding: 'ScalarRange',
-  PositionMatch: 'Translation',
-  OrientationMatch: 'Rotation',
-  JointMatch: 'Scalar',
-  DistanceMatch: 'Scalar',
-  PositionMirroring: 'Translation',
-  OrientationMirroring: 'Rotation',
-  JointMirroring: 'Scalar',
-  PositionLiveliness: 'Size',
-  OrientationLiveliness: 'Size',
-  JointLiveliness: 'Scalar',
-  RelativeMotionLiveliness: 'Scalar',
-  Gravity: null,
-  CenterOfMass: 'Translation',
-};
 
 /**
  * A collision shape given to the solver: attached to the world (`frame: 'world'`) or to a link

@@ -1,7 +1,8 @@
 //! Turning the solved pose into the [`State`] callers receive.
 
 use crate::objectives::center_of_mass::{center_of_mass, mass_parts};
-use crate::objectives::{EvalContext, WeightedObjective};
+use crate::eval::EvalContext;
+use crate::objectives::WeightedObjective;
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::state::{LinkFrame, NamedValue, ObjectiveCost, State, Transform};
 

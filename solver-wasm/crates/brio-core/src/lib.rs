@@ -12,6 +12,7 @@ mod boundary;
 mod capture;
 mod collision;
 mod error;
+mod eval;
 mod goals;
 mod history;
 pub mod limits;
@@ -28,7 +29,8 @@ pub use collision::{barrier, CollisionPair, CollisionSettings, PairExclusion, Co
 pub use error::SolverError;
 pub use goals::{Goal, GoalType};
 pub use objectives::test_arm_urdf::TEST_ARM_URDF;
-pub use objectives::{EvalContext, Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};
+pub use eval::EvalContext;
+pub use objectives::{Objective, ObjectiveKind, ObjectiveSpec, WeightedObjective};
 pub use robot::{
     add_joint_gradient, add_point_gradient, add_point_gradients, add_rotation_gradient, CollisionGeometry, Joint, JointDrive, JointKind,
     JointInfo, Kinematics, Link, LinkCollision, RobotInfo, RobotModel, ROOT_VARS,

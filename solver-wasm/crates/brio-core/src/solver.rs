@@ -8,10 +8,11 @@ use crate::capture::capture_state;
 use crate::collision::{CollisionWorld, ShapeSpec, ShapeUpdate};
 use crate::error::{finite, non_negative, Num};
 use crate::goals::Goal;
-use crate::objectives::{EvalContext, ObjectiveSpec, WeightedObjective};
+use crate::eval::EvalContext;
+use crate::objectives::{ObjectiveSpec, WeightedObjective};
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::random::{mix, SplitMix64};
-use crate::solve::{at_joint_limit, frame_bounds, total_cost, validate_root_bounds, Escape, Lbfgsb, MinimizeReport, RootBounds, SolveOptions};
+use crate::solve::{at_joint_limit, frame_bounds, validate_root_bounds, Escape, FrameCost, Lbfgsb, MinimizeReport, RootBounds, SolveOptions, SolveOutcome};
 use crate::state::{History, State, NOMINAL_STEP};
 use crate::SolverError;
 
@@ -74,8 +75,6 @@ pub struct Solver {
     /// The goal last applied to each objective (to tell a changed request from a repeated one).
     goals: Vec<Option<Goal>>,
     escape: Escape,
-    /// Seeds the escape restarts.
-    rng: SplitMix64,
     /// Scratch: the next travel point of an escape.
     next: Vec<f64>,
     /// User shapes in the collision world (bounded by `limits::MAX_SHAPES`).
@@ -139,8 +138,7 @@ impl Solver {
             lo: vec![0.0; n],
             hi: vec![0.0; n],
             goals: vec![None; objectives.len()],
-            escape: Escape::new(full_lo, full_hi),
-            rng: SplitMix64::new(mix(options.seed ^ 0xE5CA_9E00_5EED)),
+            escape: Escape::new(full_lo, full_hi, SplitMix64::new(mix(options.seed ^ 0xE5CA_9E00_5EED))),
             next: vec![0.0; n],
             shape_count: config.shapes.len(),
             model,
@@ -232,7 +230,7 @@ impl Solver {
         let mut changed = collision.is_some();
         for (i, goal) in goal_updates {
             changed |= self.goals[i].as_ref() != Some(&goal);
-            self.objectives[i].objective.set_goal(&goal);
+            self.objectives[i].apply_checked_goal(&goal)?;
             self.goals[i] = Some(goal);
         }
         for (i, w) in weight_updates {
@@ -271,16 +269,17 @@ impl Solver {
                 return report;
             }
         }
-        let (model, objectives, history, kin, collision) = (&self.model, &self.objectives, &self.history, &mut self.kin, &self.collision);
-        let mut f = |x: &[f64], grad: &mut [f64]| total_cost(model, objectives, history, collision, kin, time, x, grad);
-        let (iterations, tolerance) = (self.options.max_iterations, self.options.tolerance);
-        let mut report = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, iterations, tolerance, &mut f);
+        let cost = FrameCost { model: &self.model, objectives: &self.objectives, history: &self.history, collision: &self.collision, time };
+        let kin = &mut self.kin;
+        let mut f = |x: &[f64], grad: &mut [f64]| cost.total(kin, x, grad);
+        let options = &self.options;
+        let mut report = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, options.max_iterations, options.tolerance, &mut f);
         // A solve that did (almost) nothing while far from satisfied is stuck at a stationary point.
-        let weights: f64 = objectives.iter().map(|o| o.weight).sum();
+        let weights: f64 = cost.objectives.iter().map(|o| o.weight).sum();
         let stalled = report.iterations <= 1 && report.cost > STALLED_COST * weights;
-        let stuck = !changed && report.converged && (stalled || at_joint_limit(model, &self.x, self.lbfgs.gradient()));
-        let retries = self.options.max_retries;
-        report.iterations += self.escape.after_solve(stuck, &self.x, report.cost, weights, retries, iterations, tolerance, &mut self.rng, &mut f);
+        let stuck = !changed && report.converged && (stalled || at_joint_limit(cost.model, &self.x, self.lbfgs.gradient()));
+        let outcome = SolveOutcome { stuck, x: &self.x, cost: report.cost, weights };
+        report.iterations += self.escape.after_solve(outcome, options, &mut f);
         report
     }
 
@@ -301,7 +300,8 @@ impl Solver {
             return None;
         }
         // `next` is free again: it takes the gradient nobody reads.
-        let cost = total_cost(&self.model, &self.objectives, &self.history, &self.collision, &mut self.kin, time, &self.x, &mut self.next);
+        let frame = FrameCost { model: &self.model, objectives: &self.objectives, history: &self.history, collision: &self.collision, time };
+        let cost = frame.total(&mut self.kin, &self.x, &mut self.next);
         Some(MinimizeReport { cost, iterations: 0, converged: false })
     }
 

@@ -56,6 +56,13 @@ pub fn limits() -> Result<JsValue, JsValue> {
     to_js(&brio_core::limits::LIMITS)
 }
 
+/// The name of every objective kind the solver builds (`"kind"` of an objective spec), for the
+/// check that the app's behaviour catalog has exactly these.
+#[wasm_bindgen(js_name = objectiveKinds)]
+pub fn objective_kinds() -> Result<JsValue, JsValue> {
+    to_js(&brio_core::ObjectiveKind::names())
+}
+
 /// Parses URDF text and describes the robot (links, joints, limits), or throws a typed error.
 #[wasm_bindgen(js_name = inspectUrdf)]
 pub fn inspect_urdf(urdf: &str) -> Result<JsValue, JsValue> {

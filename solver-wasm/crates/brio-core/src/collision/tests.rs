@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::objectives::testing::{check_in, eval_in, random_x, test_arm};
-use crate::objectives::Objective;
+use crate::objectives::AnyObjective;
 use crate::random::SplitMix64;
 use crate::robot::{Kinematics, RobotModel};
 use crate::state::{History, Transform};
@@ -15,7 +15,7 @@ fn world_shape(name: &str, pose: Transform, geometry: ShapeGeometry) -> ShapeSpe
     ShapeSpec { name: name.into(), frame: WORLD_FRAME.into(), pose, geometry }
 }
 
-fn avoidance() -> Box<dyn Objective> {
+fn avoidance() -> Box<dyn AnyObjective> {
     let spec: crate::ObjectiveSpec = serde_json::from_str(r#"{"name":"c","kind":"CollisionAvoidance"}"#).unwrap();
     spec.build(&test_arm(), 0).unwrap().objective
 }

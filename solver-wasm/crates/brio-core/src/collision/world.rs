@@ -14,7 +14,7 @@ use super::pairs::{self_collision_pairs, SelfPairs};
 use super::settings::CollisionSettings;
 use super::shape::{parry_shape, pose_of, urdf_shape, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 use crate::error::closest_names;
-use crate::objectives::EvalContext;
+use crate::eval::EvalContext;
 use crate::robot::{add_point_gradient, Kinematics, RobotModel};
 use crate::state::Proximity;
 use crate::SolverError;

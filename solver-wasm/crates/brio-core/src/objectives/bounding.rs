@@ -4,9 +4,10 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
+use super::goal::{Ellipse, RotationRange, ScalarRange};
 use super::rotation::rotation_error;
-use super::{EvalContext, Objective};
-use crate::goals::{unit_quaternion_unchecked, Goal, GoalType};
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::outside;
 use crate::robot::{add_joint_gradient, add_point_gradient, add_rotation_gradient};
 
@@ -30,6 +31,8 @@ impl PositionBounding {
 }
 
 impl Objective for PositionBounding {
+    type Goal = Ellipse;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some((center, rot, size)) = &self.region else { return 0.0 };
         let p = ctx.kin.link_position(self.link);
@@ -44,15 +47,8 @@ impl Objective for PositionBounding {
         cost
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Ellipse)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Ellipse { translation, rotation, size } = goal {
-            let size = Vector3::from(*size).map(|s| s.max(MIN_SEMI_AXIS));
-            self.region = Some((Vector3::from(*translation), unit_quaternion_unchecked(*rotation), size));
-        }
+    fn set_goal(&mut self, Ellipse { center, rotation, size }: Ellipse) {
+        self.region = Some((center, rotation, size.map(|s| s.max(MIN_SEMI_AXIS))));
     }
 }
 
@@ -71,6 +67,8 @@ impl OrientationBounding {
 }
 
 impl Objective for OrientationBounding {
+    type Goal = RotationRange;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some((center, delta)) = &self.range else { return 0.0 };
         let r = rotation_error(&ctx.kin.link_world[self.link].rotation, center);
@@ -82,14 +80,8 @@ impl Objective for OrientationBounding {
         cost
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::RotationRange)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::RotationRange { rotation, delta } = goal {
-            self.range = Some((unit_quaternion_unchecked(*rotation), *delta));
-        }
+    fn set_goal(&mut self, RotationRange { rotation, delta }: RotationRange) {
+        self.range = Some((rotation, delta));
     }
 }
 
@@ -107,6 +99,8 @@ impl JointBounding {
 }
 
 impl Objective for JointBounding {
+    type Goal = ScalarRange;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some((value, delta)) = self.range else { return 0.0 };
         let e = ctx.kin.joint_values[self.joint] - value;
@@ -115,22 +109,16 @@ impl Objective for JointBounding {
         cost
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::ScalarRange)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::ScalarRange { value, delta } = goal {
-            self.range = Some((*value, *delta));
-        }
+    fn set_goal(&mut self, ScalarRange { value, delta }: ScalarRange) {
+        self.range = Some((value, delta));
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::goals::quaternion_xyzw;
-    use crate::objectives::testing::{assert_gradient_matches_random, cost_at, test_arm};
+    use crate::goals::{quaternion_xyzw, Goal};
+    use crate::objectives::testing::{assert_gradient_matches_random, cost_at, give_goal, test_arm};
     use crate::robot::Kinematics;
 
     fn growing(costs: &[f64]) {
@@ -150,12 +138,12 @@ mod tests {
         let costs: Vec<f64> = [0.0, 0.12, 0.2, 0.3]
             .iter()
             .map(|off| {
-                obj.set_goal(&Goal::Ellipse { translation: (p + Vector3::new(*off, 0.0, 0.0)).into(), rotation: rot, size: [0.1, 0.05, 0.2] });
+                give_goal(&mut obj, Goal::Ellipse { translation: (p + Vector3::new(*off, 0.0, 0.0)).into(), rotation: rot, size: [0.1, 0.05, 0.2] });
                 cost_at(&model, &obj, &x)
             })
             .collect();
         growing(&costs);
-        obj.set_goal(&Goal::Ellipse { translation: [0.1, 0.0, 0.3], rotation: rot, size: [0.1, 0.05, 0.0] });
+        give_goal(&mut obj, Goal::Ellipse { translation: [0.1, 0.0, 0.3], rotation: rot, size: [0.1, 0.05, 0.0] });
         assert_gradient_matches_random(&model, &obj);
     }
 
@@ -170,12 +158,12 @@ mod tests {
             .iter()
             .map(|a| {
                 let c = UnitQuaternion::from_euler_angles(0.0, *a, 0.0) * at;
-                obj.set_goal(&Goal::RotationRange { rotation: quaternion_xyzw(&c), delta: 0.3 });
+                give_goal(&mut obj, Goal::RotationRange { rotation: quaternion_xyzw(&c), delta: 0.3 });
                 cost_at(&model, &obj, &x)
             })
             .collect();
         growing(&costs);
-        obj.set_goal(&Goal::RotationRange { rotation: [0.3, 0.2, 0.1, 0.9], delta: 0.1 });
+        give_goal(&mut obj, Goal::RotationRange { rotation: [0.3, 0.2, 0.1, 0.9], delta: 0.1 });
         assert_gradient_matches_random(&model, &obj);
     }
 
@@ -188,12 +176,12 @@ mod tests {
         let costs: Vec<f64> = [0.0, 0.25, 0.5, 0.9]
             .iter()
             .map(|v| {
-                obj.set_goal(&Goal::ScalarRange { value: *v, delta: 0.2 });
+                give_goal(&mut obj, Goal::ScalarRange { value: *v, delta: 0.2 });
                 cost_at(&model, &obj, &x)
             })
             .collect();
         growing(&costs);
-        obj.set_goal(&Goal::ScalarRange { value: 1.0, delta: 0.05 });
+        give_goal(&mut obj, Goal::ScalarRange { value: 1.0, delta: 0.05 });
         assert_gradient_matches_random(&model, &obj);
     }
 }

@@ -3,15 +3,16 @@
 
 use nalgebra::{Point3, Vector3};
 
-use super::{EvalContext, Objective};
-use crate::goals::{Goal, GoalType};
-use crate::loss::spatial_groove;
-use crate::robot::{add_point_gradient, Kinematics, RobotModel};
+use super::goal::Translation;
+use super::targets::point_target_cost;
+use super::Objective;
+use crate::eval::EvalContext;
+use crate::robot::{Kinematics, RobotModel};
 
 /// With `c = Σ mᵢ pᵢ / Σ mᵢ` over the links' world centres of mass `pᵢ` (from URDF `<inertial>`;
 /// when no link has a mass, every link origin counts equally):
 /// `cost = groove_spatial(‖c − goal‖²)`, Translation goal (m), (0, 0, 0) until set.
-/// Gradient: `∂c/∂x = Σ (mᵢ/M) ∂pᵢ/∂x`, one [`add_point_gradient`] per link.
+/// Gradient: `∂c/∂x = Σ (mᵢ/M) ∂pᵢ/∂x`, through each massive link ([`point_target_cost`]).
 #[derive(Debug)]
 pub struct CenterOfMass {
     /// (link, weight mᵢ/M, centre of mass in the link frame)
@@ -42,27 +43,15 @@ pub(crate) fn center_of_mass(parts: &[(usize, f64, Point3<f64>)], kin: &Kinemati
 }
 
 impl Objective for CenterOfMass {
+    type Goal = Translation;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
-        let e = center_of_mass(&self.parts, ctx.kin) - self.goal;
-        let (cost, slope) = spatial_groove(e.norm_squared());
-        if scale != 0.0 {
-            let f = e * (2.0 * slope);
-            for (link, share, local) in &self.parts {
-                let p = ctx.kin.link_world[*link] * local;
-                add_point_gradient(ctx.model, ctx.kin, *link, &p, &(f * *share), scale, grad);
-            }
-        }
-        cost
+        let points = self.parts.iter().map(|&(link, share, local)| (link, ctx.kin.link_world[link] * local, share));
+        point_target_cost(ctx, points, &self.goal, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Translation)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Translation { value } = goal {
-            self.goal = Vector3::from(*value);
-        }
+    fn set_goal(&mut self, Translation(goal): Translation) {
+        self.goal = goal;
     }
 }
 
@@ -79,11 +68,11 @@ mod tests {
         let c = center_of_mass(&obj.parts, &Kinematics::new(&model));
         // base (2 kg at z 0.05) and upper (1 kg at 0.1 + 0.15): (2·0.05 + 1·0.25) / 3
         assert!((c.z - (2.0 * 0.05 + 0.25) / 3.0).abs() < 1e-12, "{c}");
-        obj.set_goal(&Goal::Translation { value: c.into() });
+        obj.set_goal(Translation(c));
         assert!(cost_at(&model, &obj, &x) < 1e-15);
-        obj.set_goal(&Goal::Translation { value: (c + Vector3::new(0.05, 0.0, 0.0)).into() });
+        obj.set_goal(Translation(c + Vector3::new(0.05, 0.0, 0.0)));
         let c1 = cost_at(&model, &obj, &x);
-        obj.set_goal(&Goal::Translation { value: (c + Vector3::new(0.1, 0.0, 0.0)).into() });
+        obj.set_goal(Translation(c + Vector3::new(0.1, 0.0, 0.0)));
         assert!(cost_at(&model, &obj, &x) > c1 && c1 > 0.0);
         assert_gradient_matches_random(&model, &obj);
     }

@@ -1,6 +1,8 @@
 //! Collision Avoidance: keep links away from each other and from environment shapes.
 
-use super::{EvalContext, Objective};
+use super::goal::NoGoal;
+use super::Objective;
+use crate::eval::EvalContext;
 
 /// `cost = Σ_pairs barrier(d_pair, margin)` over the checked link–link pairs (with the self
 /// margin) and every link–environment pair (with the margin), where `d` is the parry signed
@@ -12,6 +14,12 @@ use super::{EvalContext, Objective};
 pub struct CollisionAvoidance;
 
 impl Objective for CollisionAvoidance {
+    type Goal = NoGoal;
+
+    fn set_goal(&mut self, goal: NoGoal) {
+        match goal {}
+    }
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         ctx.collision.avoidance_cost(ctx, scale, grad)
     }

@@ -2,7 +2,9 @@
 
 use nalgebra::Vector3;
 
-use super::{EvalContext, Objective};
+use super::goal::NoGoal;
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::spatial_groove;
 use crate::robot::add_point_gradient;
 
@@ -26,6 +28,12 @@ impl Gravity {
 }
 
 impl Objective for Gravity {
+    type Goal = NoGoal;
+
+    fn set_goal(&mut self, goal: NoGoal) {
+        match goal {}
+    }
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some(prev) = ctx.history.previous_link_position(0, self.link) else { return 0.0 };
         let dt = ctx.history.step(0);

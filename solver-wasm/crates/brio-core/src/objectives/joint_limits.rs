@@ -1,6 +1,8 @@
 //! Joint Limits: keep actuated joints out of the last part of their range.
 
-use super::{EvalContext, Objective};
+use super::goal::NoGoal;
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::outside;
 use crate::robot::{JointKind, RobotModel, ROOT_VARS};
 
@@ -35,6 +37,12 @@ impl JointLimits {
 }
 
 impl Objective for JointLimits {
+    type Goal = NoGoal;
+
+    fn set_goal(&mut self, goal: NoGoal) {
+        match goal {}
+    }
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let mut cost = 0.0;
         for &(var, mid, half) in &self.limited {

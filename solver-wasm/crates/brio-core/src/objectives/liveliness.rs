@@ -21,12 +21,14 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
+use super::goal::{Scalar, Size};
 use super::rotation::{from_rotation_vector, rotation_error};
-use super::{joint_target_cost, link_distance_cost, EvalContext, Objective};
-use crate::goals::{Goal, GoalType};
+use super::targets::{joint_target_cost, link_distance_cost, link_target_cost};
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::spatial_groove;
 use crate::noise::TimeNoise;
-use crate::robot::{add_point_gradient, add_rotation_gradient, RobotModel};
+use crate::robot::{add_rotation_gradient, RobotModel};
 use crate::state::History;
 
 /// The anchor's time constant, in cycles of the noise.
@@ -104,23 +106,15 @@ impl PositionLiveliness {
 }
 
 impl Objective for PositionLiveliness {
+    type Goal = Size;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some(target) = self.anchor.target else { return 0.0 };
-        let p = ctx.kin.link_position(self.link);
-        let e = p.coords - target;
-        let (cost, slope) = spatial_groove(e.norm_squared());
-        add_point_gradient(ctx.model, ctx.kin, self.link, &p, &(e * (2.0 * slope)), scale, grad);
-        cost
+        link_target_cost(ctx, self.link, &target, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Size)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Size { value } = goal {
-            self.amplitude = Vector3::from(*value);
-        }
+    fn set_goal(&mut self, Size(amplitude): Size) {
+        self.amplitude = amplitude;
     }
 
     fn advance(&mut self, time: f64, _model: &RobotModel, history: &History) {
@@ -149,6 +143,8 @@ impl OrientationLiveliness {
 }
 
 impl Objective for OrientationLiveliness {
+    type Goal = Size;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some(target) = self.target else { return 0.0 };
         let r = rotation_error(&ctx.kin.link_world[self.link].rotation, &target);
@@ -157,14 +153,8 @@ impl Objective for OrientationLiveliness {
         cost
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Size)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Size { value } = goal {
-            self.amplitude = Vector3::from(*value);
-        }
+    fn set_goal(&mut self, Size(amplitude): Size) {
+        self.amplitude = amplitude;
     }
 
     /// As [`Anchor::advance`], on rotations: the previous target turned a fraction β of the way to
@@ -201,19 +191,15 @@ impl JointLiveliness {
 }
 
 impl Objective for JointLiveliness {
+    type Goal = Scalar;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some(target) = self.anchor.target else { return 0.0 };
         joint_target_cost(ctx, self.joint, target, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Scalar)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Scalar { value } = goal {
-            self.amplitude = *value;
-        }
+    fn set_goal(&mut self, Scalar(amplitude): Scalar) {
+        self.amplitude = amplitude;
     }
 
     fn advance(&mut self, time: f64, model: &RobotModel, history: &History) {
@@ -242,19 +228,15 @@ impl RelativeMotionLiveliness {
 }
 
 impl Objective for RelativeMotionLiveliness {
+    type Goal = Scalar;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let Some(target) = self.anchor.target else { return 0.0 };
         link_distance_cost(ctx, self.link1, self.link2, target, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Scalar)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Scalar { value } = goal {
-            self.amplitude = *value;
-        }
+    fn set_goal(&mut self, Scalar(amplitude): Scalar) {
+        self.amplitude = amplitude;
     }
 
     fn advance(&mut self, time: f64, _model: &RobotModel, history: &History) {

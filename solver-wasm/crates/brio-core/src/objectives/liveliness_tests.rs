@@ -4,17 +4,17 @@ use super::*;
 use crate::objectives::testing::{check, cost_with_history, history_of, random_x, test_arm, trailing_history};
 use crate::random::SplitMix64;
 
-fn objectives(model: &RobotModel) -> Vec<Box<dyn Objective>> {
+fn objectives(model: &RobotModel) -> Vec<Box<dyn crate::objectives::AnyObjective>> {
     let (hand, upper) = (model.link_index("hand").unwrap(), model.link_index("upper").unwrap());
     let elbow = model.movable_joint_index("elbow").unwrap();
     let mut p = PositionLiveliness::new(hand, 1.3, 11);
-    p.set_goal(&Goal::Size { value: [0.05, 0.02, 0.03] });
+    p.set_goal(Size(Vector3::new(0.05, 0.02, 0.03)));
     let mut o = OrientationLiveliness::new(hand, 0.8, 12);
-    o.set_goal(&Goal::Size { value: [0.2, 0.1, 0.3] });
+    o.set_goal(Size(Vector3::new(0.2, 0.1, 0.3)));
     let mut j = JointLiveliness::new(elbow, 2.0, 13);
-    j.set_goal(&Goal::Scalar { value: 0.3 });
+    j.set_goal(Scalar(0.3));
     let mut r = RelativeMotionLiveliness::new(hand, upper, 1.0, 14);
-    r.set_goal(&Goal::Scalar { value: 0.05 });
+    r.set_goal(Scalar(0.05));
     vec![Box::new(p), Box::new(o), Box::new(j), Box::new(r)]
 }
 
@@ -61,7 +61,7 @@ fn the_anchor_follows_a_held_value() {
     let model = test_arm();
     let elbow = model.movable_joint_index("elbow").unwrap();
     let mut obj = JointLiveliness::new(elbow, 1.0, 3);
-    obj.set_goal(&Goal::Scalar { value: 0.1 });
+    obj.set_goal(Scalar(0.1));
     let mut x = vec![0.0; model.variable_count()];
     let dt = 1.0 / 60.0;
     let mut frames = vec![x.clone()];

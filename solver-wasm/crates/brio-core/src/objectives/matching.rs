@@ -2,9 +2,11 @@
 
 use nalgebra::UnitQuaternion;
 
+use super::goal::{Rotation, Scalar};
 use super::rotation::rotation_error;
-use super::{joint_target_cost, link_distance_cost, EvalContext, Objective};
-use crate::goals::{unit_quaternion_unchecked, Goal, GoalType};
+use super::targets::{joint_target_cost, link_distance_cost};
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::spatial_groove;
 use crate::robot::add_rotation_gradient;
 
@@ -23,6 +25,8 @@ impl OrientationMatch {
 }
 
 impl Objective for OrientationMatch {
+    type Goal = Rotation;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let r = rotation_error(&ctx.kin.link_world[self.link].rotation, &self.goal);
         let (cost, slope) = spatial_groove(r.norm_squared());
@@ -30,14 +34,8 @@ impl Objective for OrientationMatch {
         cost
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Rotation)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Rotation { value } = goal {
-            self.goal = unit_quaternion_unchecked(*value);
-        }
+    fn set_goal(&mut self, Rotation(goal): Rotation) {
+        self.goal = goal;
     }
 }
 
@@ -56,18 +54,14 @@ impl JointMatch {
 }
 
 impl Objective for JointMatch {
+    type Goal = Scalar;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         joint_target_cost(ctx, self.joint, self.goal, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Scalar)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Scalar { value } = goal {
-            self.goal = *value;
-        }
+    fn set_goal(&mut self, Scalar(goal): Scalar) {
+        self.goal = goal;
     }
 }
 
@@ -87,18 +81,14 @@ impl DistanceMatch {
 }
 
 impl Objective for DistanceMatch {
+    type Goal = Scalar;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         link_distance_cost(ctx, self.link1, self.link2, self.goal, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Scalar)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Scalar { value } = goal {
-            self.goal = *value;
-        }
+    fn set_goal(&mut self, Scalar(goal): Scalar) {
+        self.goal = goal;
     }
 }
 
@@ -124,7 +114,7 @@ mod tests {
             assert!(c > last, "{angle}: {c}");
             last = c;
         }
-        obj.set_goal(&Goal::Rotation { value: [0.1, 0.7, -0.2, 0.5] });
+        obj.set_goal(Rotation(crate::goals::unit_quaternion_unchecked([0.1, 0.7, -0.2, 0.5])));
         assert_gradient_matches_random(&model, &obj);
     }
 
@@ -135,11 +125,11 @@ mod tests {
         let mut obj = JointMatch::new(knuckle);
         let x = vec![0.0; model.variable_count()];
         let q = Kinematics::new(&model).joint_values[knuckle];
-        obj.set_goal(&Goal::Scalar { value: q });
+        obj.set_goal(Scalar(q));
         assert!(cost_at(&model, &obj, &x) < 1e-15);
-        obj.set_goal(&Goal::Scalar { value: q + 0.2 });
+        obj.set_goal(Scalar(q + 0.2));
         let c1 = cost_at(&model, &obj, &x);
-        obj.set_goal(&Goal::Scalar { value: q + 0.4 });
+        obj.set_goal(Scalar(q + 0.4));
         assert!(cost_at(&model, &obj, &x) > c1 && c1 > 0.0);
         assert_gradient_matches_random(&model, &obj);
     }
@@ -152,13 +142,13 @@ mod tests {
         let d = (kin.link_position(a) - kin.link_position(b)).norm();
         let x = vec![0.0; model.variable_count()];
         let mut obj = DistanceMatch::new(a, b);
-        obj.set_goal(&Goal::Scalar { value: d });
+        obj.set_goal(Scalar(d));
         assert!(cost_at(&model, &obj, &x) < 1e-15);
-        obj.set_goal(&Goal::Scalar { value: d + 0.05 });
+        obj.set_goal(Scalar(d + 0.05));
         let c1 = cost_at(&model, &obj, &x);
-        obj.set_goal(&Goal::Scalar { value: d - 0.1 });
+        obj.set_goal(Scalar(d - 0.1));
         assert!(cost_at(&model, &obj, &x) > c1 && c1 > 0.0);
-        obj.set_goal(&Goal::Scalar { value: 0.2 });
+        obj.set_goal(Scalar(0.2));
         assert_gradient_matches_random(&model, &obj);
     }
 }

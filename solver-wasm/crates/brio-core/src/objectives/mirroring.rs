@@ -2,11 +2,13 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 
+use super::goal::{Rotation, Scalar, Translation};
 use super::rotation::rotation_error;
-use super::{EvalContext, Objective};
-use crate::goals::{unit_quaternion_unchecked, Goal, GoalType};
+use super::targets::point_target_cost;
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::{joint_groove, spatial_groove};
-use crate::robot::{add_joint_gradient, add_point_gradient, add_rotation_gradient};
+use crate::robot::{add_joint_gradient, add_rotation_gradient};
 
 /// `cost = groove_spatial(‖p₁ − (p₂ + offset)‖²)`: link1's origin stays at `offset` (Translation
 /// goal, world axes, metres; 0 by default) from link2's.
@@ -24,24 +26,15 @@ impl PositionMirroring {
 }
 
 impl Objective for PositionMirroring {
+    type Goal = Translation;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let (p1, p2) = (ctx.kin.link_position(self.link1), ctx.kin.link_position(self.link2));
-        let e = p1 - p2 - self.offset;
-        let (cost, slope) = spatial_groove(e.norm_squared());
-        let f = e * (2.0 * slope);
-        add_point_gradient(ctx.model, ctx.kin, self.link1, &p1, &f, scale, grad);
-        add_point_gradient(ctx.model, ctx.kin, self.link2, &p2, &-f, scale, grad);
-        cost
+        point_target_cost(ctx, [(self.link1, p1, 1.0), (self.link2, p2, -1.0)].into_iter(), &self.offset, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Translation)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Translation { value } = goal {
-            self.offset = Vector3::from(*value);
-        }
+    fn set_goal(&mut self, Translation(offset): Translation) {
+        self.offset = offset;
     }
 }
 
@@ -61,6 +54,8 @@ impl OrientationMirroring {
 }
 
 impl Objective for OrientationMirroring {
+    type Goal = Rotation;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let w = &ctx.kin.link_world;
         let r = rotation_error(&w[self.link1].rotation, &(w[self.link2].rotation * self.offset));
@@ -72,14 +67,8 @@ impl Objective for OrientationMirroring {
         cost
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Rotation)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Rotation { value } = goal {
-            self.offset = unit_quaternion_unchecked(*value);
-        }
+    fn set_goal(&mut self, Rotation(offset): Rotation) {
+        self.offset = offset;
     }
 }
 
@@ -98,6 +87,8 @@ impl JointMirroring {
 }
 
 impl Objective for JointMirroring {
+    type Goal = Scalar;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let q = &ctx.kin.joint_values;
         let e = q[self.joint1] - q[self.joint2] - self.offset;
@@ -107,21 +98,14 @@ impl Objective for JointMirroring {
         cost
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Scalar)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Scalar { value } = goal {
-            self.offset = *value;
-        }
+    fn set_goal(&mut self, Scalar(offset): Scalar) {
+        self.offset = offset;
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::goals::quaternion_xyzw;
     use crate::objectives::testing::{assert_gradient_matches_random, cost_at, test_arm};
     use crate::robot::Kinematics;
 
@@ -140,7 +124,7 @@ mod tests {
         let x = vec![0.0; model.variable_count()];
         let mut obj = PositionMirroring::new(a, b);
         zero_then_growing(|d| {
-            obj.set_goal(&Goal::Translation { value: (offset + Vector3::new(0.0, d, 0.0)).into() });
+            obj.set_goal(Translation(offset + Vector3::new(0.0, d, 0.0)));
             cost_at(&model, &obj, &x)
         });
         assert_gradient_matches_random(&model, &obj);
@@ -156,10 +140,10 @@ mod tests {
         let mut obj = OrientationMirroring::new(a, b);
         zero_then_growing(|d| {
             let q = offset * UnitQuaternion::from_euler_angles(d, 0.0, 0.0);
-            obj.set_goal(&Goal::Rotation { value: quaternion_xyzw(&q) });
+            obj.set_goal(Rotation(q));
             cost_at(&model, &obj, &x)
         });
-        obj.set_goal(&Goal::Rotation { value: [0.2, -0.3, 0.4, 0.8] });
+        obj.set_goal(Rotation(crate::goals::unit_quaternion_unchecked([0.2, -0.3, 0.4, 0.8])));
         assert_gradient_matches_random(&model, &obj);
     }
 
@@ -171,7 +155,7 @@ mod tests {
         let x = vec![0.0; model.variable_count()];
         let mut obj = JointMirroring::new(a, b);
         zero_then_growing(|d| {
-            obj.set_goal(&Goal::Scalar { value: q[a] - q[b] + d });
+            obj.set_goal(Scalar(q[a] - q[b] + d));
             cost_at(&model, &obj, &x)
         });
         assert_gradient_matches_random(&model, &obj);

@@ -7,6 +7,7 @@
 mod bounding;
 pub(crate) mod center_of_mass;
 mod collision_avoidance;
+pub mod goal;
 mod gravity;
 mod joint_limits;
 mod liveliness;
@@ -18,6 +19,7 @@ mod rotation;
 mod smoothness_macro;
 mod spec;
 mod stencil;
+mod targets;
 
 pub(crate) mod test_arm_urdf;
 #[cfg(test)]
@@ -25,70 +27,61 @@ pub(crate) mod testing;
 
 pub use spec::{ObjectiveKind, ObjectiveSpec};
 
-use crate::collision::CollisionWorld;
+use crate::eval::EvalContext;
 use crate::goals::{Goal, GoalType};
-use crate::robot::{Kinematics, RobotModel};
+use crate::robot::RobotModel;
 use crate::state::History;
 use crate::SolverError;
+use goal::{typed_goal, GoalValue, WrongGoal};
 
-/// Everything an objective may read during one evaluation. Forward kinematics is computed once
-/// per evaluation, before any objective runs.
-#[derive(Debug, Clone, Copy)]
-pub struct EvalContext<'a> {
-    pub model: &'a RobotModel,
-    pub kin: &'a Kinematics,
-    /// The variable vector being evaluated: `[x, y, z, roll, pitch, yaw, joints…]`.
-    pub x: &'a [f64],
-    /// Previously solved frames, newest first, with the real time steps between them.
-    pub history: &'a History,
-    /// Time of the frame being solved, seconds.
-    pub time: f64,
-    /// Collision bodies and checked pairs (read by Collision Avoidance).
-    pub collision: &'a CollisionWorld,
-}
-
-/// `groove_joint(e²)` with `e = q_joint − target` (the target held fixed), adding
-/// `scale · ∂cost/∂x` through the joint's drive. Shared by Joint Match and Joint Liveliness.
-pub(crate) fn joint_target_cost(ctx: &EvalContext<'_>, joint: usize, target: f64, scale: f64, grad: &mut [f64]) -> f64 {
-    let e = ctx.kin.joint_values[joint] - target;
-    let (cost, slope) = crate::loss::joint_groove(e * e);
-    crate::robot::add_joint_gradient(ctx.model, joint, 2.0 * e * slope, scale, grad);
-    cost
-}
-
-/// `groove_spatial((d − target)²)` with `d = ‖p₁ − p₂‖` the distance between two link origins
-/// (the target held fixed), adding its gradient through both links. Shared by Distance Match and
-/// Relative Motion Liveliness.
-pub(crate) fn link_distance_cost(ctx: &EvalContext<'_>, link1: usize, link2: usize, target: f64, scale: f64, grad: &mut [f64]) -> f64 {
-    let (p1, p2) = (ctx.kin.link_position(link1), ctx.kin.link_position(link2));
-    let diff = p1 - p2;
-    let d = diff.norm();
-    let e = d - target;
-    let (cost, slope) = crate::loss::spatial_groove(e * e);
-    if d > 1e-12 {
-        let f = diff * (2.0 * e * slope / d);
-        crate::robot::add_point_gradient(ctx.model, ctx.kin, link1, &p1, &f, scale, grad);
-        crate::robot::add_point_gradient(ctx.model, ctx.kin, link2, &p2, &-f, scale, grad);
-    }
-    cost
-}
-
-/// One Behavior Property's cost function.
+/// One Behavior Property's cost function, as each objective file writes it.
 pub trait Objective: std::fmt::Debug + Send {
+    /// The goal it takes: one of the types in [`goal`] (e.g. [`goal::Translation`]), or
+    /// [`goal::NoGoal`].
+    type Goal: GoalValue;
+
     /// Returns the unweighted cost at `ctx` and adds `scale · ∂cost/∂x` into `grad`.
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64;
 
-    /// The goal type this objective takes, or `None` if it takes no goal.
-    fn goal_type(&self) -> Option<GoalType> {
-        None
-    }
-
-    /// Replaces the goal. Called only with a validated goal of type [`Objective::goal_type`].
-    fn set_goal(&mut self, _goal: &Goal) {}
+    /// Replaces the goal with a validated one.
+    fn set_goal(&mut self, goal: Self::Goal);
 
     /// Called once per solve before optimisation, with the frame's time and the solved frames
     /// before it (for time-driven goals and state kept from frame to frame).
     fn advance(&mut self, _time: f64, _model: &RobotModel, _history: &History) {}
+}
+
+/// An [`Objective`] whatever its goal type, as the solver holds it: goals arrive as [`Goal`]s and
+/// are read as the objective's own type by [`typed_goal`].
+pub trait AnyObjective: std::fmt::Debug + Send {
+    fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64;
+
+    /// The goal type the objective takes, or `None` if it takes no goal.
+    fn goal_type(&self) -> Option<GoalType>;
+
+    /// Replaces the goal; a goal of another type is refused and changes nothing.
+    fn apply_goal(&mut self, goal: &Goal) -> Result<(), WrongGoal>;
+
+    fn advance(&mut self, time: f64, model: &RobotModel, history: &History);
+}
+
+impl<O: Objective> AnyObjective for O {
+    fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
+        Objective::evaluate(self, ctx, scale, grad)
+    }
+
+    fn goal_type(&self) -> Option<GoalType> {
+        O::Goal::TYPE
+    }
+
+    fn apply_goal(&mut self, goal: &Goal) -> Result<(), WrongGoal> {
+        self.set_goal(typed_goal(goal)?);
+        Ok(())
+    }
+
+    fn advance(&mut self, time: f64, model: &RobotModel, history: &History) {
+        Objective::advance(self, time, model, history)
+    }
 }
 
 /// An objective with its name and weight, as the solver holds it.
@@ -96,7 +89,7 @@ pub trait Objective: std::fmt::Debug + Send {
 pub struct WeightedObjective {
     pub name: String,
     pub weight: f64,
-    pub objective: Box<dyn Objective>,
+    pub objective: Box<dyn AnyObjective>,
 }
 
 impl WeightedObjective {
@@ -106,18 +99,27 @@ impl WeightedObjective {
         let goal = goal.validated(&format!("goal of '{}'", self.name))?;
         match self.objective.goal_type() {
             Some(t) if t == goal.goal_type() => Ok(goal),
-            expected => Err(SolverError::WrongGoalType {
-                objective: self.name.clone(),
-                expected: expected.map_or("no", GoalType::name).to_string(),
-                got: goal.goal_type().name().to_string(),
-            }),
+            expected => Err(self.wrong_goal(WrongGoal { expected, got: goal.goal_type() })),
         }
     }
 
-    /// Validates `goal` for this objective and applies it.
+    /// Validates `goal` for this objective and applies it; on error nothing changes.
     pub fn try_set_goal(&mut self, goal: &Goal) -> Result<(), SolverError> {
         let goal = self.check_goal(goal)?;
-        self.objective.set_goal(&goal);
-        Ok(())
+        self.apply_checked_goal(&goal)
+    }
+
+    /// Applies a goal that [`WeightedObjective::check_goal`] returned. (Its type was checked, so
+    /// the error cannot happen; it is still reported, never ignored.)
+    pub fn apply_checked_goal(&mut self, goal: &Goal) -> Result<(), SolverError> {
+        self.objective.apply_goal(goal).map_err(|wrong| self.wrong_goal(wrong))
+    }
+
+    fn wrong_goal(&self, wrong: WrongGoal) -> SolverError {
+        SolverError::WrongGoalType {
+            objective: self.name.clone(),
+            expected: wrong.expected.map_or("no", GoalType::name).to_string(),
+            got: wrong.got.name().to_string(),
+        }
     }
 }

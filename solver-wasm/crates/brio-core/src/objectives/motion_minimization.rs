@@ -4,7 +4,9 @@
 use std::ops::Range;
 
 use super::stencil::Stencil;
-use super::{EvalContext, Objective};
+use super::goal::NoGoal;
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::joint_groove;
 use crate::robot::{RobotModel, ROOT_VARS};
 
@@ -58,6 +60,12 @@ pub(crate) fn variable_motion_cost(
 }
 
 impl Objective for MotionMinimization {
+    type Goal = NoGoal;
+
+    fn set_goal(&mut self, goal: NoGoal) {
+        match goal {}
+    }
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         match Stencil::new(self.order as usize, ctx.history) {
             Some(stencil) => variable_motion_cost(ctx, self.vars.clone(), &stencil, scale, grad),

@@ -2,10 +2,10 @@
 
 use nalgebra::Vector3;
 
-use super::{EvalContext, Objective};
-use crate::goals::{Goal, GoalType};
-use crate::loss::spatial_groove;
-use crate::robot::add_point_gradient;
+use super::goal::Translation;
+use super::targets::link_target_cost;
+use super::Objective;
+use crate::eval::EvalContext;
 
 /// `cost = groove(‖p_link − goal‖²)` with the spatial groove ([`crate::loss::spatial_groove`]).
 /// Goal: Translation (metres, base frame). Without a goal it holds the origin at (0, 0, 0).
@@ -22,22 +22,14 @@ impl PositionMatch {
 }
 
 impl Objective for PositionMatch {
+    type Goal = Translation;
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
-        let p = ctx.kin.link_position(self.link);
-        let diff = p.coords - self.goal;
-        let (cost, slope) = spatial_groove(diff.norm_squared());
-        add_point_gradient(ctx.model, ctx.kin, self.link, &p, &(diff * (2.0 * slope)), scale, grad);
-        cost
+        link_target_cost(ctx, self.link, &self.goal, scale, grad)
     }
 
-    fn goal_type(&self) -> Option<GoalType> {
-        Some(GoalType::Translation)
-    }
-
-    fn set_goal(&mut self, goal: &Goal) {
-        if let Goal::Translation { value } = goal {
-            self.goal = Vector3::from(*value);
-        }
+    fn set_goal(&mut self, Translation(goal): Translation) {
+        self.goal = goal;
     }
 }
 
@@ -53,7 +45,7 @@ mod tests {
         let x = vec![0.0; model.variable_count()];
         let kin = crate::robot::Kinematics::new(&model);
         let mut obj = PositionMatch::new(tip);
-        obj.set_goal(&Goal::Translation { value: kin.link_position(tip).coords.into() });
+        obj.set_goal(Translation(kin.link_position(tip).coords));
         assert!(cost_at(&model, &obj, &x) < 1e-12);
         let mut far = obj;
         far.goal += Vector3::new(0.1, 0.0, 0.0);
@@ -66,7 +58,7 @@ mod tests {
     fn analytic_gradient_matches_finite_differences() {
         let model = test_arm();
         let mut obj = PositionMatch::new(model.link_index("tip").unwrap());
-        obj.set_goal(&Goal::Translation { value: [0.3, -0.2, 0.4] });
+        obj.set_goal(Translation(Vector3::new(0.3, -0.2, 0.4)));
         assert_gradient_matches(&model, &obj);
     }
 }

@@ -7,7 +7,9 @@ use nalgebra::Vector3;
 
 use super::motion_minimization::variable_motion_cost;
 use super::stencil::Stencil;
-use super::{EvalContext, Objective};
+use super::goal::NoGoal;
+use super::Objective;
+use crate::eval::EvalContext;
 use crate::loss::spatial_groove;
 use crate::robot::{add_point_gradients, RobotModel, ROOT_VARS};
 
@@ -113,6 +115,12 @@ impl SmoothnessMacro {
 }
 
 impl Objective for SmoothnessMacro {
+    type Goal = NoGoal;
+
+    fn set_goal(&mut self, goal: NoGoal) {
+        match goal {}
+    }
+
     fn evaluate(&self, ctx: &EvalContext<'_>, scale: f64, grad: &mut [f64]) -> f64 {
         let stencils = Stencil::all(ctx.history);
         let mut cost = 0.0;

@@ -9,7 +9,7 @@ use super::gravity::Gravity;
 use super::joint_limits::JointLimits;
 use super::position_match::PositionMatch;
 use super::smoothness_macro::{SmoothnessMacro, SmoothnessParts};
-use super::{Objective, WeightedObjective};
+use super::{AnyObjective, WeightedObjective};
 use crate::error::{finite, non_negative, Num};
 use crate::goals::Goal;
 use crate::limits::MAX_FREQUENCY;
@@ -119,7 +119,7 @@ fn frequency(name: &str, f: f64) -> Result<f64, SolverError> {
 
 impl ObjectiveKind {
     /// Builds the objective; `name` names it in errors, `seed` seeds its noise (if any).
-    fn build(&self, model: &RobotModel, name: &str, seed: u64) -> Result<Box<dyn Objective>, SolverError> {
+    fn build(&self, model: &RobotModel, name: &str, seed: u64) -> Result<Box<dyn AnyObjective>, SolverError> {
         use super::bounding::*;
         use super::liveliness::*;
         use super::matching::*;
@@ -164,6 +164,42 @@ impl ObjectiveKind {
     }
 }
 
+impl ObjectiveKind {
+    /// Every kind's name as JSON spells it (`"kind": "<name>"`), read from the deserializer itself
+    /// so that the list cannot drift from the enum: it asks for a kind nobody has, and serde's
+    /// "unknown variant" report carries every accepted name. The app's behaviour catalog is
+    /// checked against this list (`objectiveKinds()` in wasm).
+    pub fn names() -> &'static [&'static str] {
+        let ask = serde::de::value::MapDeserializer::<_, VariantNames>::new(std::iter::once(("kind", "")));
+        match ObjectiveKind::deserialize(ask) {
+            Err(VariantNames(Some(names))) => names,
+            _ => &[],
+        }
+    }
+}
+
+/// The error type of [`ObjectiveKind::names`]'s question: keeps the list of accepted variants.
+#[derive(Debug)]
+struct VariantNames(Option<&'static [&'static str]>);
+
+impl std::fmt::Display for VariantNames {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "objective kinds: {:?}", self.0)
+    }
+}
+
+impl std::error::Error for VariantNames {}
+
+impl serde::de::Error for VariantNames {
+    fn custom<T: std::fmt::Display>(_: T) -> Self {
+        VariantNames(None)
+    }
+
+    fn unknown_variant(_: &str, expected: &'static [&'static str]) -> Self {
+        VariantNames(Some(expected))
+    }
+}
+
 impl ObjectiveSpec {
     /// Resolves names against `model`, checks the weight and applies the initial goal. `seed` is
     /// the solver seed; each objective's noise seed mixes it with the objective's name.
@@ -177,5 +213,24 @@ impl ObjectiveSpec {
             built.try_set_goal(goal)?;
         }
         Ok(built)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_lists_every_kind_the_deserializer_accepts() {
+        let names = ObjectiveKind::names();
+        assert_eq!(names.len(), 25, "{names:?}");
+        assert!(names.contains(&"CenterOfMass") && names.contains(&"PositionMatch"), "{names:?}");
+        for name in names {
+            // Each is a known variant: parsing fails, if at all, on a missing parameter.
+            let parsed = serde_json::from_str::<ObjectiveKind>(&format!(r#"{{"kind":"{name}"}}"#));
+            if let Err(e) = parsed {
+                assert!(e.to_string().starts_with("missing field"), "{name}: {e}");
+            }
+        }
     }
 }

@@ -1,8 +1,10 @@
 //! Test helpers: a small arm with every joint type, histories with link positions, and the
 //! finite-difference gradient checker. Finite differences are used only here, never by the solver.
 
-use super::{EvalContext, Objective};
+use super::AnyObjective;
 use crate::collision::CollisionWorld;
+use crate::eval::EvalContext;
+use crate::goals::Goal;
 use crate::random::SplitMix64;
 use crate::robot::{Kinematics, RobotModel};
 use crate::state::History;
@@ -50,27 +52,27 @@ pub(crate) fn trailing_history(model: &RobotModel, x: &[f64]) -> History {
     history_of(model, &frames, 1.0 / 60.0)
 }
 
-pub(crate) fn cost_with_history(model: &RobotModel, obj: &dyn Objective, x: &[f64], frames: &[Vec<f64>], dt: f64) -> f64 {
+pub(crate) fn cost_with_history(model: &RobotModel, obj: &dyn AnyObjective, x: &[f64], frames: &[Vec<f64>], dt: f64) -> f64 {
     eval(model, obj, x, &history_of(model, frames, dt), &mut vec![0.0; x.len()])
 }
 
-pub(crate) fn cost_at(model: &RobotModel, obj: &dyn Objective, x: &[f64]) -> f64 {
+pub(crate) fn cost_at(model: &RobotModel, obj: &dyn AnyObjective, x: &[f64]) -> f64 {
     eval(model, obj, x, &History::default(), &mut vec![0.0; x.len()])
 }
 
-pub(crate) fn eval_in(model: &RobotModel, world: &CollisionWorld, obj: &dyn Objective, x: &[f64], history: &History, time: f64, grad: &mut [f64]) -> f64 {
+pub(crate) fn eval_in(model: &RobotModel, world: &CollisionWorld, obj: &dyn AnyObjective, x: &[f64], history: &History, time: f64, grad: &mut [f64]) -> f64 {
     let mut kin = Kinematics::new(model);
     kin.update(model, x);
     let ctx = EvalContext { model, kin: &kin, x, history, time, collision: world };
     obj.evaluate(&ctx, 1.0, grad)
 }
 
-pub(crate) fn eval(model: &RobotModel, obj: &dyn Objective, x: &[f64], history: &History, grad: &mut [f64]) -> f64 {
+pub(crate) fn eval(model: &RobotModel, obj: &dyn AnyObjective, x: &[f64], history: &History, grad: &mut [f64]) -> f64 {
     eval_in(model, &CollisionWorld::empty(), obj, x, history, 0.7, grad)
 }
 
 /// Asserts the analytic gradient equals central finite differences (relative error < 1e-5).
-pub(crate) fn check_in(model: &RobotModel, world: &CollisionWorld, obj: &dyn Objective, x: &[f64], history: &History) {
+pub(crate) fn check_in(model: &RobotModel, world: &CollisionWorld, obj: &dyn AnyObjective, x: &[f64], history: &History) {
     let mut analytic = vec![0.0; x.len()];
     eval_in(model, world, obj, x, history, 0.7, &mut analytic);
     for i in 0..x.len() {
@@ -85,24 +87,29 @@ pub(crate) fn check_in(model: &RobotModel, world: &CollisionWorld, obj: &dyn Obj
     }
 }
 
-pub(crate) fn check(model: &RobotModel, obj: &dyn Objective, x: &[f64], history: &History) {
+pub(crate) fn check(model: &RobotModel, obj: &dyn AnyObjective, x: &[f64], history: &History) {
     check_in(model, &CollisionWorld::empty(), obj, x, history)
 }
 
 /// Asserts the analytic gradient equals central finite differences at [`sample_x`].
-pub(crate) fn assert_gradient_matches(model: &RobotModel, obj: &dyn Objective) {
+pub(crate) fn assert_gradient_matches(model: &RobotModel, obj: &dyn AnyObjective) {
     check(model, obj, &sample_x(model), &History::default());
 }
 
-pub(crate) fn assert_gradient_matches_at(model: &RobotModel, obj: &dyn Objective, x: &[f64]) {
+pub(crate) fn assert_gradient_matches_at(model: &RobotModel, obj: &dyn AnyObjective, x: &[f64]) {
     check(model, obj, x, &History::default());
 }
 
 /// As [`assert_gradient_matches`] at five seeded random states, each with three previous frames.
-pub(crate) fn assert_gradient_matches_random(model: &RobotModel, obj: &dyn Objective) {
+pub(crate) fn assert_gradient_matches_random(model: &RobotModel, obj: &dyn AnyObjective) {
     let mut rng = SplitMix64::new(42);
     for _ in 0..5 {
         let x = random_x(model, &mut rng);
         check(model, obj, &x, &trailing_history(model, &x));
     }
+}
+
+/// Gives `obj` a goal as callers send it, through the solver's own conversion.
+pub(crate) fn give_goal(obj: &mut dyn AnyObjective, goal: Goal) {
+    obj.apply_goal(&goal).expect("a goal of the objective's type");
 }

@@ -19,12 +19,25 @@
 //! regular solve continues from the target.
 
 use super::lbfgsb::Lbfgsb;
+use super::options::SolveOptions;
 use crate::random::SplitMix64;
 
 /// A restart result must cost less than this fraction of the current cost to be travelled to.
 pub(crate) const BETTER: f64 = 0.5;
 /// ... and be lower by at least this fraction of the sum of the weights.
 pub(crate) const MIN_GAIN: f64 = 1e-5;
+
+/// How a frame's regular solve ended, which decides whether it searches.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SolveOutcome<'a> {
+    /// Converged on an unchanged request, and pressed on a joint limit or stalled.
+    pub stuck: bool,
+    /// Where the solve ended.
+    pub x: &'a [f64],
+    pub cost: f64,
+    /// The sum of the objectives' weights.
+    pub weights: f64,
+}
 
 /// The state of the escape strategy, owned by the solver.
 #[derive(Debug, Clone)]
@@ -38,12 +51,14 @@ pub(crate) struct Escape {
     hi: Vec<f64>,
     lbfgs: Lbfgsb,
     trial: Vec<f64>,
+    /// Draws the restarts.
+    rng: SplitMix64,
 }
 
 impl Escape {
-    pub fn new(lo: Vec<f64>, hi: Vec<f64>) -> Escape {
+    pub fn new(lo: Vec<f64>, hi: Vec<f64>, rng: SplitMix64) -> Escape {
         let n = lo.len();
-        Escape { streak: 0, target: None, lo, hi, lbfgs: Lbfgsb::new(n), trial: vec![0.0; n] }
+        Escape { streak: 0, target: None, lo, hi, lbfgs: Lbfgsb::new(n), trial: vec![0.0; n], rng }
     }
 
     /// The request changed: forget the streak and any escape under way.
@@ -81,42 +96,31 @@ impl Escape {
     }
 
     /// Records the outcome of a frame's regular solve; when it is stuck and the backoff allows,
-    /// runs the seeded restarts and, if one is clearly better, starts an escape to it.
-    /// `f(x, grad)` is the frame's cost, `weights` the sum of the objectives' weights.
-    #[allow(clippy::too_many_arguments)]
-    pub fn after_solve(
-        &mut self,
-        stuck: bool,
-        x: &[f64],
-        cost: f64,
-        weights: f64,
-        retries: usize,
-        max_iterations: usize,
-        tolerance: f64,
-        rng: &mut SplitMix64,
-        mut f: impl FnMut(&[f64], &mut [f64]) -> f64,
-    ) -> usize {
+    /// runs `options.max_retries` seeded restarts (each at most `options.max_iterations`) and, if
+    /// one is clearly better, starts an escape to it. `f(x, grad)` is the frame's cost.
+    pub fn after_solve(&mut self, outcome: SolveOutcome<'_>, options: &SolveOptions, mut f: impl FnMut(&[f64], &mut [f64]) -> f64) -> usize {
+        let SolveOutcome { stuck, x, cost, weights } = outcome;
         if !stuck {
             self.streak = 0;
             return 0;
         }
         self.streak += 1;
-        if retries == 0 || !self.streak.is_power_of_two() {
+        if options.max_retries == 0 || !self.streak.is_power_of_two() {
             return 0;
         }
         let mut iterations = 0;
         let mut best: Option<(f64, Vec<f64>)> = None;
-        for _ in 0..retries {
+        for _ in 0..options.max_retries {
             for v in 0..x.len() {
                 let (lo, hi) = (self.lo[v], self.hi[v]);
                 self.trial[v] = if lo.is_finite() && hi.is_finite() {
-                    rng.range(lo, hi)
+                    self.rng.range(lo, hi)
                 } else {
-                    x[v] + rng.range(-std::f64::consts::PI, std::f64::consts::PI)
+                    x[v] + self.rng.range(-std::f64::consts::PI, std::f64::consts::PI)
                 };
             }
             self.lbfgs.forget();
-            let report = self.lbfgs.minimize(&mut self.trial, &self.lo, &self.hi, max_iterations, tolerance, &mut f);
+            let report = self.lbfgs.minimize(&mut self.trial, &self.lo, &self.hi, options.max_iterations, options.tolerance, &mut f);
             iterations += report.iterations;
             let clearly_better = report.cost < BETTER * cost && cost - report.cost >= MIN_GAIN * weights;
             if clearly_better && best.as_ref().is_none_or(|(c, _)| report.cost < *c) {
@@ -135,9 +139,17 @@ impl Escape {
 mod tests {
     use super::*;
 
+    fn options(max_retries: usize, max_iterations: usize) -> SolveOptions {
+        SolveOptions { max_retries, max_iterations, tolerance: 1e-9, ..SolveOptions::default() }
+    }
+
+    fn stuck_at(x: &[f64], cost: f64) -> SolveOutcome<'_> {
+        SolveOutcome { stuck: true, x, cost, weights: 1.0 }
+    }
+
     #[test]
     fn travel_moves_every_joint_in_step_and_within_the_bounds() {
-        let mut e = Escape::new(vec![-10.0; 2], vec![10.0; 2]);
+        let mut e = Escape::new(vec![-10.0; 2], vec![10.0; 2], SplitMix64::new(0));
         e.target = Some(vec![2.0, -1.0]);
         let mut next = [0.0; 2];
         // Joint 0 may move 0.5 this frame, joint 1 may move 1: both go a quarter of the way.
@@ -150,12 +162,11 @@ mod tests {
 
     #[test]
     fn searches_back_off_while_stuck() {
-        let mut e = Escape::new(vec![-1.0], vec![1.0]);
-        let mut rng = SplitMix64::new(1);
+        let mut e = Escape::new(vec![-1.0], vec![1.0], SplitMix64::new(1));
         let mut searched = Vec::new();
         for frame in 1..=20 {
             // A cost whose minimum is already where we are: no search finds anything better.
-            let it = e.after_solve(true, &[0.0], 0.0, 1.0, 1, 10, 1e-9, &mut rng, |x, g| {
+            let it = e.after_solve(stuck_at(&[0.0], 0.0), &options(1, 10), |x, g| {
                 g[0] = 2.0 * x[0];
                 x[0] * x[0]
             });
@@ -169,8 +180,7 @@ mod tests {
 
     #[test]
     fn a_clearly_better_restart_becomes_the_target() {
-        let mut e = Escape::new(vec![-3.0], vec![3.0]);
-        let mut rng = SplitMix64::new(7);
+        let mut e = Escape::new(vec![-3.0], vec![3.0], SplitMix64::new(7));
         // Two wells: a shallow one at −1 (cost 1) where we are, a deep one at +2 (cost 0).
         let f = |x: &[f64], g: &mut [f64]| {
             let (a, b) = ((x[0] + 1.0).powi(2) + 1.0, (x[0] - 2.0).powi(2));
@@ -182,7 +192,7 @@ mod tests {
                 b
             }
         };
-        e.after_solve(true, &[-1.0], 1.0, 1.0, 8, 50, 1e-9, &mut rng, f);
+        e.after_solve(stuck_at(&[-1.0], 1.0), &options(8, 50), f);
         let target = e.target.clone().expect("a target");
         assert!((target[0] - 2.0).abs() < 1e-4, "{target:?}");
     }

@@ -7,8 +7,8 @@ mod options;
 mod total;
 
 pub(crate) use bounds::frame_bounds;
-pub(crate) use escape::Escape;
+pub(crate) use escape::{Escape, SolveOutcome};
 pub use lbfgsb::{Lbfgsb, MinimizeReport};
 pub(crate) use options::validate_root_bounds;
-pub(crate) use total::{at_joint_limit, total_cost};
+pub(crate) use total::{at_joint_limit, FrameCost};
 pub use options::{RootBound, RootBounds, SolveOptions};
