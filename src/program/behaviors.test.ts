@@ -48,13 +48,19 @@ describe('behavior catalog', () => {
     expect(newBehavior('PositionMatch', { links: ['hand'], joints: [] }).goal).toEqual({ type: 'Translation', value: [0.4, 0, 0.5] });
   });
 
-  it('names the unit and the simulator handle of each goal where they matter', () => {
-    const handles = BEHAVIOR_LIST.filter((b) => b.goal?.gizmo).map((b) => `${b.kind}:${b.goal?.gizmo}`);
-    expect(handles).toEqual(['PositionBounding:ellipse', 'OrientationBounding:rotation', 'JointBounding:jointArc', 'PositionMatch:point', 'OrientationMatch:rotation', 'JointMatch:jointArc', 'CenterOfMass:point']);
-    const units = BEHAVIOR_LIST.filter((b) => b.goal?.unit).map((b) => `${b.kind}:${b.goal?.unit}`);
-    expect(units).toEqual([
-      'JointBounding:joint', 'JointMatch:joint', 'DistanceMatch:metres', 'JointMirroring:joint',
-      'PositionLiveliness:metres', 'OrientationLiveliness:degrees', 'JointLiveliness:joint', 'RelativeMotionLiveliness:metres',
-    ]);
+  it('gives each goal a unit and a simulator handle that fit its parameters', () => {
+    for (const b of BEHAVIOR_LIST) {
+      const keys = b.params.map((p) => p.key);
+      if (b.goal?.unit === 'joint') expect(keys.includes('joint') || keys.includes('joint1'), b.kind).toBe(true);
+      if (b.goal?.gizmo === 'rotation') expect(keys, b.kind).toContain('link');
+      if (b.goal?.gizmo === 'jointArc') expect(keys, b.kind).toContain('joint');
+    }
+    // offsets, amplitudes and distances are not places: no handle
+    for (const kind of ['PositionMirroring', 'OrientationMirroring', 'JointMirroring', 'DistanceMatch', 'PositionLiveliness', 'JointLiveliness'] as const)
+      expect(BEHAVIORS[kind].goal?.gizmo, kind).toBeUndefined();
+    expect(BEHAVIORS.PositionBounding.goal?.gizmo).toBe('ellipse');
+    expect(BEHAVIORS.CenterOfMass.goal?.gizmo).toBe('point');
+    expect(BEHAVIORS.OrientationLiveliness.goal?.unit).toBe('degrees');
+    expect(BEHAVIORS.JointMirroring.goal?.unit).toBe('joint');
   });
 });

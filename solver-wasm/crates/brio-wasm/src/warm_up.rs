@@ -99,3 +99,17 @@ pub fn warm_up(frames: Option<u32>) -> Result<f64, JsValue> {
     }
     Ok(cost)
 }
+
+#[cfg(test)]
+mod tests {
+    /// "Every objective kind": a kind added to the solver is added to the warm-up too.
+    #[test]
+    fn the_warm_up_runs_every_objective_kind() {
+        let specs: Vec<serde_json::Value> = serde_json::from_str(super::OBJECTIVES).expect("the warm-up's objectives parse");
+        let mut warmed: Vec<&str> = specs.iter().filter_map(|s| s["kind"].as_str()).collect();
+        let mut kinds = brio_core::ObjectiveKind::names().to_vec();
+        warmed.sort_unstable();
+        kinds.sort_unstable();
+        assert_eq!(warmed, kinds);
+    }
+}

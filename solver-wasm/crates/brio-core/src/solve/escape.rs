@@ -111,9 +111,9 @@ impl Escape {
         let mut iterations = 0;
         let mut best: Option<(f64, Vec<f64>)> = None;
         for _ in 0..options.max_retries {
-            for v in 0..x.len() {
+            for (v, trial) in self.trial.iter_mut().enumerate() {
                 let (lo, hi) = (self.lo[v], self.hi[v]);
-                self.trial[v] = if lo.is_finite() && hi.is_finite() {
+                *trial = if lo.is_finite() && hi.is_finite() {
                     self.rng.range(lo, hi)
                 } else {
                     x[v] + self.rng.range(-std::f64::consts::PI, std::f64::consts::PI)
