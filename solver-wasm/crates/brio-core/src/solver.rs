@@ -269,15 +269,15 @@ impl Solver {
                 return report;
             }
         }
-        let cost = FrameCost { model: &self.model, objectives: &self.objectives, history: &self.history, collision: &self.collision, time };
+        let frame = FrameCost { model: &self.model, objectives: &self.objectives, history: &self.history, collision: &self.collision, time };
         let kin = &mut self.kin;
-        let mut f = |x: &[f64], grad: &mut [f64]| cost.total(kin, x, grad);
+        let mut f = |x: &[f64], grad: &mut [f64]| frame.total(kin, x, grad);
         let options = &self.options;
         let mut report = self.lbfgs.minimize(&mut self.x, &self.lo, &self.hi, options.max_iterations, options.tolerance, &mut f);
         // A solve that did (almost) nothing while far from satisfied is stuck at a stationary point.
-        let weights: f64 = cost.objectives.iter().map(|o| o.weight).sum();
+        let weights: f64 = frame.objectives.iter().map(|o| o.weight).sum();
         let stalled = report.iterations <= 1 && report.cost > STALLED_COST * weights;
-        let stuck = !changed && report.converged && (stalled || at_joint_limit(cost.model, &self.x, self.lbfgs.gradient()));
+        let stuck = !changed && report.converged && (stalled || at_joint_limit(frame.model, &self.x, self.lbfgs.gradient()));
         let outcome = SolveOutcome { stuck, x: &self.x, cost: report.cost, weights };
         report.iterations += self.escape.after_solve(outcome, options, &mut f);
         report
