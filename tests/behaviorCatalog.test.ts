@@ -1,8 +1,7 @@
 // Every behaviour of the studio's catalog, added as the studio adds it (the editor's action: its
 // parameters filled from the robot's names, its goal from the robot's solved pose), compiled, built
-// by the real wasm solver and solved on the Panda preset. A catalog kind, parameter or default goal
-// that drifts from the Rust objectives fails here; so does a goal type in OBJECTIVE_GOAL_TYPES
-// that is not the Rust objective's (the solver's refusal names the type it takes).
+// by the real wasm solver and solved on the Panda preset. A catalog parameter or default goal that
+// drifts from the Rust objectives fails here (the kinds and goal types: tests/catalog.test.ts).
 import { beforeAll, describe, expect, it } from 'vitest';
 import { BEHAVIOR_LIST, type BehaviorInfo } from '../src/program/behaviors';
 import { compileProgram, urdfHasCollision } from '../src/program/compile';
@@ -12,7 +11,7 @@ import { liveStore } from '../src/store/liveStore';
 import { addBehaviorAt, addStateAt } from '../src/store/programActions';
 import { useProgramStore } from '../src/store/programStore';
 import { useRobotStore } from '../src/store/robotStore';
-import { OBJECTIVE_GOAL_TYPES, type Goal, type GoalType, type ObjectiveKindName, type WasmApi } from '../src/solver/types';
+import type { ObjectiveKindName, WasmApi } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 const preset = findPreset('panda')!;
@@ -39,9 +38,6 @@ function programWith(kind: ObjectiveKindName) {
   return { id, compiled };
 }
 
-/** A goal of some type other than `type` (null: the kind takes none). */
-const otherGoal = (type: GoalType | null): Goal => (type === 'Scalar' ? { type: 'Translation', value: [0, 0, 0] } : { type: 'Scalar', value: 0 });
-
 describe.each(BEHAVIOR_LIST)('the catalog behaviour $kind', (behavior: BehaviorInfo) => {
   it('is built with its default parameters and goal by the real solver, and solves every state', () => {
     const { id, compiled } = programWith(behavior.kind);
@@ -58,12 +54,5 @@ describe.each(BEHAVIOR_LIST)('the catalog behaviour $kind', (behavior: BehaviorI
     } finally {
       solver.free();
     }
-  });
-
-  it('takes the goal type OBJECTIVE_GOAL_TYPES says (the solver refuses any other by its own)', () => {
-    const { id, compiled } = programWith(behavior.kind);
-    const expected = OBJECTIVE_GOAL_TYPES[behavior.kind];
-    const objectives = compiled.objectives.map((o) => (o.name === id ? { ...o, goal: otherGoal(expected) } : o));
-    expect(() => new api.Solver({ urdf, objectives })).toThrowError(`takes a ${expected ?? 'no'} goal`);
   });
 });

@@ -1,13 +1,12 @@
 import { describe, expect, it } from 'vitest';
-import { OBJECTIVE_GOAL_TYPES } from '../solver/types';
-import { BEHAVIOR_LIST, CATEGORIES, behaviorsIn, defaultBehavior, defaultGoal, newBehavior } from './behaviors';
+import { BEHAVIOR_LIST, BEHAVIORS, CATEGORIES, behaviorsIn, defaultBehavior, defaultGoal, newBehavior } from './behaviors';
 import { behaviorSchema, goalSchema } from './schema';
 
 describe('behavior catalog', () => {
   it('holds the paper’s 24 properties in six categories, plus the Extend example', () => {
     expect(CATEGORIES).toHaveLength(6);
     expect(BEHAVIOR_LIST.filter((b) => !b.extension)).toHaveLength(24);
-    expect(BEHAVIOR_LIST.map((b) => b.kind).sort()).toEqual(Object.keys(OBJECTIVE_GOAL_TYPES).sort());
+    expect(BEHAVIOR_LIST.map((b) => b.kind)).toEqual(Object.keys(BEHAVIORS));
     expect(behaviorsIn('Liveliness').map((b) => b.label)).toEqual(['Position Liveliness', 'Orientation Liveliness', 'Joint Liveliness', 'Relative Motion Liveliness']);
   });
 
@@ -47,5 +46,21 @@ describe('behavior catalog', () => {
     expect(newBehavior('PositionLiveliness', names).goal).toEqual({ type: 'Size', value: [0.03, 0.03, 0.03] });
     // no solved pose yet: the fixed defaults
     expect(newBehavior('PositionMatch', { links: ['hand'], joints: [] }).goal).toEqual({ type: 'Translation', value: [0.4, 0, 0.5] });
+  });
+
+  it('gives each goal a unit and a simulator handle that fit its parameters', () => {
+    for (const b of BEHAVIOR_LIST) {
+      const keys = b.params.map((p) => p.key);
+      if (b.goal?.unit === 'joint') expect(keys.includes('joint') || keys.includes('joint1'), b.kind).toBe(true);
+      if (b.goal?.gizmo === 'rotation') expect(keys, b.kind).toContain('link');
+      if (b.goal?.gizmo === 'jointArc') expect(keys, b.kind).toContain('joint');
+    }
+    // offsets, amplitudes and distances are not places: no handle
+    for (const kind of ['PositionMirroring', 'OrientationMirroring', 'JointMirroring', 'DistanceMatch', 'PositionLiveliness', 'JointLiveliness'] as const)
+      expect(BEHAVIORS[kind].goal?.gizmo, kind).toBeUndefined();
+    expect(BEHAVIORS.PositionBounding.goal?.gizmo).toBe('ellipse');
+    expect(BEHAVIORS.CenterOfMass.goal?.gizmo).toBe('point');
+    expect(BEHAVIORS.OrientationLiveliness.goal?.unit).toBe('degrees');
+    expect(BEHAVIORS.JointMirroring.goal?.unit).toBe('joint');
   });
 });

@@ -2,7 +2,7 @@
 // They are generated from the Rust types (tsify derives in brio-core, emitted into the wasm
 // package's `brio_wasm.d.ts` by the wasm build, `node scripts/setup.mjs --only wasm`) and only
 // re-exported here; what this file adds is TypeScript-only: tuple names, unions derived from the
-// generated types, the goal type table and the package's API as the callers use it.
+// generated types and the package's API as the callers use it.
 // Units: metres, radians, seconds. Quaternions [x, y, z, w]. Robot base frame, Z up.
 import type * as BrioWasm from '../../solver-wasm/pkg/brio_wasm.js';
 import type { Goal, ObjectiveKind } from '../../solver-wasm/pkg/brio_wasm.js';
@@ -31,7 +31,7 @@ export type {
 } from '../../solver-wasm/pkg/brio_wasm.js';
 
 /** The wasm package as the worker, the headless runner and the tests call it. */
-export type WasmApi = Pick<typeof BrioWasm, 'Solver' | 'inspectUrdf' | 'limits' | 'version' | 'warmUp'>;
+export type WasmApi = Pick<typeof BrioWasm, 'Solver' | 'inspectUrdf' | 'limits' | 'objectiveKinds' | 'version' | 'warmUp'>;
 /** One solver of the package: `new api.Solver(config)`. */
 export type Solver = BrioWasm.Solver;
 
@@ -40,36 +40,3 @@ export type Quat = [number, number, number, number];
 
 export type GoalType = Goal['type'];
 export type ObjectiveKindName = ObjectiveKind['kind'];
-
-/**
- * The goal type each objective takes (null: no goal), for the editor before any solver exists.
- * The Rust objectives' `goal_type` is the source: `tests/behaviorCatalog.test.ts` builds every
- * kind with a goal of this type, and a goal on the kinds marked null, through the real solver.
- */
-export const OBJECTIVE_GOAL_TYPES: Record<ObjectiveKindName, GoalType | null> = {
-  CollisionAvoidance: null,
-  JointLimits: null,
-  JointVelocityMinimization: null,
-  JointAccelerationMinimization: null,
-  JointJerkMinimization: null,
-  OriginVelocityMinimization: null,
-  OriginAccelerationMinimization: null,
-  OriginJerkMinimization: null,
-  SmoothnessMacro: null,
-  PositionBounding: 'Ellipse',
-  OrientationBounding: 'RotationRange',
-  JointBounding: 'ScalarRange',
-  PositionMatch: 'Translation',
-  OrientationMatch: 'Rotation',
-  JointMatch: 'Scalar',
-  DistanceMatch: 'Scalar',
-  PositionMirroring: 'Translation',
-  OrientationMirroring: 'Rotation',
-  JointMirroring: 'Scalar',
-  PositionLiveliness: 'Size',
-  OrientationLiveliness: 'Size',
-  JointLiveliness: 'Scalar',
-  RelativeMotionLiveliness: 'Scalar',
-  Gravity: null,
-  CenterOfMass: 'Translation',
-};

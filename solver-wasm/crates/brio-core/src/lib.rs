@@ -12,6 +12,7 @@ mod boundary;
 mod capture;
 mod collision;
 mod error;
+mod eval;
 mod goals;
 mod history;
 pub mod limits;
