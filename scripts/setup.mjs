@@ -4,7 +4,7 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { installRobots } from './lib/robots.mjs';
 import { step } from './lib/run.mjs';
-import { chromium, npmPackages, wasmBindgenCli, wasmBuild, wasmTarget } from './lib/toolchain.mjs';
+import { chromium, npmPackages, rustComponents, wasmBindgenCli, wasmBuild, wasmTarget } from './lib/toolchain.mjs';
 
 export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 process.env.PATH = `${join(process.env.HOME ?? '', '.cargo', 'bin')}:${process.env.PATH}`;
@@ -13,6 +13,7 @@ export async function setup({ withBrowser = false, only = null } = {}) {
   if (only === 'wasm') return step('solver → wasm (release build + wasm-bindgen glue)', () => wasmBuild(root));
   await step('npm packages', () => npmPackages(root));
   await step('Rust wasm32 target', wasmTarget);
+  await step('rustfmt and clippy', rustComponents);
   await step('wasm-bindgen CLI', wasmBindgenCli);
   await step('robot data (pinned registry packages)', () => installRobots(root));
   await step('solver → wasm (release build + wasm-bindgen glue)', () => wasmBuild(root));

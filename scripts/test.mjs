@@ -1,9 +1,11 @@
 // `npm test`: set up (with Chromium), then run every suite and print one line `N passed, N failed`.
-// Suites: cargo test (solver workspace), type check, vitest (real wasm in Node), vite build,
-// Playwright end-to-end in Debian Chromium against `vite preview`.
+// Suites: the static gates (ESLint, Prettier, rustfmt, clippy: one pass or fail each), cargo test
+// (solver workspace), type check, vitest (real wasm in Node), vite build, Playwright end-to-end in
+// Debian Chromium against `vite preview`.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
+import { gates } from './lib/gates.mjs';
 import { root, setup } from './setup.mjs';
 
 await setup({ withBrowser: true });
@@ -42,6 +44,7 @@ const jsonCount = (file, read) => () => {
 };
 
 const bin = (name) => join(root, 'node_modules', '.bin', name);
+for (const gate of gates(root)) suite(gate.name, gate.cmd, gate.args, single, gate.cwd);
 suite('cargo test', 'cargo', ['test', '--workspace', '--color', 'never'], cargoCount, join(root, 'solver-wasm'));
 suite('type check', bin('tsc'), ['-p', '.'], single);
 const vitestJson = join(reports, 'vitest.json');

@@ -1,4 +1,5 @@
-// Toolchain set-up steps: npm packages, the wasm32 target, wasm-bindgen-cli, Chromium, the wasm build.
+// Toolchain set-up steps: npm packages, the wasm32 target, rustfmt and clippy, wasm-bindgen-cli,
+// Chromium, the wasm build.
 import { createHash } from 'node:crypto';
 import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -20,6 +21,16 @@ export function wasmTarget() {
   if (installed.split('\n').includes('wasm32-unknown-unknown')) return 'present';
   run('rustup', ['target', 'add', 'wasm32-unknown-unknown']);
   return 'added';
+}
+
+/** rustfmt and clippy for the static gates (scripts/lib/gates.mjs); a minimal Rust profile lacks them. */
+export function rustComponents() {
+  const installed = probe('rustup', ['component', 'list', '--installed']);
+  if (installed === null) throw new StepError('rustup is not available: install Rust with rustup first');
+  const missing = ['rustfmt', 'clippy'].filter((c) => !installed.split('\n').some((line) => line.startsWith(`${c}-`)));
+  if (missing.length === 0) return 'present';
+  run('rustup', ['component', 'add', ...missing]);
+  return `added ${missing.join(', ')}`;
 }
 
 export function wasmBindgenCli() {

@@ -120,9 +120,9 @@ impl Solver {
             })?;
             x[ROOT_VARS + pos] = value;
         }
-        for v in ROOT_VARS..n {
+        for (v, xv) in x.iter_mut().enumerate().skip(ROOT_VARS) {
             let (lo, hi) = model.variable_limits(v);
-            x[v] = x[v].clamp(lo, hi);
+            *xv = xv.clamp(lo, hi);
         }
         let mut kin = Kinematics::new(&model);
         kin.update(&model, &x);

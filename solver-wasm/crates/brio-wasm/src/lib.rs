@@ -109,7 +109,7 @@ impl Solver {
     pub fn solve_into(&mut self, input: JsValue, state: JsValue) -> Result<JsValue, JsValue> {
         let input: SolveInput = input::read("solve input", &input)?;
         let solved = self.inner.solve(&input).map_err(solver_error)?;
-        Ok(self.state.to_js(&solved, &state))
+        Ok(self.state.write(&solved, &state))
     }
 }
 

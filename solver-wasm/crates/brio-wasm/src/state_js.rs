@@ -87,7 +87,7 @@ pub(crate) struct StateWriter {
 impl StateWriter {
     /// The State as a new JS object, or written into `into` (a State this writer returned before,
     /// same solver) in place, allocating nothing but the proximity entries beyond the last frame's.
-    pub fn to_js(&mut self, s: &State, into: &JsValue) -> JsValue {
+    pub fn write(&mut self, s: &State, into: &JsValue) -> JsValue {
         let counts = (s.joint_values.len(), s.joints.len(), s.frames.len(), s.costs.len());
         if self.counts != counts {
             self.names = None;

@@ -76,7 +76,7 @@ fn input(i: u32) -> JsValue {
     let phase = if i % 100 >= 80 { f64::from(i - i % 100 + 80) / 60.0 } else { t };
     let (s, c) = (phase * std::f64::consts::PI).sin_cos();
     let target = format!("[{}, {}, {}]", 0.2 + 0.05 * c, 0.1 * s, 0.4 + 0.05 * s);
-    let weights = if i % 30 == 0 { format!(r#", "weights": {{ "wander": {} }}"#, 5 + i % 7) } else { String::new() };
+    let weights = if i.is_multiple_of(30) { format!(r#", "weights": {{ "wander": {} }}"#, 5 + i % 7) } else { String::new() };
     let updates = match i % 450 {
         45 => r#"{ "op": "add", "shape": { "name": "extra", "frame": "world", "pose": { "translation": [0.4, 0, 0.1], "rotation": [0, 0, 0, 1] }, "type": "Box", "size": [0.02, 0.02, 0.02] } }"#.to_string(),
         90 => r#"{ "op": "delete", "name": "extra" }"#.to_string(),

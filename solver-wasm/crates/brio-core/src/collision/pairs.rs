@@ -142,9 +142,9 @@ pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u6
     }
     let mut kin = Kinematics::new(model);
     let mut x = vec![0.0; model.variable_count()];
-    for v in ROOT_VARS..x.len() {
+    for (v, xv) in x.iter_mut().enumerate().skip(ROOT_VARS) {
         let (lo, hi) = model.variable_limits(v);
-        x[v] = 0.0f64.clamp(lo, hi);
+        *xv = 0.0f64.clamp(lo, hi);
     }
     kin.update(model, &x);
     let mut placed: Vec<Placed> = bodies.iter().map(|b| b.place(&kin)).collect();

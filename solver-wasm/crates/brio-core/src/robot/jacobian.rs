@@ -132,11 +132,11 @@ mod tests {
         let n = model.variable_count();
         let (mut walked, mut swept) = (vec![0.0; n], vec![0.0; n]);
         let mut acc = vec![(Vector3::zeros(), Vector3::zeros()); model.links.len()];
-        for l in 0..model.links.len() {
+        for (l, link_acc) in acc.iter_mut().enumerate() {
             let p = Point3::from(kin.link_world[l].translation.vector + Vector3::new(0.01 * l as f64, -0.02, 0.03));
             let f = Vector3::new(0.3 - 0.1 * l as f64, 0.2, -0.5 + 0.05 * l as f64);
             add_point_gradient(&model, &kin, l, &p, &f, 1.7, &mut walked);
-            acc[l] = (f, p.coords.cross(&f));
+            *link_acc = (f, p.coords.cross(&f));
         }
         add_point_gradients(&model, &kin, &mut acc, 1.7, &mut swept);
         for v in 0..n {

@@ -107,12 +107,12 @@ impl Escape {
         let mut iterations = 0;
         let mut best: Option<(f64, Vec<f64>)> = None;
         for _ in 0..retries {
-            for v in 0..x.len() {
+            for (v, &xv) in x.iter().enumerate() {
                 let (lo, hi) = (self.lo[v], self.hi[v]);
                 self.trial[v] = if lo.is_finite() && hi.is_finite() {
                     rng.range(lo, hi)
                 } else {
-                    x[v] + rng.range(-std::f64::consts::PI, std::f64::consts::PI)
+                    xv + rng.range(-std::f64::consts::PI, std::f64::consts::PI)
                 };
             }
             self.lbfgs.forget();

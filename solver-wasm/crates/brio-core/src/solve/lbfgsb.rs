@@ -73,7 +73,8 @@ impl Lbfgsb {
     }
 
     /// Minimises `f` over the box `[lo, hi]` starting from `x` (projected first) and from the
-    /// curvature pairs of the previous call, leaving the result in `x`. `f(x, grad)` returns the cost and writes the full gradient (overwriting `grad`).
+    /// curvature pairs of the previous call, leaving the result in `x`. `f(x, grad)` returns the
+    /// cost and writes the full gradient (overwriting `grad`).
     pub fn minimize(
         &mut self,
         x: &mut [f64],
@@ -83,80 +84,32 @@ impl Lbfgsb {
         tolerance: f64,
         mut f: impl FnMut(&[f64], &mut [f64]) -> f64,
     ) -> MinimizeReport {
-        let n = x.len();
-        for i in 0..n {
-            x[i] = x[i].clamp(lo[i], hi[i]);
+        debug_assert!(lo.len() == x.len() && hi.len() == x.len(), "bounds for every variable");
+        for ((v, &l), &h) in x.iter_mut().zip(lo).zip(hi) {
+            *v = v.clamp(l, h);
         }
         let mut fx = f(x, &mut self.g);
-        let (mut stored, mut head) = (self.stored, self.head);
         let mut iterations = 0;
         let mut converged = false;
         // Consecutive steps with a negligible decrease.
         let mut small = 0;
         while iterations < max_iterations {
-            let mut pg = 0.0f64;
-            for i in 0..n {
-                let step = (x[i] - self.g[i]).clamp(lo[i], hi[i]) - x[i];
-                pg = pg.max(step.abs());
-                let held = hi[i] <= lo[i] || (x[i] <= lo[i] && self.g[i] > 0.0) || (x[i] >= hi[i] && self.g[i] < 0.0);
-                self.free[i] = if held { 0.0 } else { 1.0 };
-            }
-            if pg < tolerance {
+            if self.hold_pressed_bounds(x, lo, hi) < tolerance {
                 converged = true;
                 break;
             }
             iterations += 1;
-            self.direction(stored, head);
-            let slope: f64 = (0..n).map(|i| self.g[i] * self.d[i]).sum();
-            if slope >= 0.0 || slope.is_nan() {
-                // Not a descent direction: drop the memory and take steepest descent.
-                stored = 0;
-                self.direction(0, 0);
-            }
-            let cap = if stored == 0 { FIRST_STEP } else { MAX_STEP };
-            let biggest = self.d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            if biggest > cap {
-                let k = cap / biggest;
-                self.d.iter_mut().for_each(|v| *v *= k);
-            }
-            let mut step = 1.0;
-            let mut accepted = None;
-            for _ in 0..MAX_BACKTRACKS {
-                let mut decrease = 0.0;
-                for i in 0..n {
-                    self.x_new[i] = (x[i] + step * self.d[i]).clamp(lo[i], hi[i]);
-                    decrease += self.g[i] * (self.x_new[i] - x[i]);
-                }
-                let f_new = f(&self.x_new, &mut self.g_new);
-                if f_new.is_finite() && f_new <= fx + ARMIJO * decrease && decrease < 0.0 {
-                    accepted = Some(f_new);
-                    break;
-                }
-                step *= 0.5;
-            }
-            let Some(f_new) = accepted else {
-                if stored == 0 {
+            self.descent_direction();
+            let Some(f_new) = self.line_search(x, lo, hi, fx, &mut f) else {
+                if self.stored == 0 {
                     // Steepest descent cannot decrease the cost: we are at a (numerical) minimum.
                     converged = true;
                     break;
                 }
-                stored = 0;
+                self.stored = 0;
                 continue;
             };
-            let (s, y) = (&mut self.s[head], &mut self.y[head]);
-            let mut sy = 0.0;
-            for i in 0..n {
-                s[i] = self.x_new[i] - x[i];
-                y[i] = self.g_new[i] - self.g[i];
-                sy += s[i] * y[i];
-            }
-            if sy > 1e-12 {
-                self.rho[head] = 1.0 / sy;
-                head = (head + 1) % MEMORY;
-                stored = (stored + 1).min(MEMORY);
-            }
-            x.copy_from_slice(&self.x_new);
-            std::mem::swap(&mut self.g, &mut self.g_new);
+            self.accept_step(x);
             let improvement = fx - f_new;
             fx = f_new;
             if improvement <= RELATIVE_DECREASE * fx.abs().max(1e-9) {
@@ -169,9 +122,77 @@ impl Lbfgsb {
                 small = 0;
             }
         }
-        self.stored = stored;
-        self.head = head;
         MinimizeReport { cost: fx, iterations, converged }
+    }
+
+    /// Marks the variables held for this step (fixed, or at a bound their gradient pushes past) and
+    /// returns the largest component of the projected gradient, the convergence measure.
+    fn hold_pressed_bounds(&mut self, x: &[f64], lo: &[f64], hi: &[f64]) -> f64 {
+        let mut pg = 0.0f64;
+        for i in 0..x.len() {
+            let step = (x[i] - self.g[i]).clamp(lo[i], hi[i]) - x[i];
+            pg = pg.max(step.abs());
+            let held = hi[i] <= lo[i] || (x[i] <= lo[i] && self.g[i] > 0.0) || (x[i] >= hi[i] && self.g[i] < 0.0);
+            self.free[i] = if held { 0.0 } else { 1.0 };
+        }
+        pg
+    }
+
+    /// The L-BFGS direction in `d`, or steepest descent (memory dropped) where that does not
+    /// descend; scaled so no variable moves further than the step cap.
+    fn descent_direction(&mut self) {
+        self.direction();
+        let slope: f64 = self.g.iter().zip(&self.d).map(|(g, d)| g * d).sum();
+        if slope >= 0.0 || slope.is_nan() {
+            // Not a descent direction: drop the memory and take steepest descent.
+            self.stored = 0;
+            self.direction();
+        }
+        let cap = if self.stored == 0 { FIRST_STEP } else { MAX_STEP };
+        let biggest = self.d.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        if biggest > cap {
+            let k = cap / biggest;
+            self.d.iter_mut().for_each(|v| *v *= k);
+        }
+    }
+
+    /// Backtracks along `d` from `x` (projected onto the box) until the Armijo condition holds:
+    /// the accepted cost, with the point in `x_new` and its gradient in `g_new`; None if no step does.
+    fn line_search(&mut self, x: &[f64], lo: &[f64], hi: &[f64], fx: f64, f: &mut impl FnMut(&[f64], &mut [f64]) -> f64) -> Option<f64> {
+        let mut step = 1.0;
+        for _ in 0..MAX_BACKTRACKS {
+            let mut decrease = 0.0;
+            for i in 0..x.len() {
+                self.x_new[i] = (x[i] + step * self.d[i]).clamp(lo[i], hi[i]);
+                decrease += self.g[i] * (self.x_new[i] - x[i]);
+            }
+            let f_new = f(&self.x_new, &mut self.g_new);
+            if f_new.is_finite() && f_new <= fx + ARMIJO * decrease && decrease < 0.0 {
+                return Some(f_new);
+            }
+            step *= 0.5;
+        }
+        None
+    }
+
+    /// Moves `x` to the accepted point and its gradient into `g`, keeping the step's curvature
+    /// pair if it is positive (the pair that would spoil the inverse-Hessian model is skipped).
+    fn accept_step(&mut self, x: &mut [f64]) {
+        let head = self.head;
+        let (s, y) = (&mut self.s[head], &mut self.y[head]);
+        let mut sy = 0.0;
+        for i in 0..x.len() {
+            s[i] = self.x_new[i] - x[i];
+            y[i] = self.g_new[i] - self.g[i];
+            sy += s[i] * y[i];
+        }
+        if sy > 1e-12 {
+            self.rho[head] = 1.0 / sy;
+            self.head = (head + 1) % MEMORY;
+            self.stored = (self.stored + 1).min(MEMORY);
+        }
+        x.copy_from_slice(&self.x_new);
+        std::mem::swap(&mut self.g, &mut self.g_new);
     }
 
     /// Drops the curvature pairs, so the next minimisation starts with a steepest-descent step.
@@ -187,11 +208,11 @@ impl Lbfgsb {
 
     /// `d = −H g` on the free variables (two-loop recursion over the newest `stored` pairs).
     /// `d` is 0 on held variables throughout, so plain dot products with it are the masked ones.
-    fn direction(&mut self, stored: usize, head: usize) {
-        let n = self.d.len();
+    fn direction(&mut self) {
+        let (stored, head) = (self.stored, self.head);
         let free = &self.free;
-        for i in 0..n {
-            self.d[i] = if free[i] > 0.0 { -self.g[i] } else { 0.0 };
+        for ((d, &g), &f) in self.d.iter_mut().zip(&self.g).zip(free) {
+            *d = if f > 0.0 { -g } else { 0.0 };
         }
         let dot = |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(p, q)| p * q).sum() };
         for k in 0..stored {
