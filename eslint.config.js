@@ -23,4 +23,6 @@ export default defineConfig(
   },
   { files: ['src/**'], languageOptions: { globals: { ...globals.browser, ...globals.worker } } },
   { files: ['scripts/**', 'tests/**', 'e2e/**', '*.config.*'], languageOptions: { globals: globals.node } },
+  // the studio bench's functions passed to page.evaluate run in the page
+  { files: ['scripts/bench/studio/**'], languageOptions: { globals: { ...globals.node, ...globals.browser } } },
 );

@@ -7,7 +7,8 @@ export function FileMenu() {
   const [open, setOpen] = useState(false);
   const menu = useRef<HTMLDivElement>(null);
   const button = useRef<HTMLButtonElement>(null);
-  const fileInput = useRef<HTMLInputElement>(null);
+  // kept in state, not a ref: the Import item's action reads it, and render builds the items
+  const [fileInput, setFileInput] = useState<HTMLInputElement | null>(null);
   const openDialog = useUiStore((s) => s.openDialog);
 
   useEffect(() => {
@@ -18,14 +19,13 @@ export function FileMenu() {
     return () => window.removeEventListener('mousedown', close);
   }, [open]);
 
-  const run = (fn: () => void) => () => (setOpen(false), fn());
   const items: { label: string; hint?: string; fn: () => void }[] = [
     { label: 'New', fn: newDocument },
     { label: 'Open…', fn: () => openDialog('open') },
     { label: 'Save', hint: 'Ctrl+S', fn: saveDocument },
     { label: 'Save as…', fn: () => openDialog('saveAs') },
     { label: 'Export .brio.json', fn: exportProgram },
-    { label: 'Import…', hint: 'or drop a file', fn: () => fileInput.current?.click() },
+    { label: 'Import…', hint: 'or drop a file', fn: () => fileInput?.click() },
     ...EXAMPLES.map((x) => ({ label: `Example: ${x.title}`, fn: () => void openExample(x.file) })),
   ];
 
@@ -41,12 +41,22 @@ export function FileMenu() {
           onKeyDown={(e) => {
             const all = Array.from(menu.current?.querySelectorAll<HTMLElement>('[role="menuitem"]') ?? []);
             const at = all.indexOf(document.activeElement as HTMLElement);
-            if (e.key === 'Escape') (e.stopPropagation(), setOpen(false), button.current?.focus());
-            if (e.key === 'ArrowDown' || e.key === 'ArrowUp') (e.preventDefault(), all[(at + (e.key === 'ArrowDown' ? 1 : all.length - 1)) % all.length]?.focus());
+            if (e.key === 'Escape') {
+              e.stopPropagation();
+              setOpen(false);
+              button.current?.focus();
+            }
+            if (e.key === 'ArrowDown' || e.key === 'ArrowUp') {
+              e.preventDefault();
+              all[(at + (e.key === 'ArrowDown' ? 1 : all.length - 1)) % all.length]?.focus();
+            }
           }}
         >
           {items.map((item) => (
-            <button key={item.label} type="button" role="menuitem" onClick={run(item.fn)}>
+            <button key={item.label} type="button" role="menuitem" onClick={() => {
+                setOpen(false);
+                item.fn();
+              }}>
               {item.label}
               {item.hint && <span className="menu-hint">{item.hint}</span>}
             </button>
@@ -54,7 +64,7 @@ export function FileMenu() {
         </div>
       )}
       <input
-        ref={fileInput}
+        ref={setFileInput}
         type="file"
         accept=".json,.brio.json,application/json"
         hidden

@@ -65,7 +65,9 @@ export function SplitPanes({ panes }: { panes: Pane[] }) {
               tabIndex={0}
               onPointerDown={startDrag(i)}
               onKeyDown={(e) => {
-                if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') (e.preventDefault(), resize(i, e.key === 'ArrowLeft' ? -24 : 24));
+                if (e.key !== 'ArrowLeft' && e.key !== 'ArrowRight') return;
+                e.preventDefault();
+                resize(i, e.key === 'ArrowLeft' ? -24 : 24);
               }}
             />
           )}

@@ -47,7 +47,7 @@ export function StatusBar() {
       <span data-testid="total-cost">{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>
       <span className={meshes.failed.length ? 'warn' : ''} title={meshes.failed.join('\n')}>{meshText}</span>
       {overrun && <span className="overrun" data-testid="overrun" title={overrun}>{overrun}</span>}
-      {problem && <span className="problem" role="alert" data-testid="playback-problem" title={problem}>{problem}</span>}
+      {problem && <span className="problem" role="alert" data-testid="playback-problem" title={problem.message}>{problem.message}</span>}
     </footer>
   );
 }

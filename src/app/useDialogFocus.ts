@@ -1,18 +1,21 @@
 // What every modal dialog does with the keyboard: on open, focus moves inside (the first match of
 // `initial`, tried in order); on close it goes back where it was; Tab and Shift+Tab stay inside;
 // Escape closes. Returns the dialog element's onKeyDown.
-import { useEffect, type KeyboardEvent, type RefObject } from 'react';
+import { useEffect, useEffectEvent, type KeyboardEvent, type RefObject } from 'react';
 
 const FOCUSABLE = 'button:not(:disabled), input:not(:disabled):not([hidden]), select:not(:disabled), textarea:not(:disabled), a[href], [tabindex]:not([tabindex="-1"])';
 
 export function useDialogFocus(ref: RefObject<HTMLElement | null>, onClose: () => void, initial = ['input, select, button:not(.modal-close)']) {
-  useEffect(() => {
-    const previous = document.activeElement as HTMLElement | null;
-    // a dialog with nothing to fill in (Help) takes the focus on its first control, at worst itself
+  // a dialog with nothing to fill in (Help) takes the focus on its first control, at worst itself
+  const focusInside = useEffectEvent(() => {
     const target = [...initial, FOCUSABLE].map((selector) => ref.current?.querySelector<HTMLElement>(selector)).find(Boolean) ?? ref.current;
     target?.focus();
+  });
+  useEffect(() => {
+    // once per opening: the dialog mounts when it opens
+    const previous = document.activeElement as HTMLElement | null;
+    focusInside();
     return () => previous?.focus?.();
-    // eslint-disable-next-line react-hooks/exhaustive-deps -- once per opening
   }, []);
 
   return (e: KeyboardEvent<HTMLElement>) => {

@@ -4,12 +4,12 @@
 import { useEffect } from 'react';
 import { compileForRobot } from '../playback/compileForRobot';
 import { recordRunFrame, recordRunLog, type RecordingContext } from '../playback/runRecording';
-import type { Program } from '../program/types';
+import type { CompiledProgram, Program } from '../program/types';
 import { useObstacleCheck } from '../robots/useObstacleCheck';
 import { useRobotLoader } from '../robots/useRobotLoader';
 import { SolverClient } from '../solver/SolverClient';
 import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
-import { usePlaybackStore } from '../store/playbackStore';
+import { usePlaybackStore, type PlaybackController } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore, type RobotStoreState } from '../store/robotStore';
 import { selectSelectedStateId, useSelectionStore } from '../store/selectionStore';
@@ -22,93 +22,107 @@ function robotMatches(program: Program, robot: RobotStoreState): boolean {
   return 'preset' in program.robot ? robot.presetId === program.robot.preset : robot.presetId === '';
 }
 
+/** One worker's solve loop for as long as the studio is open: what it runs, what liveStore shows. */
+class SolverLoop {
+  private readonly client = new SolverClient();
+  private readonly playback = usePlaybackStore.getState();
+  private recording: RecordingContext | null = null;
+  private loadedProgram: Program | null = null;
+  private loadedUrdf: string | null = null;
+  // The robot liveStore shows, and the robot of the program the worker runs: after a robot change
+  // whose program fails to load, the worker still solves the old one; its frames are not shown.
+  private shownUrdf: string | null = null;
+  private runningUrdf: string | null = null;
+  private alive = true;
+
+  constructor() {
+    this.client.onWorkerError = (e) => useRobotStore.getState().setError(e);
+    this.client.onLoopError = (e) => this.playback.setProblem({ kind: 'stopped', message: `the solver stopped: ${e.message}` });
+    this.client.onFrame = this.showFrame;
+    this.playback.setController(this.control);
+  }
+
+  private showFrame: SolverClient['onFrame'] = (frame) => {
+    if (!this.alive || this.runningUrdf !== this.shownUrdf) return;
+    recordLoopFrame(frame, performance.now());
+    this.playback.applyStatus(frame.status);
+    if (this.recording) this.playback.setRecordedFrames(recordRunFrame(frame, this.recording));
+  };
+
+  private control: PlaybackController = (command) => {
+    this.client.control(command).then(
+      ({ status, fired }) => {
+        this.playback.applyStatus(status);
+        if (this.recording) recordRunLog(status.log, this.recording);
+        if (fired && !fired.ok) this.playback.setProblem({ kind: 'command', message: fired.message });
+      },
+      (e) => this.playback.setProblem({ kind: 'command', message: message(e) }),
+    );
+  };
+
+  /** Previews the selected state (none if the running program does not have it). */
+  preview() {
+    const stateId = selectSelectedStateId(useSelectionStore.getState());
+    const states = this.loadedProgram?.states ?? [];
+    this.client.control({ type: 'preview', stateId: states.some((s) => s.id === stateId) ? stateId : null }).catch(() => {});
+  }
+
+  /** Sends the program to the worker when it or the robot changed, once the robot is the program's. */
+  load() {
+    const program = useProgramStore.getState().program;
+    const robot = useRobotStore.getState();
+    if (!robotMatches(program, robot) || (program === this.loadedProgram && robot.urdf === this.loadedUrdf)) return;
+    const urdf = robot.urdf!;
+    if (urdf !== this.shownUrdf) {
+      this.shownUrdf = urdf;
+      showRobotJoints(robot.info!.jointNames);
+    }
+    let compiled: CompiledProgram;
+    try {
+      compiled = compileForRobot(program, { urdf, linkShapes: robot.linkShapes });
+    } catch (e) {
+      this.playback.setProblem({ kind: 'unplayable', message: `the program cannot be played: ${message(e)}` });
+      return;
+    }
+    const first = this.loadedUrdf !== urdf;
+    this.loadedProgram = program;
+    this.loadedUrdf = urdf;
+    this.client.loadProgram(urdf, compiled).then(
+      (loaded) => {
+        if (!loaded || !this.alive) return;
+        this.runningUrdf = urdf;
+        this.recording = { programName: program.name, robotName: robot.name, jointNames: loaded.robot.jointNames, program: compiled };
+        liveStore.setState({ jointNames: loaded.robot.jointNames });
+        this.playback.applyStatus(loaded.status);
+        this.playback.clearProblem('refused');
+        if (first || loaded.status.mode === 'preview') this.preview();
+      },
+      (e) => this.alive && this.playback.setProblem({ kind: 'refused', message: `the solver refused the program: ${message(e)}` }),
+    );
+  }
+
+  dispose() {
+    this.alive = false;
+    this.playback.setController(null);
+    this.client.dispose();
+  }
+}
+
 export function useSolverLoop() {
   useRobotLoader();
   useObstacleCheck();
 
   useEffect(() => {
-    const client = new SolverClient();
-    const playback = usePlaybackStore.getState();
-    let recording: RecordingContext | null = null;
-    let loadedProgram: Program | null = null;
-    let loadedUrdf: string | null = null;
-    // The robot liveStore shows, and the robot of the program the worker runs: after a robot change
-    // whose program fails to load, the worker still solves the old one; its frames are not shown.
-    let shownUrdf: string | null = null;
-    let runningUrdf: string | null = null;
-    let alive = true;
-
-    client.onWorkerError = (e) => useRobotStore.getState().setError(e);
-    client.onLoopError = (e) => playback.setProblem(`the solver stopped: ${e.message}`);
-    client.onFrame = (frame) => {
-      if (!alive || runningUrdf !== shownUrdf) return;
-      recordLoopFrame(frame, performance.now());
-      playback.applyStatus(frame.status);
-      if (recording) playback.setRecordedFrames(recordRunFrame(frame, recording));
-    };
-
-    const preview = () => {
-      const stateId = selectSelectedStateId(useSelectionStore.getState());
-      const states = loadedProgram?.states ?? [];
-      client.control({ type: 'preview', stateId: states.some((s) => s.id === stateId) ? stateId : null }).catch(() => {});
-    };
-
-    const load = () => {
-      const program = useProgramStore.getState().program;
-      const robot = useRobotStore.getState();
-      if (!robotMatches(program, robot) || (program === loadedProgram && robot.urdf === loadedUrdf)) return;
-      if (robot.urdf !== shownUrdf) {
-        shownUrdf = robot.urdf;
-        showRobotJoints(robot.info!.jointNames);
-      }
-      let compiled;
-      try {
-        compiled = compileForRobot(program, { urdf: robot.urdf!, linkShapes: robot.linkShapes });
-      } catch (e) {
-        playback.setProblem(`the program cannot be played: ${message(e)}`);
-        return;
-      }
-      const first = loadedUrdf !== robot.urdf;
-      loadedProgram = program;
-      loadedUrdf = robot.urdf;
-      const urdf = robot.urdf;
-      client.loadProgram(urdf!, compiled).then(
-        (loaded) => {
-          if (!loaded || !alive) return;
-          runningUrdf = urdf;
-          recording = { programName: program.name, robotName: robot.name, jointNames: loaded.robot.jointNames, program: compiled };
-          liveStore.setState({ jointNames: loaded.robot.jointNames });
-          playback.applyStatus(loaded.status);
-          if (usePlaybackStore.getState().problem?.startsWith('the solver refused')) playback.setProblem(null);
-          if (first || loaded.status.mode === 'preview') preview();
-        },
-        (e) => alive && playback.setProblem(`the solver refused the program: ${message(e)}`),
-      );
-    };
-
-    playback.setController((command) => {
-      client.control(command).then(
-        ({ status, fired }) => {
-          playback.applyStatus(status);
-          if (recording) recordRunLog(status.log, recording);
-          if (fired && !fired.ok) playback.setProblem(fired.message);
-        },
-        (e) => playback.setProblem(message(e)),
-      );
-    });
-
-    load();
-    const unsubProgram = useProgramStore.subscribe((s, prev) => s.program !== prev.program && load());
-    const unsubRobot = useRobotStore.subscribe((s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info) && load());
-    const unsubSelection = useSelectionStore.subscribe((s, prev) => selectSelectedStateId(s) !== selectSelectedStateId(prev) && preview());
-
+    const loop = new SolverLoop();
+    loop.load();
+    const unsubscribe = [
+      useProgramStore.subscribe((s, prev) => s.program !== prev.program && loop.load()),
+      useRobotStore.subscribe((s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info) && loop.load()),
+      useSelectionStore.subscribe((s, prev) => selectSelectedStateId(s) !== selectSelectedStateId(prev) && loop.preview()),
+    ];
     return () => {
-      alive = false;
-      unsubProgram();
-      unsubRobot();
-      unsubSelection();
-      playback.setController(null);
-      client.dispose();
+      unsubscribe.forEach((u) => u());
+      loop.dispose();
     };
   }, []);
 }

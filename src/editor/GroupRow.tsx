@@ -25,7 +25,9 @@ export function GroupRow({ group, stateId, index, weights }: Props) {
         onDragStart={(e) => (e.stopPropagation(), writeItem(e, group.id))}
         onClick={(e) => (e.stopPropagation(), select({ kind: 'item', stateId, itemId: group.id }))}
         onKeyDown={(e) => {
-          if (e.altKey && (e.key === 'ArrowUp' || e.key === 'ArrowDown')) (e.preventDefault(), nudgeSelectedItem(group.id, e.key === 'ArrowUp' ? -1 : 1));
+          if (!e.altKey || (e.key !== 'ArrowUp' && e.key !== 'ArrowDown')) return;
+          e.preventDefault();
+          nudgeSelectedItem(group.id, e.key === 'ArrowUp' ? -1 : 1);
         }}
         {...dropTarget({ stateId, groupId: group.id }, setOverInto)}
       >

@@ -33,7 +33,10 @@ function InlineName({ state }: { state: ProgramState }) {
         onKeyDown={(e) => {
           e.stopPropagation();
           if (e.key === 'Enter') commit();
-          if (e.key === 'Escape') (setText(state.name), setEditing(false));
+          if (e.key === 'Escape') {
+            setText(state.name);
+            setEditing(false);
+          }
         }}
       />
     );

@@ -109,14 +109,14 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
     const control = { x: mid.x + normal.x * offset * 2, y: mid.y + normal.y * offset * 2 };
     return { source: borderPoint(from, control), control, target: borderPoint(to, control, 2) };
   };
-  let offset = k * LANE_GAP;
+  const offset = k * LANE_GAP;
   let route = shape(offset);
   if (obstacles.length > 0 && crosses(route.source, route.control, route.target, obstacles)) {
     for (const extra of DETOURS) {
       // lanes of a pair detour together, on their own side when they have one
       const candidate = shape(offset + (k < 0 ? -extra : extra));
       if (!crosses(candidate.source, candidate.control, candidate.target, obstacles)) {
-        (offset = offset + (k < 0 ? -extra : extra)), (route = candidate);
+        route = candidate;
         break;
       }
     }

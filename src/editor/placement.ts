@@ -24,7 +24,10 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
       for (const [dx, dy] of [[i, -ring], [i, ring], [-ring, i], [ring, i]]) {
         const p = { x: origin.x + dx * step, y: origin.y + dy * step };
         const d = Math.hypot(dx, dy);
-        if (d < bestDistance && free(p)) (best = p), (bestDistance = d);
+        if (d < bestDistance && free(p)) {
+          best = p;
+          bestDistance = d;
+        }
       }
     }
     if (best) return best;

@@ -1,6 +1,6 @@
 // A number input with a unit. Shows `value × scale` (e.g. radians as degrees), keeps what the user
 // typed while it is invalid (flagged in place, never committed), and commits valid values at once.
-import { useEffect, useId, useState } from 'react';
+import { useId, useState } from 'react';
 
 export type NumberRule = { min?: number; max?: number; minExclusive?: boolean };
 
@@ -43,11 +43,13 @@ export function NumberField({ label, shortLabel, value, unit, scale = 1, step = 
   const decimals = decimalsFor(step);
   const [text, setText] = useState(formatNumber(value * scale, decimals));
   const [error, setError] = useState<string | null>(null);
-  useEffect(() => {
+  // Follow outside changes (undo, another editor) in the same render, only while the field holds a
+  // valid value: an invalid text stays until the user fixes it.
+  const [followed, setFollowed] = useState({ value, scale, decimals });
+  if (!Object.is(followed.value, value) || followed.scale !== scale || followed.decimals !== decimals) {
+    setFollowed({ value, scale, decimals });
     if (!error && Number(text) !== Number(formatNumber(value * scale, decimals))) setText(formatNumber(value * scale, decimals));
-    // only follow outside changes (undo, another editor) while the field holds a valid value
-    // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [value, scale, decimals]);
+  }
 
   const change = (next: string) => {
     setText(next);

@@ -29,7 +29,7 @@ describe('trajectory export', () => {
     expect(t).not.toBe(1);
     // an event fired between frames, at the last frame's time, arrives with the next frame
     const fired = { time: t, kind: 'transition', transitionId: 'x', from: 'idle', to: 'greet', trigger: { type: 'event', label: 'hello' } } as const;
-    rec.add((t += dt), 'greet', [fired], state([0.1]));
+    rec.add(t + dt, 'greet', [fired], state([0.1]));
     const csv = trajectoryToCsv(rec.result()).trim().split('\n');
     expect(csv[61]).toBe('1,Idle,"""hello"": Idle → Greeting",0,0,0,0,0,0,1,0');
     expect(csv[62]).toBe('1.016667,Greeting,,0,0,0,0,0,0,1,0.1');

@@ -1,13 +1,12 @@
 // Repaints a canvas from the live store a few times a second (not every frame: a plot needs
 // no more), sized to its element and the device pixel ratio.
-import { useEffect, useRef } from 'react';
+import { useEffect, useEffectEvent, useRef } from 'react';
 
 const PAINT_MS = 100;
 
 export function useCanvasPainter(paint: (ctx: CanvasRenderingContext2D, width: number, height: number) => void) {
   const ref = useRef<HTMLCanvasElement>(null);
-  const painter = useRef(paint);
-  painter.current = paint;
+  const painter = useEffectEvent(paint); // the newest `paint`, without restarting the interval
   useEffect(() => {
     const id = setInterval(() => {
       const canvas = ref.current;
@@ -23,7 +22,7 @@ export function useCanvasPainter(paint: (ctx: CanvasRenderingContext2D, width: n
       if (!ctx) return;
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       ctx.clearRect(0, 0, w, h);
-      painter.current(ctx, w / dpr, h / dpr);
+      painter(ctx, w / dpr, h / dpr);
     }, PAINT_MS);
     return () => clearInterval(id);
   }, []);

@@ -4,6 +4,14 @@ import { twoStateProgram } from './testPrograms';
 
 const text = (v: unknown) => JSON.stringify(v);
 
+/** Writes `value` at `path` (`states[1].items[0].goal`) inside `target`: a program broken on purpose has no type. */
+function setAt(target: unknown, path: string, value: unknown) {
+  const keys = path.match(/[^.[\]]+/g)!;
+  let node = target as Record<string, unknown>;
+  for (const key of keys.slice(0, -1)) node = node[key] as Record<string, unknown>;
+  node[keys.at(-1)!] = value;
+}
+
 describe('parseProgram (import)', () => {
   it('accepts a valid program unchanged', () => {
     const program = twoStateProgram();
@@ -23,12 +31,12 @@ describe('parseProgram (import)', () => {
   });
 
   it('reports every problem with its JSON path and reason', () => {
-    const p = twoStateProgram() as unknown as { states: any[]; transitions: any[] };
-    p.states[1].items[0].goal.value[1] = 'x';
-    p.states[1].items[1].items[0].goal = { type: 'Scalar', value: 1 };
-    p.transitions[0].trigger.seconds = 0;
-    p.transitions[1].to = 'nowhere';
-    p.states[2].items[0].behavior.joint = '';
+    const p = twoStateProgram();
+    setAt(p, 'states[1].items[0].goal.value[1]', 'x');
+    setAt(p, 'states[1].items[1].items[0].goal', { type: 'Scalar', value: 1 });
+    setAt(p, 'transitions[0].trigger.seconds', 0);
+    setAt(p, 'transitions[1].to', 'nowhere');
+    setAt(p, 'states[2].items[0].behavior.joint', '');
     const result = parseProgram(text(p));
     expect(result.ok).toBe(false);
     if (result.ok) return;
@@ -37,9 +45,9 @@ describe('parseProgram (import)', () => {
     expect(byPath['$.transitions[0].trigger.seconds']).toMatch(/>0/);
     expect(byPath['$.states[2].items[0].behavior.joint']).toBe('must not be empty');
     // structural checks run once the shape is right: fix the type errors and look again
-    p.states[1].items[0].goal.value[1] = 0;
-    p.transitions[0].trigger.seconds = 1;
-    p.states[2].items[0].behavior.joint = 'panda_joint4';
+    setAt(p, 'states[1].items[0].goal.value[1]', 0);
+    setAt(p, 'transitions[0].trigger.seconds', 1);
+    setAt(p, 'states[2].items[0].behavior.joint', 'panda_joint4');
     const second = parseProgram(text(p));
     expect(!second.ok && second.issues).toEqual([
       { path: '$.states[1].items[1].items[0].goal.type', message: 'OrientationMatch takes a Rotation goal, not Scalar' },
@@ -48,9 +56,9 @@ describe('parseProgram (import)', () => {
   });
 
   it('refuses duplicate ids, a second Power On, and unknown fields', () => {
-    const p = twoStateProgram() as any;
-    p.states[2].id = 'reach';
-    p.states[3].kind = 'powerOn';
+    const p = twoStateProgram();
+    setAt(p, 'states[2].id', 'reach');
+    setAt(p, 'states[3].kind', 'powerOn');
     const r = parseProgram(text(p));
     expect(!r.ok && r.issues.map((i) => i.message)).toEqual([
       'duplicate state id "reach"',
@@ -63,18 +71,18 @@ describe('parseProgram (import)', () => {
   });
 
   it('refuses a zero quaternion and a negative size', () => {
-    const p = twoStateProgram() as any;
-    p.states[1].items[1].items[0].goal.value = [0, 0, 0, 0];
+    const p = twoStateProgram();
+    setAt(p, 'states[1].items[1].items[0].goal.value', [0, 0, 0, 0]);
     p.environment = [{ name: 'box', frame: 'world', pose: { translation: [0, 0, 0], rotation: [0, 0, 0, 1] }, type: 'Box', size: [1, -1, 1] }];
     const r = parseProgram(text(p));
     expect(!r.ok && r.issues.map((i) => i.path)).toEqual(['$.environment[0].size[1]', '$.states[1].items[1].items[0].goal.value']);
   });
 
   it('lists type errors and structural problems together, in one pass', () => {
-    const p = twoStateProgram() as unknown as { states: Record<string, unknown>[]; transitions: Record<string, unknown>[] };
-    (p.states[1].items as Record<string, unknown>[])[0].goal = { type: 'Translation', value: [0.4, 'x', 0.5] };
-    p.transitions[0].to = 'nowhere';
-    p.states[3].kind = 'powerOn';
+    const p = twoStateProgram();
+    setAt(p, 'states[1].items[0].goal', { type: 'Translation', value: [0.4, 'x', 0.5] });
+    setAt(p, 'transitions[0].to', 'nowhere');
+    setAt(p, 'states[3].kind', 'powerOn');
     const result = parseProgram(text(p));
     expect(result.ok).toBe(false);
     const found = !result.ok ? result.issues.map((i) => `${i.path}: ${i.message}`) : [];

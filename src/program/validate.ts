@@ -77,7 +77,11 @@ function reachable(from: string, transitions: Transition[]): Set<string> {
   const queue = [from];
   while (queue.length) {
     const id = queue.shift()!;
-    for (const t of transitions) if (t.from === id && !seen.has(t.to)) seen.add(t.to), queue.push(t.to);
+    for (const t of transitions) {
+      if (t.from !== id || seen.has(t.to)) continue;
+      seen.add(t.to);
+      queue.push(t.to);
+    }
   }
   return seen;
 }

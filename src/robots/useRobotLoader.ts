@@ -6,10 +6,9 @@ import { fetchBytes, inspectUrdf } from './inspector';
 import { robotKey } from './loadRobot';
 
 export function useRobotLoader() {
-  const robot = useProgramStore((s) => s.program.robot);
-  const key = robotKey(robot);
+  // the key says when the robot changed (an edit elsewhere in the program makes a new object)
+  const key = useProgramStore((s) => robotKey(s.program.robot));
   useEffect(() => {
-    void applyRobot(robot, { fetchBytes, inspect: inspectUrdf });
-    // eslint-disable-next-line react-hooks/exhaustive-deps -- the key says when the robot changed
+    void applyRobot(useProgramStore.getState().program.robot, { fetchBytes, inspect: inspectUrdf });
   }, [key]);
 }

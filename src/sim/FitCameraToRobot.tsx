@@ -20,20 +20,23 @@ export function FitCameraToRobot({ robot }: { robot: THREE.Object3D }) {
     // the obstacle meshes only (not a transform gizmo beside a selected one)
     const obstacles = scene.getObjectByName('environment')?.children.filter((o) => o.name.startsWith('environment:')) ?? [];
     if (!box.isEmpty()) for (const o of obstacles) box.union(new THREE.Box3().setFromObject(o));
-    if (box.isEmpty()) return;
-    const sphere = box.getBoundingSphere(new THREE.Sphere());
-    const radius = Math.max(sphere.radius, 0.2);
-    const direction = camera.position.clone().sub(controls.target).normalize();
-    // The narrower of the vertical and horizontal fields of view decides (tall or wide panes).
-    const halfV = THREE.MathUtils.degToRad(camera.fov / 2);
-    const halfH = Math.atan(Math.tan(halfV) * camera.aspect);
-    const distance = (radius / Math.sin(Math.min(halfV, halfH))) * 1.02;
-    controls.target.copy(sphere.center);
-    camera.position.copy(sphere.center).addScaledVector(direction, distance);
-    camera.near = distance / 100;
-    camera.far = distance * 20;
-    camera.updateProjectionMatrix();
-    controls.update();
+    if (!box.isEmpty()) frameSphere(camera, controls, box.getBoundingSphere(new THREE.Sphere()));
   }, [done, robot, camera, controls, scene]);
   return null;
+}
+
+/** Moves the camera along its current direction until `sphere` fits the view; the controls orbit its centre. */
+function frameSphere(camera: THREE.PerspectiveCamera, controls: Controls, sphere: THREE.Sphere) {
+  const radius = Math.max(sphere.radius, 0.2);
+  const direction = camera.position.clone().sub(controls.target).normalize();
+  // The narrower of the vertical and horizontal fields of view decides (tall or wide panes).
+  const halfV = THREE.MathUtils.degToRad(camera.fov / 2);
+  const halfH = Math.atan(Math.tan(halfV) * camera.aspect);
+  const distance = (radius / Math.sin(Math.min(halfV, halfH))) * 1.02;
+  controls.target.copy(sphere.center);
+  camera.position.copy(sphere.center).addScaledVector(direction, distance);
+  camera.near = distance / 100;
+  camera.far = distance * 20;
+  camera.updateProjectionMatrix();
+  controls.update();
 }

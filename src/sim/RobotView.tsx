@@ -14,17 +14,20 @@ export function RobotView() {
   const linkShapes = useRobotStore((s) => s.linkShapes);
   const showCollision = useRobotStore((s) => s.showCollision);
   const setMeshes = useRobotStore((s) => s.setMeshes);
-  // Built in an effect, not during render: building reports mesh progress to the robot store at once.
+  // Built in an effect, not during render: building reports mesh progress to the robot store at once,
+  // and the three.js objects it makes must be disposed. The effect owns the robot and hands it over.
   const [built, setBuilt] = useState<BuiltRobot | null>(null);
   useEffect(() => {
-    if (!urdf || !resolveMesh) return setBuilt(null);
     let robot: BuiltRobot | null = null;
     let current = true; // a disposed build's late mesh loads no longer report
     try {
-      robot = buildRobot(urdf, resolveMesh, (r) => current && setMeshes(r), visuals === 'primitives' ? { primitiveVisuals: linkShapes } : {});
+      if (urdf && resolveMesh) {
+        robot = buildRobot(urdf, resolveMesh, (r) => current && setMeshes(r), visuals === 'primitives' ? { primitiveVisuals: linkShapes } : {});
+      }
     } catch (e) {
       console.warn('the viewer could not parse the URDF', e);
     }
+    // eslint-disable-next-line react-hooks/set-state-in-effect -- the robot is made outside React, here
     setBuilt(robot);
     return () => {
       current = false;

@@ -23,9 +23,19 @@ describe('playback store', () => {
     const store = usePlaybackStore.getState();
     store.applyStatus(status({ log: [{ time: 0, kind: 'start', stateId: 'on' }] }));
     store.applyStatus(status({ log: [{ time: 1, kind: 'rejected', event: 'wave', stateId: 'on', message: 'no transition "wave" leaves Power On' }] }));
-    expect(usePlaybackStore.getState().problem).toBe('no transition "wave" leaves Power On');
+    expect(usePlaybackStore.getState().problem).toEqual({ kind: 'rejected', message: 'no transition "wave" leaves Power On' });
     expect(usePlaybackStore.getState().log).toHaveLength(2);
     store.applyStatus(status({ log: [{ time: 0, kind: 'start', stateId: 'on' }] }));
     expect(usePlaybackStore.getState()).toMatchObject({ problem: null, log: [{ kind: 'start' }] });
+  });
+
+  it('clears a problem only of the kind named (a refusal once a program loads, not a stopped solver)', () => {
+    const store = usePlaybackStore.getState();
+    store.setProblem({ kind: 'stopped', message: 'the solver stopped: out of memory' });
+    store.clearProblem('refused');
+    expect(usePlaybackStore.getState().problem?.kind).toBe('stopped');
+    store.setProblem({ kind: 'refused', message: 'the solver refused the program: unknown link' });
+    store.clearProblem('refused');
+    expect(usePlaybackStore.getState().problem).toBeNull();
   });
 });

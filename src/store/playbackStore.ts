@@ -10,6 +10,11 @@ import { liveStore } from './liveStore';
 
 export type PlaybackController = (command: PlaybackCommand) => void;
 
+/** Where a problem came from: the solver stopped, a program that cannot be compiled for the robot or
+ * that the solver refused, a command that failed, an event no transition takes. */
+export type ProblemKind = 'stopped' | 'unplayable' | 'refused' | 'command' | 'rejected';
+export type PlaybackProblem = { kind: ProblemKind; message: string };
+
 export type PlaybackStore = {
   /** 'loading' until the first program reached the solver. */
   mode: SessionMode | 'loading';
@@ -21,14 +26,16 @@ export type PlaybackStore = {
   timers: RuntimeSnapshot['timers'];
   blend: RuntimeSnapshot['blend'];
   log: PlaybackLogEntry[];
-  /** The last thing that went wrong (a rejected event, a solve error), in words. */
-  problem: string | null;
+  /** The last thing that went wrong, in words. */
+  problem: PlaybackProblem | null;
   /** Frames recorded in the current (or last) run, for the export buttons. */
   recordedFrames: number;
   controller: PlaybackController | null;
   send: (command: PlaybackCommand) => void;
   applyStatus: (status: SessionStatus) => void;
-  setProblem: (problem: string | null) => void;
+  setProblem: (problem: PlaybackProblem | null) => void;
+  /** Clears the problem if it is of this kind (a refusal, once a program loads). */
+  clearProblem: (kind: ProblemKind) => void;
   setRecordedFrames: (n: number) => void;
   setController: (controller: PlaybackController | null) => void;
 };
@@ -67,12 +74,13 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
       const fresh = status.log.some((e) => e.kind === 'start');
       patch.log = fresh ? [...status.log] : [...s.log, ...status.log];
       const rejected = status.log.filter((e) => e.kind === 'rejected').at(-1);
-      if (rejected && rejected.kind === 'rejected') patch.problem = rejected.message;
+      if (rejected && rejected.kind === 'rejected') patch.problem = { kind: 'rejected', message: rejected.message };
       else if (fresh) patch.problem = null;
     }
     if (Object.keys(patch).length) set(patch);
   },
   setProblem: (problem) => set({ problem }),
+  clearProblem: (kind) => get().problem?.kind === kind && set({ problem: null }),
   setRecordedFrames: (recordedFrames) => set({ recordedFrames }),
   setController: (controller) => set({ controller }),
 }));

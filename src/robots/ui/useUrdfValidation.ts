@@ -11,26 +11,29 @@ export type UrdfVerdict =
   | { state: 'valid'; info: RobotInfo; removed: string[] }
   | { state: 'invalid'; message: string; position: TextPosition | null };
 
+const CHECKING: UrdfVerdict = { state: 'checking' };
+
 export function useUrdfValidation(text: string, delayMs = 250): UrdfVerdict {
-  const [verdict, setVerdict] = useState<UrdfVerdict>({ state: 'checking' });
+  // the verdict with the text it is about: a newer text is 'checking' until its own verdict is in
+  const [checked, setChecked] = useState<{ text: string; verdict: UrdfVerdict } | null>(null);
   useEffect(() => {
     let alive = true;
-    setVerdict({ state: 'checking' });
     const timer = setTimeout(async () => {
       const repaired = stripUndeclaredPrefixedAttributes(text);
+      let verdict: UrdfVerdict;
       try {
         const info = await inspectWithLines(repaired.text, inspectUrdf);
-        if (alive) setVerdict({ state: 'valid', info, removed: repaired.removed });
+        verdict = { state: 'valid', info, removed: repaired.removed };
       } catch (e) {
-        if (!alive) return;
         const err = e instanceof RobotLoadError ? e : new RobotLoadError('invalidUrdf', String(e));
-        setVerdict({ state: 'invalid', message: err.message, position: err.position });
+        verdict = { state: 'invalid', message: err.message, position: err.position };
       }
+      if (alive) setChecked({ text, verdict });
     }, delayMs);
     return () => {
       alive = false;
       clearTimeout(timer);
     };
   }, [text, delayMs]);
-  return verdict;
+  return checked?.text === text ? checked.verdict : CHECKING;
 }
