@@ -94,6 +94,8 @@ struct Candidate {
     range: std::ops::Range<usize>,
 }
 
+// Long on purpose: the candidate pairs and their sampled verdicts share the body-pair ranges and the
+// placed shapes; a split would pass all of them between the two halves.
 pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u64) -> SelfPairs {
     let group = rigid_groups(model);
     // The group each group hangs from through its one movable parent joint.

@@ -69,6 +69,8 @@ fn kind(j: &urdf_rs::Joint) -> Result<JointKind, SolverError> {
 impl RobotModel {
     /// Parses URDF text into a model. Fails with a specific error for malformed XML, missing or
     /// duplicated links, cycles, several roots, unsupported joint types, bad numbers and bad mimics.
+    // Long on purpose: one pass of checks in the order their errors are reported (links, tree, root,
+    // cycles, joints, mimics, chains), each building the index tables the next ones read.
     pub fn from_urdf_str(text: &str) -> Result<RobotModel, SolverError> {
         if text.trim().is_empty() {
             return Err(bad("the URDF text is empty"));
