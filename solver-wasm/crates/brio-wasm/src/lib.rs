@@ -121,7 +121,7 @@ impl Solver {
     ) -> Result<JsValue, JsValue> {
         let input: SolveInput = input::read("solve input", &input)?;
         let solved = self.inner.solve(&input).map_err(solver_error)?;
-        Ok(self.state.to_js(&solved, &state))
+        Ok(self.state.write(&solved, &state))
     }
 }
 

@@ -96,6 +96,8 @@ struct Candidate {
     range: std::ops::Range<usize>,
 }
 
+// Long on purpose: the candidate pairs and their sampled verdicts share the body-pair ranges and the
+// placed shapes; a split would pass all of them between the two halves.
 pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u64) -> SelfPairs {
     let group = rigid_groups(model);
     // The group each group hangs from through its one movable parent joint.
@@ -144,9 +146,9 @@ pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u6
     }
     let mut kin = Kinematics::new(model);
     let mut x = vec![0.0; model.variable_count()];
-    for v in ROOT_VARS..x.len() {
+    for (v, xv) in x.iter_mut().enumerate().skip(ROOT_VARS) {
         let (lo, hi) = model.variable_limits(v);
-        x[v] = 0.0f64.clamp(lo, hi);
+        *xv = 0.0f64.clamp(lo, hi);
     }
     kin.update(model, &x);
     let mut placed: Vec<Placed> = bodies.iter().map(|b| b.place(&kin)).collect();
