@@ -40,12 +40,13 @@ export function chromium() {
   return 'installed from Debian packages';
 }
 
-function sourceFiles(dir) {
+/** The Rust sources, manifests and lock files under `dir`, except the folders named in `skip`. */
+export function sourceFiles(dir, skip = []) {
   const out = [];
   for (const name of readdirSync(dir).sort()) {
     const p = join(dir, name);
-    if (name === 'target' || name === 'pkg') continue;
-    if (statSync(p).isDirectory()) out.push(...sourceFiles(p));
+    if (name === 'target' || name === 'pkg' || skip.includes(name)) continue;
+    if (statSync(p).isDirectory()) out.push(...sourceFiles(p, skip));
     else if (/\.(rs|toml|lock)$/.test(name)) out.push(p);
   }
   return out;
@@ -56,7 +57,8 @@ export function wasmBuild(root) {
   const ws = join(root, 'solver-wasm');
   const pkg = join(ws, 'pkg');
   const hash = createHash('sha256');
-  for (const f of sourceFiles(ws)) hash.update(f).update(readFileSync(f));
+  // The Python extension's crate is not part of the wasm build.
+  for (const f of sourceFiles(ws, ['brio-py'])) hash.update(f).update(readFileSync(f));
   const digest = hash.digest('hex');
   const stamp = join(pkg, '.source-hash');
   if (existsSync(stamp) && readFileSync(stamp, 'utf8') === digest && existsSync(join(pkg, 'brio_wasm_bg.wasm'))) {

@@ -5,18 +5,15 @@
 //! non-finite numbers all come back as a typed, located error instead of a JS exception unwinding
 //! through wasm (which would leave the solver borrowed and the module's stack pointer lost). The
 //! JSON text it produces is then parsed by serde_json (exact floats, bounded recursion, strict
-//! array lengths) with the field path of any mismatch (`objectives[3].goal.value`). No JS code of
+//! array lengths) with the field path of any mismatch (`objectives[3].goal.value`), by
+//! `brio_bindings::from_json`, as in the Python extension. No JS code of
 //! the caller runs after this point, so a call either converts fully or changes nothing.
 
+use brio_bindings::{MAX_CHARS, MAX_DEPTH};
 use serde::de::DeserializeOwned;
 use wasm_bindgen::prelude::*;
 
-use crate::js_error;
-
-/// Nesting depth of any input (a solver config needs 6).
-const MAX_DEPTH: u32 = 32;
-/// Characters of the JSON text of one input: the URDF limit plus room for everything else.
-const MAX_CHARS: usize = brio_core::limits::MAX_URDF_BYTES + (4 << 20);
+use crate::binding_error;
 
 #[wasm_bindgen(inline_js = r#"
 const IDENT = /^[A-Za-z_$][\w$]*$/;
@@ -102,22 +99,8 @@ extern "C" {
     fn to_json(value: &JsValue, what: &str, max_depth: u32, max_chars: f64) -> Result<String, JsValue>;
 }
 
-/// serde_json's message without its " at line 1 column 345" (the text is ours, not the caller's).
-fn without_position(message: &str) -> &str {
-    message.rfind(" at line ").map_or(message, |at| &message[..at])
-}
-
 /// Reads `value` (`what` names it in errors: "solver config", "solve input") as a `T`.
 pub(crate) fn read<T: DeserializeOwned>(what: &str, value: &JsValue) -> Result<T, JsValue> {
-    let json = to_json(value, what, MAX_DEPTH, MAX_CHARS as f64)?;
-    let mut de = serde_json::Deserializer::from_str(&json);
-    serde_path_to_error::deserialize(&mut de).map_err(|e| {
-        let path = e.path().to_string();
-        let message = e.inner().to_string();
-        let at = if path == "." || path.is_empty() { String::new() } else { format!(" {path}") };
-        let message = without_position(&message);
-        // serde_json's words for an array longer than its fixed length.
-        let message = if message == "trailing characters" { "has more elements than it takes" } else { message };
-        js_error("invalidInput", &format!("{what}{at}: {message}"))
-    })
+    let json = to_json(value, what, MAX_DEPTH as u32, MAX_CHARS as f64)?;
+    brio_bindings::from_json(what, &json).map_err(binding_error)
 }

@@ -4,6 +4,7 @@
 //! see `SolverError::kind`) and whose `message` is the human-readable text. Malformed input that
 //! cannot even be converted is thrown with kind `invalidInput`.
 
+use brio_bindings::BindingError;
 use brio_core::{RobotInfo, RobotModel, SolveInput, SolverConfig, SolverError};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -24,25 +25,20 @@ pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-/// Longest message thrown (characters): a caller's long text is never echoed whole.
-const MAX_MESSAGE_CHARS: usize = 800;
-
+/// A JS `Error` named by the kind; the message is clipped (`brio_bindings::clip`): a caller's
+/// long text is never echoed whole.
 pub(crate) fn js_error(kind: &str, message: &str) -> JsValue {
-    let cut;
-    let message = match message.char_indices().nth(MAX_MESSAGE_CHARS) {
-        Some((at, _)) => {
-            cut = format!("{}…", &message[..at]);
-            &cut
-        }
-        None => message,
-    };
-    let e = js_sys::Error::new(message);
+    let e = js_sys::Error::new(&brio_bindings::clip(message));
     e.set_name(kind);
     e.into()
 }
 
+pub(crate) fn binding_error(e: BindingError) -> JsValue {
+    js_error(e.kind, &e.message)
+}
+
 fn solver_error(e: SolverError) -> JsValue {
-    js_error(e.kind(), &e.to_string())
+    binding_error(e.into())
 }
 
 fn to_js<T: Serialize>(v: &T) -> Result<JsValue, JsValue> {
