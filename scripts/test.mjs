@@ -1,12 +1,13 @@
 // `npm test`: set up (with Chromium), then run every suite and print one line `N passed, N failed`.
-// Suites: cargo test (solver workspace), type check, vitest (real wasm in Node), vite build,
-// Playwright end-to-end in Debian Chromium against `vite preview`.
+// Suites: cargo test (solver workspace), pytest (the Python package in .venv), type check, vitest
+// (real wasm in Node), vite build, Playwright end-to-end in Debian Chromium against `vite preview`.
 import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
+import { venvPython } from './lib/python.mjs';
 import { root, setup } from './setup.mjs';
 
-await setup({ withBrowser: true });
+await setup({ withBrowser: true, withPython: true });
 
 const results = [];
 const reports = join(root, 'test-results', 'reports');
@@ -41,8 +42,18 @@ const jsonCount = (file, read) => () => {
   return read(JSON.parse(readFileSync(file, 'utf8')));
 };
 
+/** pytest's JUnit report: its first <testsuite> tag carries the counts. */
+const pytestCount = (file) => () => {
+  if (!existsSync(file)) return { passed: 0, failed: 0 };
+  const tag = /<testsuite\b[^>]*>/.exec(readFileSync(file, 'utf8'))?.[0] ?? '';
+  const n = (attr) => Number(new RegExp(`\\b${attr}="(\\d+)"`).exec(tag)?.[1] ?? 0);
+  return { passed: n('tests') - n('failures') - n('errors') - n('skipped'), failed: n('failures') + n('errors') };
+};
+
 const bin = (name) => join(root, 'node_modules', '.bin', name);
 suite('cargo test', 'cargo', ['test', '--workspace', '--color', 'never'], cargoCount, join(root, 'solver-wasm'));
+const pytestXml = join(reports, 'pytest.xml');
+suite('pytest', venvPython(root), ['-m', 'pytest', 'python/tests', '-q', '-p', 'no:cacheprovider', `--junitxml=${pytestXml}`], pytestCount(pytestXml));
 suite('type check', bin('tsc'), ['-p', '.'], single);
 const vitestJson = join(reports, 'vitest.json');
 suite('vitest', bin('vitest'), ['run', '--reporter=default', '--reporter=json', `--outputFile.json=${vitestJson}`],

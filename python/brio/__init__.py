@@ -87,9 +87,14 @@ ERROR_CLASSES = (
 
 __all__ = [
     "Solver", "State", "Transform", "LinkFrame", "Proximity", "ObjectiveCost", "inspect_urdf", "limits", "__version__",
-    "BrioError", *(c.__name__ for c in ERROR_CLASSES), "ERROR_CLASSES",
+    "BrioError", "InvalidUrdf", "UnsupportedJoint", "EmptyRobot", "UnknownLink", "UnknownJoint", "UnknownObjective",
+    "DuplicateObjective", "WrongGoalType", "InvalidNumber", "InvalidInput", "TooLarge", "ERROR_CLASSES",
     "Goal", "Translation", "Rotation", "Scalar", "Size", "Ellipse", "RotationRange", "ScalarRange",
-    "Objective", *(c.__name__ for c in OBJECTIVE_CLASSES), "OBJECTIVE_CLASSES",
+    "Objective", "OBJECTIVE_CLASSES", "CollisionAvoidance", "JointLimits", "JointVelocityMinimization",
+    "JointAccelerationMinimization", "JointJerkMinimization", "OriginVelocityMinimization", "OriginAccelerationMinimization",
+    "OriginJerkMinimization", "SmoothnessMacro", "PositionBounding", "OrientationBounding", "JointBounding", "PositionMatch",
+    "OrientationMatch", "JointMatch", "DistanceMatch", "PositionMirroring", "OrientationMirroring", "JointMirroring",
+    "PositionLiveliness", "OrientationLiveliness", "JointLiveliness", "RelativeMotionLiveliness", "Gravity", "CenterOfMass",
     "Shape", "Box", "Sphere", "Cylinder", "Capsule", "ConvexHull", "AddShape", "MoveShape", "DeleteShape",
     "RootBound", "CollisionSettings", "Options",
 ]

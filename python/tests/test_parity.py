@@ -19,7 +19,7 @@ def solve(solver, frame):
                         shape_updates=frame.get("shapeUpdates"), proximity=frame.get("proximity", False))
 
 
-@pytest.mark.parametrize("case, expected", zip(SCENARIO["robots"], EXPECTED["robots"]), ids=[c["robot"] for c in SCENARIO["robots"]])
+@pytest.mark.parametrize("case, expected", list(zip(SCENARIO["robots"], EXPECTED["robots"])), ids=[c["robot"] for c in SCENARIO["robots"]])
 def test_states_are_identical_to_the_js_states(case, expected):
     solver = brio.Solver.from_config({"urdf": robot_urdf(case["robot"]), **case["config"]})
     states = [solve(solver, frame) for frame in case["frames"]]
@@ -29,7 +29,7 @@ def test_states_are_identical_to_the_js_states(case, expected):
     assert states[-1].to_dict() == expected["last"]
 
 
-@pytest.mark.parametrize("case, expected", zip(SCENARIO["errors"], EXPECTED["errors"]), ids=[c["name"] for c in SCENARIO["errors"]])
+@pytest.mark.parametrize("case, expected", list(zip(SCENARIO["errors"], EXPECTED["errors"])), ids=[c["name"] for c in SCENARIO["errors"]])
 def test_errors_are_the_js_errors(case, expected):
     urdf = case.get("urdf") or robot_urdf(case["robot"])
     with pytest.raises(brio.BrioError) as e:

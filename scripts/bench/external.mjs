@@ -1,4 +1,5 @@
-// The two runners outside Node: the native example (cargo) and lively-tk in a cached venv.
+// The runners outside Node: the native example (cargo), lively-tk in a cached venv, and brio from
+// Python in the project venv (.venv, built by `scripts/setup.mjs --only python`).
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { homedir, tmpdir } from 'node:os';
@@ -40,3 +41,4 @@ const run = (cmd, args) => JSON.parse(execFileSync(cmd, args, { maxBuffer: 1 << 
 
 export const runNative = (binary, row) => run(binary, [scenarioFile(row)]);
 export const runLively = (row) => run(python, [join(root, 'scripts', 'bench', 'lively_runner.py'), scenarioFile(row)]);
+export const runBrioPython = (row) => run(join(root, '.venv', 'bin', 'python'), [join(root, 'scripts', 'bench', 'brio_runner.py'), scenarioFile(row)]);

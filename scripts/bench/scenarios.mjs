@@ -52,7 +52,8 @@ export function buildScenarios(wasm, only) {
     const config = { urdf, objectives, initialJoints: robot.ready, shapes: [], options: {} };
     const frames = circleFrames(center);
     extra?.(config, robot, center, frames);
-    rows.push({ robot: robotId, scenario, endEffector: robot.ee, config, frames });
+    // `arm`: the rows that also get a Python row (brio and lively-tk from Python).
+    rows.push({ robot: robotId, scenario, endEffector: robot.ee, config, frames, arm: robotId !== 'romeo' });
   };
   for (const id of ['ur5', 'panda', 'romeo']) add(id, 'core');
   for (const n of [20, 60]) {

@@ -8,6 +8,8 @@ use pyo3::prelude::*;
 
 mod convert;
 mod errors;
+#[cfg(brio_wrapped_libm)]
+mod math;
 mod solver;
 mod state;
 mod walk;
