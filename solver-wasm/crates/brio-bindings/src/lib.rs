@@ -88,7 +88,7 @@ pub fn from_json<T: DeserializeOwned>(what: &str, json: &str) -> Result<T, Bindi
 #[cfg(test)]
 mod tests {
     use super::*;
-    use brio_core::SolveInput;
+    use brio_core::{SolveInput, SolverConfig};
 
     #[test]
     fn paths_name_identifiers_plainly_and_quote_the_rest() {
@@ -105,8 +105,10 @@ mod tests {
         assert_eq!(e.kind, "invalidInput");
         assert!(e.message.starts_with("solve input goals.reach"), "{}", e.message);
         assert!(!e.message.contains("line 1"), "{}", e.message);
-        let e = from_json::<SolveInput>("solve input", r#"{"time":0,"goals":{"reach":{"type":"Translation","value":[1,2,3,4]}}}"#).unwrap_err();
-        assert!(e.message.ends_with("has more elements than it takes"), "{}", e.message);
+        let bound = r#"{"value":0,"delta":0}"#;
+        let seven = format!(r#"{{"urdf":"","rootBounds":[{}]}}"#, [bound; 7].join(","));
+        let e = from_json::<SolverConfig>("solver config", &seven).unwrap_err();
+        assert_eq!(e.message, "solver config rootBounds: has more elements than it takes");
     }
 
     #[test]

@@ -14,7 +14,7 @@ use crate::convert::to_python;
 
 /// A rigid transform: `translation` in metres, `rotation` an `(x, y, z, w)` unit quaternion.
 #[pyclass(module = "brio", frozen, eq)]
-#[derive(Clone, Copy, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct Transform(pub CoreTransform);
 
 #[pymethods]
