@@ -88,15 +88,17 @@ for (const row of [...buildScenarios(wasm, only), ...(await studioScenarios(wasm
     frames: row.frames.length,
     frames_at_cap: w.iterations.filter((i) => i >= (row.config.options?.maxIterations ?? 100)).length,
   });
-  if (withPython && row.arm) emit('python', pythonRow(row, n, l, livelyMedian));
+  if (withPython && row.arm) emit('python', pythonRow(row, w, n, l, livelyMedian));
 }
 
 /** brio from Python against lively-tk from Python (`l`, same row, same run); brio's overhead over
- * native from the medians of per-frame minima over three passes each (native: `n` and two more). */
-function pythonRow(row, n, l, livelyMedian) {
+ * native from the medians of per-frame minima over three passes each (native: `n` and two more).
+ * The Python extension computes with the wasm build's math functions (brio-py/build.rs), so its
+ * trajectory must equal the wasm one (`w`) to the last bit; the native example uses the system's. */
+function pythonRow(row, w, n, l, livelyMedian) {
   log('  brio from Python…');
   const p = runBrioPython(row);
-  if (!sameTrajectory(p.positions, n.positions)) throw new Error(`${row.robot} ${row.scenario}: brio from Python and native differ`);
+  if (!sameTrajectory(p.positions, w.positions)) throw new Error(`${row.robot} ${row.scenario}: brio from Python and from wasm differ`);
   const natives = [n, runNative(native, row), runNative(native, row)];
   const nativeQuiet = n.timesMs.map((_, i) => Math.min(...natives.map((r) => r.timesMs[i])));
   const pyMedian = quantile(p.timesMs, 0.5);

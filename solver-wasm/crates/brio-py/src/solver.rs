@@ -86,8 +86,8 @@ impl Solver {
     ) -> PyResult<State> {
         let mut walk = Walk::object("solve input");
         match time.cast::<PyFloat>() {
-            Ok(t) if t.value().is_finite() => walk.number_field("time", t.value()),
-            _ => walk.field("time", time),
+            Ok(t) => walk.number_field("time", t.value()),
+            Err(_) => walk.field("time", time),
         }
         .map_err(to_py)?;
         for (key, value) in [("goals", goals), ("weights", weights), ("shapeUpdates", shape_updates)] {

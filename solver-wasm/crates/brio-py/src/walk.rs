@@ -44,22 +44,22 @@ impl<'a> Walk<'a> {
 
     /// Adds member `key` (a JS field name: `initialJoints`) with the value `value`.
     pub fn field(&mut self, key: &str, value: &Bound<'_, PyAny>) -> Result<(), BindingError> {
-        if self.out.len() > 1 {
-            self.out.push(',');
-        }
-        self.string(key);
-        self.out.push(':');
+        self.member(key);
         self.value(value, key, 1)
     }
 
-    /// Adds member `key` with a number already known to be finite (no walk needed).
+    /// Adds member `key` with a float (no walk needed).
     pub fn number_field(&mut self, key: &str, value: f64) -> Result<(), BindingError> {
+        self.member(key);
+        self.number(value, key)
+    }
+
+    fn member(&mut self, key: &str) {
         if self.out.len() > 1 {
             self.out.push(',');
         }
         self.string(key);
         self.out.push(':');
-        self.number(value, key)
     }
 
     /// The JSON text of the object.
