@@ -6,7 +6,7 @@
 //   BRIO_UPDATE_PARITY=1 npx vitest run tests/solverParity.test.ts
 import { readFileSync, writeFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import type { SolveInput, SolverConfig, State } from '../src/solver/types';
+import type { SolveInput, SolverConfig, SolverState as State } from '../src/solver/types';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
 type RobotCase = { robot: string; config: Omit<SolverConfig, 'urdf'>; frames: SolveInput[] };
