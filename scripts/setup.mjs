@@ -1,7 +1,8 @@
 // Everything a fresh machine needs before `npm start` or `npm test`. Each step skips itself when done.
-// usage: node scripts/setup.mjs [--with-browser] [--only wasm]
+// usage: node scripts/setup.mjs [--with-browser] [--with-robot-link] [--only wasm]
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { robotLinkVenv } from './lib/robotLink.mjs';
 import { installRobots } from './lib/robots.mjs';
 import { step } from './lib/run.mjs';
 import { chromium, npmPackages, wasmBindgenCli, wasmBuild, wasmTarget } from './lib/toolchain.mjs';
@@ -9,7 +10,7 @@ import { chromium, npmPackages, wasmBindgenCli, wasmBuild, wasmTarget } from './
 export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 process.env.PATH = `${join(process.env.HOME ?? '', '.cargo', 'bin')}:${process.env.PATH}`;
 
-export async function setup({ withBrowser = false, only = null } = {}) {
+export async function setup({ withBrowser = false, withRobotLink = false, only = null } = {}) {
   if (only === 'wasm') return step('solver → wasm (release build + wasm-bindgen glue)', () => wasmBuild(root));
   await step('npm packages', () => npmPackages(root));
   await step('Rust wasm32 target', wasmTarget);
@@ -17,10 +18,11 @@ export async function setup({ withBrowser = false, only = null } = {}) {
   await step('robot data (pinned registry packages)', () => installRobots(root));
   await step('solver → wasm (release build + wasm-bindgen glue)', () => wasmBuild(root));
   if (withBrowser) await step('Chromium for end-to-end tests', chromium);
+  if (withRobotLink) await step('stand-in robot for the robot-link tests (Python venv, Foxglove SDK)', () => robotLinkVenv(root));
 }
 
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const args = process.argv.slice(2);
   const onlyAt = args.indexOf('--only');
-  await setup({ withBrowser: args.includes('--with-browser'), only: onlyAt >= 0 ? args[onlyAt + 1] : null });
+  await setup({ withBrowser: args.includes('--with-browser'), withRobotLink: args.includes('--with-robot-link'), only: onlyAt >= 0 ? args[onlyAt + 1] : null });
 }

@@ -6,7 +6,7 @@ import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { root, setup } from './setup.mjs';
 
-await setup({ withBrowser: true });
+await setup({ withBrowser: true, withRobotLink: true });
 
 const results = [];
 const reports = join(root, 'test-results', 'reports');
