@@ -1,7 +1,9 @@
 // `npm run play -- <program.brio.json> --events <events.json> --duration <s> --out <file.csv|jsonl|json>`
 // Runs a program headless with the real wasm solver, as the studio plays it. Loaded by play.mjs.
-// Exit codes: 0 done, 1 a program, robot or solver problem, 2 bad arguments or unreadable files,
-// 130/143 stopped by SIGINT/SIGTERM (a .csv/.jsonl output keeps the frames solved until then).
+// `--realtime [--link ws://host:port]` paces it by the wall clock and drives a robot (realtime.ts).
+// Exit codes: 0 done, 1 a program, robot, link or solver problem, 2 bad arguments or unreadable files,
+// 130/143 stopped by SIGINT/SIGTERM (a .csv/.jsonl output keeps the frames solved until then);
+// a real-time run stopped by a signal stops publishing first and exits 0.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { extname, resolve } from 'node:path';
 import { compileForRobot } from '../../src/playback/compileForRobot';
@@ -12,20 +14,24 @@ import { parseProgram } from '../../src/program/parseProgram';
 import { loadRobot } from '../../src/robots/loadRobot';
 import { installNodeDomParser } from '../../src/robots/nodeDom';
 import { loadSolverApi, readServedFile } from './nodeSolver';
+import { realtimePacer } from './realtime';
 import { openOut, SIGNAL_EXIT, streamRun } from './stream';
+import { urlProblem } from '../../src/link/foxgloveLink';
+import { formatJitter } from '../../src/link/jitter';
 
-export type PlayArgs = { program: string; events: string | null; duration: number; out: string | null; rate: number };
+export type PlayArgs = { program: string; events: string | null; duration: number; out: string | null; rate: number; realtime?: boolean; link?: string | null };
 
 export class UsageError extends Error {}
 
-const USAGE = 'usage: npm run play -- <program.brio.json> [--events <events.json>] --duration <seconds> [--out <file.csv|jsonl|json>] [--rate <hz>]';
+const USAGE =
+  'usage: npm run play -- <program.brio.json> [--events <events.json>] --duration <seconds> [--out <file.csv|jsonl|json>] [--rate <hz>] [--realtime [--link ws://host:port]]';
 
 /** Longest run (seconds of playback) and highest frame rate (Hz): a run is at most 3.6 million frames. */
 export const MAX_DURATION = 3600;
 export const MAX_RATE = 1000;
 
 export function parseArgs(argv: string[]): PlayArgs {
-  const args: Partial<PlayArgs> & { events: string | null; out: string | null; rate: number } = { events: null, out: null, rate: 60 };
+  const args: Partial<PlayArgs> & { events: string | null; out: string | null; rate: number } = { events: null, out: null, rate: 60, realtime: false, link: null };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     const value = () => {
@@ -35,6 +41,12 @@ export function parseArgs(argv: string[]): PlayArgs {
     };
     if (a === '--events') args.events = value();
     else if (a === '--out') args.out = value();
+    else if (a === '--realtime') args.realtime = true;
+    else if (a === '--link') {
+      args.link = value();
+      const problem = urlProblem(args.link);
+      if (problem) throw new UsageError(`--link: ${problem}`);
+    }
     else if (a === '--duration' || a === '--rate') {
       const raw = value();
       const n = Number(raw);
@@ -47,7 +59,10 @@ export function parseArgs(argv: string[]): PlayArgs {
     else args.program = a;
   }
   if (!args.program) throw new UsageError(`no program file given (${USAGE})`);
+  if (args.link && !args.realtime) throw new UsageError('--link needs --realtime: a robot is commanded at the pace of the wall clock');
+  if (args.duration === undefined && args.realtime) args.duration = MAX_DURATION; // until the program ends or Ctrl-C
   if (args.duration === undefined) throw new UsageError(`--duration is required (${USAGE})`);
+  if (args.realtime && args.out && extname(args.out) === '.json') throw new UsageError('--realtime writes as it goes: --out must end in .csv or .jsonl');
   if (args.out && !['.csv', '.jsonl', '.json'].includes(extname(args.out))) throw new UsageError(`--out must end in .csv, .jsonl or .json, got "${args.out.slice(0, 200)}"`);
   return args as PlayArgs;
 }
@@ -143,9 +158,30 @@ async function playStreamed(args: PlayArgs & { out: string }): Promise<number> {
   return 0;
 }
 
+/** `--realtime`: streamed (to stdout without `--out`), paced by the wall clock, linked when `--link` is given. */
+async function playRealtime(args: PlayArgs): Promise<number> {
+  const run = await prepareRun(args, printWorstFrame);
+  const fd = args.out ? openOut(args.out) : 1;
+  if (typeof fd === 'string') throw new UsageError(`cannot write the output file ${args.out}: ${fd}`);
+  const pacer = realtimePacer(run, args.link ? { url: args.link } : null);
+  const onSignal = (signal: NodeJS.Signals) => pacer.halt(`stopped by ${signal}`); // first thing: no more commands
+  for (const s of ['SIGINT', 'SIGTERM'] as const) process.on(s, onSignal);
+  try {
+    const r = await streamRun(run, fd, args.out && extname(args.out) === '.jsonl' ? 'jsonl' : 'csv', warnRejected, pacer.pace);
+    const report = pacer.finish();
+    if (args.link) console.error(`link: ${report.jitter ? formatJitter(report.jitter) : `${report.published} published`}; ${report.stoppedPublishing ?? 'publishing stopped'}`);
+    console.error(`play: ${r.stoppedBy ? `stopped by ${r.stoppedBy}: ` : ''}wrote ${summary(r.frames, r.last, args.out ?? 'stdout')}`);
+    return 0;
+  } finally {
+    for (const s of ['SIGINT', 'SIGTERM'] as const) process.off(s, onSignal);
+    pacer.finish();
+  }
+}
+
 export async function main(argv: string[]): Promise<number> {
   try {
     const args = parseArgs(argv);
+    if (args.realtime) return await playRealtime(args);
     if (args.out && extname(args.out) !== '.json') return await playStreamed(args as PlayArgs & { out: string });
     const trajectory = await playFile(args, printWorstFrame);
     warnRejected(trajectory.log);

@@ -18,8 +18,12 @@ function writeAll(fd: number, text: string) {
   for (let done = 0; done < bytes.length; ) done += writeSync(fd, bytes, done);
 }
 
-/** Runs `run`, writing `out` as it goes; `onLog` sees each log entry as it is written. */
-export async function streamRun(run: HeadlessRun, fd: number, format: StreamFormat, onLog: (log: TrajectoryLogEntry[]) => void): Promise<StreamResult> {
+/**
+ * Runs `run`, writing `out` as it goes; `onLog` sees each log entry as it is written. `pace`, when
+ * given, is awaited after every step instead of the short yields (the real-time runner waits for
+ * the frame's tick there).
+ */
+export async function streamRun(run: HeadlessRun, fd: number, format: StreamFormat, onLog: (log: TrajectoryLogEntry[]) => void, pace?: (recorder: TrajectoryRecorder) => Promise<void>): Promise<StreamResult> {
   const lines = trajectoryLines(format);
   let stoppedBy: NodeJS.Signals | null = null;
   const onSignal = (signal: NodeJS.Signals) => (stoppedBy ??= signal);
@@ -43,7 +47,10 @@ export async function streamRun(run: HeadlessRun, fd: number, format: StreamForm
         writeAll(fd, lines.header({ ...recorder.meta, rate: run.rate ?? 60 }));
       }
       flush(false);
-      if (performance.now() - yielded >= YIELD_MS) {
+      if (pace) {
+        await pace(recorder);
+        if (stoppedBy) break;
+      } else if (performance.now() - yielded >= YIELD_MS) {
         await new Promise((r) => setImmediate(r));
         yielded = performance.now();
         if (stoppedBy) break;
@@ -53,7 +60,7 @@ export async function streamRun(run: HeadlessRun, fd: number, format: StreamForm
   } finally {
     steps.return(undefined as never); // frees the solver if the run was stopped
     for (const s of SIGNALS) process.off(s, onSignal);
-    closeSync(fd);
+    if (fd > 2) closeSync(fd); // stdout stays open
   }
   result.stoppedBy = stoppedBy;
   return result;

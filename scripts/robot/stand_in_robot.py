@@ -247,12 +247,15 @@ def main():
     log({"ready": server.port, "joints": len(robot.names)})
     period = 1 / args.rate
     next_tick = time.monotonic()
+    tick = 0
     while not stop.is_set():
+        tick += 1
         next_tick += period
         positions, velocities = robot.advance(period)
         now = time.time()
         states.log(joint_state_cdr(now, robot.names, positions, velocities))
-        server.broadcast_time(int(now * 1e9))
+        if tick % 10 == 0:
+            server.broadcast_time(int(now * 1e9))
         stop.wait(max(0.0, next_tick - time.monotonic()))
     server.stop()
     if record:

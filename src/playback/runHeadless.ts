@@ -2,7 +2,7 @@
 // events from a list, recording the trajectory. Deterministic: same inputs and seed, same output.
 import type { CompiledProgram } from '../program/types';
 import { WORST_FRAME_WINDOW_MS, WorstFrameWindow } from '../solver/worstFrame';
-import { PlaybackSession, type SolverFactory } from './session';
+import { PlaybackSession, type SessionFrame, type SolverFactory } from './session';
 import { TrajectoryRecorder, type Trajectory } from './trajectory';
 
 export type ScheduledEvent = { t: number; event: string };
@@ -41,6 +41,10 @@ export type HeadlessRun = {
   onWorstFrame?: (report: WorstFrameReport) => void;
   /** The clock solves are timed with (ms; `performance.now` by default). */
   now?: () => number;
+  /** Events that arrived while the run goes (a robot link's): taken before each frame, fired at its time. */
+  takeLiveEvents?: () => string[];
+  /** Sees every solved frame (a robot link publishes it). */
+  onFrame?: (frame: SessionFrame) => void;
 };
 
 /** Plays the run to its end and returns the whole trajectory. */
@@ -88,6 +92,7 @@ export function* headlessSteps(run: HeadlessRun): Generator<TrajectoryRecorder, 
         session.fire(events[next].event, Math.max(events[next].t, now));
         next++;
       }
+      for (const label of run.takeLiveEvents?.() ?? []) session.fire(label, now, 'robot');
       const t0 = clock();
       const frame = session.step(t - session.playbackTime()!);
       if (!frame) break;
@@ -96,6 +101,7 @@ export function* headlessSteps(run: HeadlessRun): Generator<TrajectoryRecorder, 
       if ((time - spanStart) * 1000 >= WORST_FRAME_WINDOW_MS - 1e-6) report(time);
       worst.push(time * 1000, solveMs);
       lastTime = time;
+      run.onFrame?.(frame);
       recorder.add(frame.playback!.time, frame.playback!.activeStateId, frame.log, frame.state);
       if (frame.mode === 'ended') break;
       yield recorder;

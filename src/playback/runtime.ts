@@ -10,9 +10,12 @@ import { blendProgress, mixTargets, sharedPairs, stateTargets, type Blend, type 
 
 export type PlaybackLogEntry =
   | { time: number; kind: 'start'; stateId: string }
-  | { time: number; kind: 'transition'; transitionId: string; from: string; to: string; trigger: Trigger }
-  | { time: number; kind: 'rejected'; event: string; stateId: string; message: string }
+  | { time: number; kind: 'transition'; transitionId: string; from: string; to: string; trigger: Trigger; source?: EventSource }
+  | { time: number; kind: 'rejected'; event: string; stateId: string; message: string; source?: EventSource }
   | { time: number; kind: 'end'; stateId: string };
+
+/** Where an event came from when not from the designer's buttons (absent: a button or an events file). */
+export type EventSource = 'robot';
 
 export type FireResult = { ok: true; transition: Transition } | { ok: false; message: string };
 
@@ -123,11 +126,12 @@ export class PlaybackRuntime {
     return this.log.slice(first);
   }
 
-  /** A simulated event at `time` (default: now). Timers due first win; an unknown event is logged as rejected. */
-  fire(label: string, time: number = this.time): FireResult {
+  /** An event at `time` (default: now). Timers due first win; an unknown event is logged as rejected. */
+  fire(label: string, time: number = this.time, source?: EventSource): FireResult {
     this.advanceTo(time);
+    const from = source ? { source } : {};
     const reject = (message: string): FireResult => {
-      this.log.push({ time: this.time, kind: 'rejected', event: label, stateId: this.activeStateId, message });
+      this.log.push({ time: this.time, kind: 'rejected', event: label, stateId: this.activeStateId, message, ...from });
       return { ok: false, message };
     };
     const state = this.activeState();
@@ -142,7 +146,7 @@ export class PlaybackRuntime {
           (offered.length ? ` (it listens for ${offered.map((e) => `"${e}"`).join(', ')})` : ' (it listens for no events)'),
       );
     }
-    this.enter(transition, this.time);
+    this.enter(transition, this.time, source);
     return { ok: true, transition };
   }
 
@@ -168,11 +172,11 @@ export class PlaybackRuntime {
     return this.blend ? mixTargets(this.blend.from, to, blendProgress(this.blend, time), this.blend.pairs) : to;
   }
 
-  private enter(transition: Transition, at: number) {
+  private enter(transition: Transition, at: number, source?: EventSource) {
     const from = this.targetsAt(at);
     const pairs = sharedPairs(from, stateTargets(this.program.states[transition.to]), (n) => this.identities.get(n));
     this.blend = { from, pairs, fromStateId: this.activeStateId, toStateId: transition.to, start: at, duration: transition.blend };
-    this.log.push({ time: at, kind: 'transition', transitionId: transition.id, from: transition.from, to: transition.to, trigger: transition.trigger });
+    this.log.push({ time: at, kind: 'transition', transitionId: transition.id, from: transition.from, to: transition.to, trigger: transition.trigger, ...(source ? { source } : {}) });
     this.activeStateId = transition.to;
     this.enteredAt = at;
     if (this.activeState().kind === 'powerOff') this.end(at);

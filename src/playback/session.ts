@@ -7,7 +7,7 @@
 import type { CompiledProgram } from '../program/types';
 import type { RobotInfo, SolveInput, SolverConfig, SolverState } from '../solver/types';
 import type { Targets } from './blend';
-import { PlaybackRuntime, type FireResult, type PlaybackLogEntry, type RuntimeSnapshot } from './runtime';
+import { PlaybackRuntime, type EventSource, type FireResult, type PlaybackLogEntry, type RuntimeSnapshot } from './runtime';
 import { diffShapes } from './shapeDiff';
 
 export type SessionSolver = {
@@ -143,10 +143,10 @@ export class PlaybackSession {
     this.speed = speed;
   }
 
-  /** A simulated event at playback time `time` (default: now). Only while a run is going. */
-  fire(label: string, time?: number): FireResult {
+  /** An event at playback time `time` (default: now). Only while a run is going. */
+  fire(label: string, time?: number, source?: EventSource): FireResult {
     if (!this.runtime) return { ok: false, message: `"${label}" was not sent: nothing is playing` };
-    return this.runtime.fire(label, time);
+    return this.runtime.fire(label, time, source);
   }
 
   playbackTime(): number | null {

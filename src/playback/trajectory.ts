@@ -30,15 +30,17 @@ export type Trajectory = {
   log: TrajectoryLogEntry[];
 };
 
+const fromRobot = (e: { source?: string }) => (e.source === 'robot' ? ' from the robot' : '');
+
 /** One log entry as a short phrase (state ids resolved to names by `name`). */
 export function describeEntry(e: PlaybackLogEntry, name: (stateId: string) => string = (id) => id): string {
   switch (e.kind) {
     case 'start':
       return `start at ${name(e.stateId)}`;
     case 'transition':
-      return `${e.trigger.type === 'event' ? `"${e.trigger.label}"` : `timer ${e.trigger.seconds} s`}: ${name(e.from)} → ${name(e.to)}`;
+      return `${e.trigger.type === 'event' ? `"${e.trigger.label}"${fromRobot(e)}` : `timer ${e.trigger.seconds} s`}: ${name(e.from)} → ${name(e.to)}`;
     case 'rejected':
-      return `rejected "${e.event}": ${e.message}`;
+      return `rejected "${e.event}"${fromRobot(e)}: ${e.message}`;
     case 'end':
       return `run ended at ${name(e.stateId)}`;
   }

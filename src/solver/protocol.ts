@@ -3,7 +3,7 @@
 // Conventions: metres, radians, seconds; quaternions [x, y, z, w]; robot base frame, Z up;
 // joint vectors in the order of `RobotInfo.jointNames`. Errors are data: { kind, message }.
 import type { CompiledProgram } from '../program/types';
-import type { FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
+import type { EventSource, FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
 import type { SessionMode } from '../playback/session';
 import type { RobotInfo, SolveInput, SolverConfig, SolverState } from './types';
 
@@ -27,7 +27,8 @@ export type PlaybackCommand =
   /** One fixed step of playback while paused. */
   | { type: 'step' }
   | { type: 'speed'; speed: number }
-  | { type: 'fire'; label: string }
+  /** `source: 'robot'`: the event came from the robot link (logged as such). */
+  | { type: 'fire'; label: string; source?: EventSource }
   | { type: 'rate'; hz: number };
 
 /** Where the session is; sent with every frame and in reply to every command. */

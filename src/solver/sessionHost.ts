@@ -82,7 +82,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
         if (s.mode === 'preview') s.play(); // Step from a stop starts a run at Power On, paused
         s.pause();
         return tick(1 / loop.rate, 0, true);
-      case 'fire': return s.fire(c.label);
+      case 'fire': return s.fire(c.label, undefined, c.source);
     }
   }
 
