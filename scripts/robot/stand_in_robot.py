@@ -230,7 +230,8 @@ def main():
             publish_event(label)
 
     def read_stdin():
-        for line in sys.stdin:
+        # readline, not `for line in sys.stdin`: that reads ahead and would hold a command back.
+        for line in iter(sys.stdin.readline, ""):
             cmd, _, rest = line.strip().partition(" ")
             if cmd == "event" and rest:
                 publish_event(rest)
@@ -240,7 +241,7 @@ def main():
 
     # A pipe that closes (the test that started it is gone) stops it; /dev/null does not.
     mode = os.fstat(sys.stdin.fileno()).st_mode
-    if stat.S_ISFIFO(mode) or sys.stdin.isatty():
+    if stat.S_ISFIFO(mode) or stat.S_ISSOCK(mode) or sys.stdin.isatty():
         threading.Thread(target=read_stdin, daemon=True).start()
     if args.script:
         threading.Thread(target=run_script, daemon=True).start()
