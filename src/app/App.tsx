@@ -10,6 +10,7 @@ import { Notice } from './Notice';
 import { SplitPanes } from './SplitPanes';
 import { StatusBar } from './StatusBar';
 import { TopBar } from './TopBar';
+import { LinkStopButton } from '../link/ui/LinkStopButton';
 import { PlaybackControls } from '../playback/PlaybackControls';
 import { PlaybackPanel } from '../playback/PlaybackPanel';
 import { useFileDrop } from './useFileDrop';
@@ -32,7 +33,7 @@ export function App() {
   const dialogOpen = useUiStore((s) => s.dialog !== null);
   return (
     <div className="app">
-      <TopBar playControls={<PlaybackControls />} />
+      <TopBar playControls={<><PlaybackControls /><LinkStopButton /></>} />
       <main className="workspace">
         <SplitPanes
           panes={[

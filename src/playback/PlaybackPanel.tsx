@@ -1,7 +1,8 @@
-// The strip under the simulator: tabs for the joint plot, the per-property costs and the event
-// log, with the trajectory export always at hand.
+// The strip under the simulator: tabs for the joint plot, the per-property costs, the event log
+// and the robot link, with the trajectory export always at hand.
 import { useState } from 'react';
 import { CostPlot } from '../plots/CostPlot';
+import { LinkPanel } from '../link/ui/LinkPanel';
 import { JointPlot } from '../plots/JointPlot';
 import { usePlaybackStore } from '../store/playbackStore';
 import { EventLog } from './EventLog';
@@ -12,6 +13,7 @@ const TABS = [
   ['joints', 'Joints'],
   ['costs', 'Costs'],
   ['log', 'Event log'],
+  ['link', 'Robot link'],
 ] as const;
 type Tab = (typeof TABS)[number][0];
 
@@ -34,6 +36,7 @@ export function PlaybackPanel() {
         {tab === 'joints' && <JointPlot />}
         {tab === 'costs' && <CostPlot />}
         {tab === 'log' && <EventLog />}
+        {tab === 'link' && <LinkPanel />}
       </div>
     </section>
   );

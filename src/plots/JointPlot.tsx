@@ -1,5 +1,7 @@
-// Joint values over the last seconds, one line per joint, on a shared radian axis.
+// Joint values over the last seconds, one line per joint, on a shared radian axis; with a robot
+// link, the robot's measured values dashed and each joint's error in the legend.
 import { useState } from 'react';
+import { drawFeedback, formatError, jointErrors } from '../link/ui/feedbackPlot';
 import { HISTORY_SECONDS, liveStore } from '../store/liveStore';
 import { seriesColor } from './palette';
 import { useCanvasPainter } from './useCanvasPainter';
@@ -10,9 +12,12 @@ const axisLabel = (v: number) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
 
 export function JointPlot() {
   const [names, setNames] = useState<string[]>([]);
+  const [errors, setErrors] = useState<string[] | null>(null);
   const ref = useCanvasPainter((ctx, w, h) => {
     const { joints, jointNames } = liveStore.getState();
     if (jointNames.join() !== names.join()) setNames(jointNames);
+    const errs = jointErrors()?.map(formatError) ?? null;
+    if (errs?.join() !== errors?.join()) setErrors(errs);
     const n = joints.size;
     if (n < 2) return;
     const tEnd = joints.latestTime();
@@ -51,6 +56,7 @@ export function JointPlot() {
       }
       ctx.stroke();
     }
+    drawFeedback(ctx, x, y, tStart);
   });
   return (
     <figure className="plot" aria-label="Joint values over time" style={{ margin: 0 }}>
@@ -58,7 +64,7 @@ export function JointPlot() {
       <canvas ref={ref} role="img" aria-label={`Joint values of ${names.length} joints over the last ${HISTORY_SECONDS} seconds`} />
       <div className="legend">
         {names.map((n, i) => (
-          <span key={n}><i style={{ background: seriesColor(i) }} />{n}</span>
+          <span key={n}><i style={{ background: seriesColor(i) }} />{n}{errors && <span className="joint-error" title="commanded − measured on the robot"> {errors[i]}</span>}</span>
         ))}
       </div>
     </figure>

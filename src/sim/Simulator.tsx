@@ -3,6 +3,7 @@
 import { Grid, OrbitControls } from '@react-three/drei';
 import { Canvas } from '@react-three/fiber';
 import * as THREE from 'three';
+import { GhostRobot } from '../link/ui/GhostRobot';
 import { EventButtons } from '../playback/EventButtons';
 import { EnvironmentObjects } from './EnvironmentObjects';
 import { ExposeProjection } from './ExposeProjection';
@@ -42,6 +43,7 @@ export function Simulator() {
         />
         <axesHelper args={[0.15]} />
         <RobotView />
+        <GhostRobot />
         <EnvironmentObjects />
         <GoalGizmos />
         {showProximity && <ProximityLines />}

@@ -64,6 +64,14 @@ export function showRobotJoints(jointNames: string[]) {
   liveStore.setState({ jointNames, jointValues: jointNames.map(() => 0), lastState: null, playbackTime: null });
 }
 
+const frameListeners = new Set<(frame: LoopFrame) => void>();
+
+/** Calls `listener` with every frame recorded from now on (the robot link publishes from here). */
+export function onLoopFrame(listener: (frame: LoopFrame) => void): () => void {
+  frameListeners.add(listener);
+  return () => frameListeners.delete(listener);
+}
+
 /** Records one frame from the worker's loop. */
 export function recordLoopFrame(frame: LoopFrame, now: number) {
   const s = liveStore.getState();
@@ -79,6 +87,7 @@ export function recordLoopFrame(frame: LoopFrame, now: number) {
     lastFrameAt: now,
     overrun: frame.overrun ? { ...frame.overrun, at: now } : s.overrun,
   });
+  for (const listener of frameListeners) listener(frame);
 }
 
 declare global {
