@@ -5,8 +5,9 @@
 // end of the program, a stopped run, a speed other than ×1 or a command the link could not send.
 // Re-arming is always the designer's act.
 // "Fell behind": a gap of MAX_GAP_MS without a command, or more than MAX_DROPPED_PER_SECOND steps
-// skipped in the last second. One late solve is not: the loop then covers the elapsed time in one
-// step, which the solver still bounds by the joints' velocity limits, so the command stays safe.
+// skipped in the last second (checked while playing). A few late solves are not: the loop then
+// covers the elapsed time in one step, which the solver still bounds by the joints' velocity
+// limits, so the command stays within them; a position-controlled robot holds meanwhile.
 import { RateCounter } from '../store/rateCounter';
 import { commandVelocities } from './jointCommand';
 import type { RobotLink, Unsubscribe } from './types';
@@ -34,9 +35,9 @@ export type CommanderOptions = {
 };
 
 /** The longest the robot may go without a command before publishing stops (ms). */
-export const MAX_GAP_MS = 100;
-/** Skipped steps in one second (10 % at 60 Hz) beyond which the solver is taken to have fallen behind. */
-export const MAX_DROPPED_PER_SECOND = 6;
+export const MAX_GAP_MS = 250;
+/** Skipped steps in one second (a quarter at 60 Hz) beyond which the solver is taken to have fallen behind. */
+export const MAX_DROPPED_PER_SECOND = 15;
 
 const list = (names: readonly string[], max = 6) => names.slice(0, max).map((n) => `"${n}"`).join(', ') + (names.length > max ? ` and ${names.length - max} more` : '');
 
@@ -143,8 +144,11 @@ export class LinkCommander {
 
   /** What in this frame forbids publishing, or null. Preview before any run frame just waits (armed, then Play). */
   private stopReason(f: CommandFrame): string | null {
+    if (f.mode === 'ended') return 'the program ended';
+    if (f.mode === 'preview') return this.sawRun ? 'playback stopped' : null;
+    if (f.speed !== 1) return `playback speed changed to ×${f.speed}`;
     const o = f.overrun;
-    if (o && o.droppedSteps > 0) {
+    if (f.mode === 'playing' && o && o.droppedSteps > 0) {
       const now = this.now();
       for (let i = 0; i < o.droppedSteps; i++) this.dropped.tick(now);
       const gap = (o.droppedSteps + 1) * o.budgetMs;
@@ -154,9 +158,6 @@ export class LinkCommander {
         return `the solver fell behind its ${o.budgetMs.toFixed(1)} ms budget (${what}; last solve ${o.solveMs.toFixed(1)} ms)`;
       }
     }
-    if (f.mode === 'ended') return 'the program ended';
-    if (f.mode === 'preview') return this.sawRun ? 'playback stopped' : null;
-    if (f.speed !== 1) return `playback speed changed to ×${f.speed}`;
     return null;
   }
 

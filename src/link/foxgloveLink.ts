@@ -202,7 +202,7 @@ export class FoxgloveLink implements RobotLink {
     this.closeConnection();
     if (!this.topics) return;
     const message = wasConnected ? `the server at ${this.url} went away` : this.current.phase === 'lost' ? this.current.message : `no server answered at ${this.url}`;
-    this.setStatus({ phase: 'lost', url: this.url, message, attempt: this.attempt });
+    this.setStatus({ phase: 'lost', url: this.url, message, attempt: this.attempt + 1 });
     this.retry = setTimeout(() => {
       this.retry = null;
       if (this.topics) this.open();

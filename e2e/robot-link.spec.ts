@@ -1,0 +1,178 @@
+// The Robot link in real Chromium against a real server: the stand-in robot on the Foxglove SDK's
+// own WebSocket server (tests/helpers/standInRobot.ts, ports 8766–8770). Kiosk drives it at ≥ 55
+// commands/s with its joint names and velocities within the URDF limits, the ghost follows, a robot
+// event switches the state; Stop, disconnect and an unarmed link publish nothing; a server that goes
+// away and comes back is reported, and nothing is published until the link is armed again.
+import type { Locator, Page } from '@playwright/test';
+import { readFileSync } from 'node:fs';
+import { receivedRate, StandInRobot } from '../tests/helpers/standInRobot';
+import { PlaybackPage } from './pages/PlaybackPage';
+import { expect, test } from './test';
+
+/** Chromium reports a refused WebSocket as a console error: that is the test's doing, not the app's. */
+const REFUSED = /WebSocket connection to 'ws:\/\/127\.0\.0\.1:87\d\d\/' failed/;
+const PEPPER_LIMITS = (() => {
+  const urdf = readFileSync('robots/pepper/pepper.urdf', 'utf8');
+  const limits = new Map<string, number>();
+  for (const m of urdf.matchAll(/<joint name="([^"]+)"[\s\S]*?<\/joint>/g)) {
+    const v = m[0].match(/velocity="([\d.eE+-]+)"/);
+    if (v) limits.set(m[1], Number(v[1]));
+  }
+  return limits;
+})();
+
+class LinkPanel {
+  constructor(readonly page: Page) {}
+  region(): Locator {
+    return this.page.getByRole('region', { name: 'Robot link' });
+  }
+  async show() {
+    await this.page.getByRole('tablist', { name: 'Playback views' }).getByRole('tab', { name: 'Robot link' }).click();
+  }
+  status(): Locator {
+    return this.region().getByRole('status');
+  }
+  alert(): Locator {
+    return this.region().getByRole('alert');
+  }
+  button(name: string): Locator {
+    return this.region().getByRole('button', { name, exact: true });
+  }
+  stop(): Locator {
+    return this.page.getByRole('button', { name: 'Stop robot' });
+  }
+  async connect(url: string) {
+    await this.show();
+    await this.region().getByLabel('Server').fill(url);
+    await this.button('Connect').click();
+    await expect(this.status()).toContainText('Connected to brio stand-in robot · 2 topics', { timeout: 20_000 });
+  }
+  ghostJoint(name: string): Promise<number | undefined> {
+    return this.page.evaluate((n) => window.__brioLink!.feedback.getState().positions.get(n), name);
+  }
+}
+
+async function openKiosk(page: Page) {
+  const pb = new PlaybackPage(page);
+  await pb.open();
+  await pb.openExample('Kiosk (Pepper)');
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  await pb.waitForMoreFrames(5);
+  return pb;
+}
+
+/** Commands that arrived later than `ms` after `since` (Date.now()). */
+const lateCommands = (robot: StandInRobot, since: number, ms = 100) => robot.commandsAfter(since + ms);
+
+test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity limits, the ghost follows, a robot event switches the state', async ({ page }) => {
+  const robot = await new StandInRobot({ port: 8766 }).start();
+  try {
+    const pb = await openKiosk(page);
+    const link = new LinkPanel(page);
+    await link.connect(robot.url);
+    await expect(link.status()).toContainText('not armed · nothing is published');
+    await expect(link.status()).toContainText(/round trip \d+\.\d ms/);
+    await link.button('Arm').click();
+    await expect(link.status()).toContainText(/armed · publishing 0\/s/);
+    await expect(link.stop()).toHaveAttribute('data-armed', 'true');
+    await pb.button('Play').click();
+    await expect(pb.events()).toContainText('Idle', { timeout: 20_000 });
+    await page.waitForTimeout(3000);
+    await expect(link.status()).toContainText(/armed · publishing (5[5-9]|6\d)\/s/);
+    await link.page.screenshot({ path: 'test-results/screenshots/robot-link-armed.png' });
+
+    const names = await pb.jointNames();
+    const commands = robot.commands();
+    expect(commands.length).toBeGreaterThan(120);
+    for (const c of commands) {
+      expect(c.name).toEqual(names);
+      c.velocity.forEach((v, i) => expect(Math.abs(v), c.name[i]).toBeLessThanOrEqual((PEPPER_LIMITS.get(c.name[i]) ?? Infinity) * (1 + 1e-6)));
+    }
+    const recent = commands.filter((c) => c.t > commands.at(-1)!.t - 2);
+    expect(receivedRate(recent)).toBeGreaterThanOrEqual(55);
+    // The ghost (the robot's own joint states) follows the command.
+    const commanded = await pb.jointValue('HipPitch');
+    await expect.poll(async () => Math.abs(((await link.ghostJoint('HipPitch')) ?? 99) - commanded), { timeout: 5000 }).toBeLessThan(0.05);
+
+    // The robot sends the event: the state switches within a frame or two of its arrival.
+    robot.event('person approaches');
+    await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Greeting', { timeout: 5000 });
+    await expect(await pb.eventLog()).toContainText('"person approaches" from the robot: Idle → Greeting');
+    await link.show();
+    await link.page.screenshot({ path: 'test-results/screenshots/robot-link-greeting.png' });
+
+    // The always-visible Stop: nothing arrives 100 ms after it.
+    await link.stop().click();
+    const stopped = Date.now();
+    await expect(link.alert()).toHaveText('stopped by the designer: nothing is published until you arm again');
+    await page.waitForTimeout(400);
+    expect(lateCommands(robot, stopped)).toEqual([]);
+  } finally {
+    await robot.stop();
+  }
+});
+
+test('unarmed publishes nothing; a joint-name mismatch refuses to arm; disconnect stops publishing', async ({ page, consoleGuard }) => {
+  consoleGuard.allow(REFUSED); // the first robot goes away while connected; the link retries
+  const robot = await new StandInRobot({ port: 8767, urdf: 'robots/nao/nao.urdf' }).start();
+  try {
+    const pb = await openKiosk(page);
+    const link = new LinkPanel(page);
+    await link.connect(robot.url);
+    await pb.button('Play').click();
+    await expect(pb.mode()).toHaveText('playing');
+    await page.waitForTimeout(1500);
+    expect(robot.commands()).toEqual([]);
+    await link.button('Arm').click();
+    await expect(link.alert()).toContainText(/^cannot arm: the robot has no joints? named "[^"]+".* \(of the program's 20\); it reports \d+: "/);
+    expect(robot.commands()).toEqual([]);
+  } finally {
+    await robot.stop();
+  }
+
+  const pepper = await new StandInRobot({ port: 8768 }).start();
+  try {
+    const link = new LinkPanel(page);
+    await link.button('Disconnect').click();
+    await link.connect(pepper.url);
+    await link.button('Arm').click();
+    await expect.poll(() => pepper.commands().length, { timeout: 10_000 }).toBeGreaterThan(30);
+    await link.button('Disconnect').click();
+    const closed = Date.now();
+    await expect(link.status()).toContainText('Not connected');
+    await expect(link.alert()).toHaveText('disconnected: stopped publishing');
+    await page.waitForTimeout(400);
+    expect(lateCommands(pepper, closed)).toEqual([]);
+  } finally {
+    await pepper.stop();
+  }
+});
+
+test('a server that goes away and comes back: the status says so, nothing is published until armed again', async ({ page, consoleGuard }) => {
+  consoleGuard.allow(REFUSED);
+  let robot = await new StandInRobot({ port: 8769 }).start();
+  try {
+    const pb = await openKiosk(page);
+    const link = new LinkPanel(page);
+    await link.connect(robot.url);
+    await link.button('Arm').click();
+    await pb.button('Play').click();
+    await expect.poll(() => robot.commands().length, { timeout: 10_000 }).toBeGreaterThan(30);
+
+    await robot.stop();
+    await expect(link.status()).toContainText('Connection lost: the server at ws://127.0.0.1:8769 went away; retrying', { timeout: 5000 });
+    await expect(link.alert()).toHaveText('the server at ws://127.0.0.1:8769 went away: stopped publishing');
+    await expect(link.button('Arm')).toBeDisabled();
+
+    robot = await new StandInRobot({ port: 8769 }).start();
+    await expect(link.status()).toContainText('Connected again to brio stand-in robot', { timeout: 10_000 });
+    await expect(link.status()).toContainText('not armed · nothing is published');
+    await page.waitForTimeout(1500);
+    expect(robot.commands()).toEqual([]); // the new server's record: nothing since it came back
+    await link.button('Arm').click();
+    await expect.poll(() => robot.commands().length, { timeout: 10_000 }).toBeGreaterThan(30);
+    await link.page.screenshot({ path: 'test-results/screenshots/robot-link-reconnected.png' });
+  } finally {
+    await robot.stop();
+  }
+});
