@@ -64,7 +64,8 @@ async function openKiosk(page: Page) {
 /** Commands that arrived later than `ms` after `since` (Date.now()). */
 const lateCommands = (robot: StandInRobot, since: number, ms = 100) => robot.commandsAfter(since + ms);
 
-test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity limits, the ghost follows, a robot event switches the state', async ({ page }) => {
+test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity limits, the ghost follows, a robot event switches the state', async ({ page, consoleGuard }) => {
+  consoleGuard.allow(REFUSED); // the robot stops before the page closes; the link retries
   const robot = await new StandInRobot({ port: 8766 }).start();
   try {
     const pb = await openKiosk(page);
@@ -89,7 +90,7 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
       c.velocity.forEach((v, i) => expect(Math.abs(v), c.name[i]).toBeLessThanOrEqual((PEPPER_LIMITS.get(c.name[i]) ?? Infinity) * (1 + 1e-6)));
     }
     const recent = commands.filter((c) => c.t > commands.at(-1)!.t - 2);
-    expect(receivedRate(recent)).toBeGreaterThanOrEqual(55);
+    expect.soft(receivedRate(recent), 'commands per second the robot received').toBeGreaterThanOrEqual(55);
     // The ghost (the robot's own joint states) follows the command.
     const commanded = await pb.jointValue('HipPitch');
     await expect.poll(async () => Math.abs(((await link.ghostJoint('HipPitch')) ?? 99) - commanded), { timeout: 5000 }).toBeLessThan(0.05);

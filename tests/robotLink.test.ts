@@ -145,7 +145,7 @@ describe('npm run play -- --realtime --link', () => {
       const jointNames = csv[0].split(',').slice(10);
       const commands = checkCommands(robot, jointNames);
       expect(jointNames.length).toBe(20);
-      expect(receivedRate(commands)).toBeGreaterThanOrEqual(55);
+      expect.soft(receivedRate(commands), 'commands per second the robot received').toBeGreaterThanOrEqual(55);
       expect(commands.length).toBeGreaterThanOrEqual(4 * 55);
       const switched = csv.find((l) => l.includes('"""person approaches"" from the robot: Idle → Greeting"'));
       expect(switched, 'the robot event fired the transition').toBeDefined();

@@ -1,7 +1,7 @@
 // The real robot, from the link's feedback topic, drawn as a translucent ghost over the commanded
 // one: where they differ, the robot lags or misses the command. Only while joint states arrive.
 import { useFrame } from '@react-three/fiber';
-import { useEffect, useRef, useState } from 'react';
+import { useEffect, useRef } from 'react';
 import { useStore } from 'zustand';
 import * as THREE from 'three';
 import { buildRobot, type BuiltRobot } from '../../sim/buildRobot';
@@ -29,29 +29,36 @@ export function GhostRobot() {
   const visuals = useRobotStore((s) => s.visuals);
   const linkShapes = useRobotStore((s) => s.linkShapes);
   const show = connected && hasFeedback && !!urdf && !!resolveMesh;
-  const [built, setBuilt] = useState<BuiltRobot | null>(null);
+  // Built into a group imperatively (no React state): the build is an external object with its own lifetime.
+  const group = useRef<THREE.Group>(null);
+  const built = useRef<BuiltRobot | null>(null);
+  const shown = useRef(-1);
   useEffect(() => {
-    if (!show) return setBuilt(null);
+    if (!show || !urdf || !resolveMesh || !group.current) return;
     let robot: BuiltRobot | null = null;
     try {
       robot = buildRobot(urdf, resolveMesh, () => robot && ghostify(robot.robot), visuals === 'primitives' ? { primitiveVisuals: linkShapes } : {});
-      ghostify(robot.robot);
     } catch {
-      robot = null; // the main view reports a URDF it cannot draw
+      return; // the main view reports a URDF it cannot draw
     }
-    setBuilt(robot);
-    return () => robot?.dispose();
+    ghostify(robot.robot);
+    group.current.add(robot.robot);
+    built.current = robot;
+    shown.current = -1;
+    return () => {
+      built.current = null;
+      robot.dispose();
+    };
   }, [show, urdf, resolveMesh, visuals, linkShapes]);
 
-  const shown = useRef(-1);
   useFrame(() => {
-    if (!built) return;
+    const robot = built.current;
+    if (!robot) return;
     const fb = feedbackStore.getState();
     if (fb.frame === shown.current) return;
     shown.current = fb.frame;
-    for (const [name, value] of fb.positions) if (built.robot.joints[name]) built.robot.setJointValue(name, value);
+    for (const [name, value] of fb.positions) if (robot.robot.joints[name]) robot.robot.setJointValue(name, value);
   });
 
-  if (!built) return null;
-  return <primitive object={built.robot} name="robot-ghost" />;
+  return <group ref={group} name="robot-ghost" visible={show} />;
 }
