@@ -10,6 +10,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import WebSocket from 'ws';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { parseArgs } from '../scripts/play/main';
 import { LinkCommander } from '../src/link/commander';
 import { FoxgloveLink } from '../src/link/foxgloveLink';
 import { DEFAULT_TOPICS, type JointSample, type LinkSocket } from '../src/link/types';
@@ -135,6 +136,14 @@ function checkCommands(robot: StandInRobot, jointNames: string[]) {
 }
 
 describe('npm run play -- --realtime --link', () => {
+  it('checks the link options', () => {
+    expect(parseArgs([KIOSK, '--realtime', '--link', 'ws://10.0.0.2:8765'])).toMatchObject({ realtime: true, link: 'ws://10.0.0.2:8765', duration: 3600 });
+    expect(() => parseArgs([KIOSK, '--link', 'ws://127.0.0.1:8765', '--duration', '1'])).toThrow('--link needs --realtime');
+    expect(() => parseArgs([KIOSK, '--realtime', '--link', 'http://robot'])).toThrow('--link: "http://robot" must start with ws:// or wss://');
+    expect(() => parseArgs([KIOSK, '--realtime', '--link', 'robot:8765'])).toThrow('--link: "robot:8765" must start with ws:// or wss://');
+    expect(() => parseArgs([KIOSK, '--realtime', '--out', 'x.json'])).toThrow('--realtime writes as it goes: --out must end in .csv or .jsonl');
+  });
+
   it('drives the stand-in robot at ≥ 55 commands/s within the velocity limits; a robot event switches the state', async () => {
     const robot = await new StandInRobot({ port: 8767, script: '1.5:person approaches' }).start();
     try {

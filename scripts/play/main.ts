@@ -31,7 +31,7 @@ export const MAX_DURATION = 3600;
 export const MAX_RATE = 1000;
 
 export function parseArgs(argv: string[]): PlayArgs {
-  const args: Partial<PlayArgs> & { events: string | null; out: string | null; rate: number } = { events: null, out: null, rate: 60, realtime: false, link: null };
+  const args: Partial<PlayArgs> & { events: string | null; out: string | null; rate: number } = { events: null, out: null, rate: 60 };
   for (let i = 0; i < argv.length; i++) {
     const a = argv[i];
     const value = () => {
