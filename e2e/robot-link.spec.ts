@@ -64,6 +64,9 @@ async function openKiosk(page: Page) {
 /** Commands that arrived later than `ms` after `since` (Date.now()). */
 const lateCommands = (robot: StandInRobot, since: number, ms = 100) => robot.commandsAfter(since + ms);
 
+// A run, a robot and its checks: longer than the default minute on a busy two-core machine.
+test.describe.configure({ timeout: 180_000 });
+
 test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity limits, the ghost follows, a robot event switches the state', async ({ page, consoleGuard }) => {
   consoleGuard.allow(REFUSED); // the robot stops before the page closes; the link retries
   const robot = await new StandInRobot({ port: 8766 }).start();
@@ -81,6 +84,8 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
     await page.waitForTimeout(3000);
     await expect(link.status()).toContainText(/armed · publishing (5[5-9]|6\d)\/s/);
     await link.page.screenshot({ path: 'test-results/screenshots/robot-link-armed.png' });
+    await link.region().screenshot({ path: 'test-results/screenshots/robot-link-panel.png' });
+    await page.getByRole('region', { name: 'Robot simulator' }).screenshot({ path: 'test-results/screenshots/robot-link-ghost.png' });
 
     const names = await pb.jointNames();
     const commands = robot.commands();
@@ -99,8 +104,9 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
     robot.event('person approaches');
     await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Greeting', { timeout: 5000 });
     await expect(await pb.eventLog()).toContainText('"person approaches" from the robot: Idle → Greeting');
+    await pb.showTab('Joints');
+    await page.getByRole('region', { name: 'Playback details' }).screenshot({ path: 'test-results/screenshots/robot-link-joint-error.png' });
     await link.show();
-    await link.page.screenshot({ path: 'test-results/screenshots/robot-link-greeting.png' });
 
     // The always-visible Stop: nothing arrives 100 ms after it.
     await link.stop().click();
@@ -176,4 +182,26 @@ test('a server that goes away and comes back: the status says so, nothing is pub
   } finally {
     await robot.stop();
   }
+});
+
+test('the link settings are saved in this browser, not in the program', async ({ page }) => {
+  const pb = await openKiosk(page);
+  const link = new LinkPanel(page);
+  await link.show();
+  await link.region().getByText('Topics and rate').click();
+  await link.region().getByLabel('Command topic').fill('/arm/joint_command');
+  await link.region().getByLabel('Rate').selectOption('30');
+  await link.region().getByLabel('Server').fill('ws://127.0.0.1:8770');
+  await link.button('Connect').click(); // nothing serves there: the URL is saved all the same
+  await link.button('Disconnect').click();
+  await page.reload();
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  await link.show();
+  await link.region().getByText('Topics and rate').click();
+  await expect(link.region().getByLabel('Command topic')).toHaveValue('/arm/joint_command');
+  await expect(link.region().getByLabel('Rate')).toHaveValue('30');
+  await expect(link.region().getByLabel('Server')).toHaveValue('ws://127.0.0.1:8770');
+  expect(JSON.stringify(await pb.autosaved())).not.toMatch(/joint_command|8770/);
+  await link.region().getByLabel('Command topic').fill('joint_command');
+  await expect(link.region().getByLabel('Command topic')).toHaveAttribute('aria-invalid', 'true');
 });

@@ -134,7 +134,8 @@ export class LinkCommander {
     const positions = Array.from(f.positions);
     const velocities = commandVelocities(positions, prev?.positions ?? null, prev ? f.solverTime - prev.time : 0);
     if (!this.link.publishJoints({ names: [...f.jointNames], positions, velocities, stamp: this.wallClock() })) {
-      this.halt('the link could not send a command (not connected, or the server is not reading): stopped publishing');
+      // A link found closing has already said so (its status halted us); otherwise say why here.
+      if (this.armed) this.halt('the link could not send a command (the server is not reading): stopped publishing');
       return false;
     }
     this.previous = { positions, time: f.solverTime };

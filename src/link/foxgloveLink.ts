@@ -79,6 +79,10 @@ export class FoxgloveLink implements RobotLink {
   publishJoints(sample: JointSample): boolean {
     const conn = this.conn;
     if (this.current.phase !== 'connected' || !this.current.canPublish || !conn || !this.topics) return false;
+    if (conn.socket.readyState > 1) {
+      this.onClose(conn); // closing before its close event: report it now, not after more frames
+      return false;
+    }
     if (conn.socket.readyState !== 1 || conn.socket.bufferedAmount > MAX_BUFFERED) return false;
     if (!this.commandChannel) {
       const feedback = [...this.channels.values()].find((c) => c.topic === this.topics!.feedback);

@@ -79,22 +79,25 @@ function TopicFields({ disabled }: { disabled: boolean }) {
     if (!topicProblem(value)) updateLinkSettings({ topics: { ...settings.topics, [key]: value } });
   };
   return (
-    <fieldset className="link-row link-settings" disabled={disabled}>
-      <legend className="visually-hidden">Topics and rate (saved in this browser)</legend>
-      {TOPIC_FIELDS.map(([key, label]) => {
-        const problem = topicProblem(draft[key]);
-        return (
-          <label key={key}>
-            {label}
-            <input value={draft[key]} onChange={(e) => edit(key, e.target.value)} aria-invalid={!!problem} title={problem ?? undefined} spellCheck={false} />
-          </label>
-        );
-      })}
-      <label htmlFor={`${id}-rate`}>Rate</label>
-      <select id={`${id}-rate`} value={settings.rateHz ?? 'every'} onChange={(e) => updateLinkSettings({ rateHz: e.target.value === 'every' ? null : Number(e.target.value) })}>
-        <option value="every">every solved frame (60 Hz)</option>
-        {LINK_RATES.map((r) => <option key={r} value={r}>{r} Hz</option>)}
-      </select>
-    </fieldset>
+    <details className="link-settings">
+      <summary>Topics and rate <span className="muted">(saved in this browser)</span></summary>
+      <fieldset className="link-row" disabled={disabled}>
+        <legend className="visually-hidden">Topics and rate</legend>
+        {TOPIC_FIELDS.map(([key, label]) => {
+          const problem = topicProblem(draft[key]);
+          return (
+            <label key={key}>
+              {label}
+              <input value={draft[key]} onChange={(e) => edit(key, e.target.value)} aria-invalid={!!problem} title={problem ?? undefined} spellCheck={false} />
+            </label>
+          );
+        })}
+        <label htmlFor={`${id}-rate`}>Rate</label>
+        <select id={`${id}-rate`} value={settings.rateHz ?? 'every'} onChange={(e) => updateLinkSettings({ rateHz: e.target.value === 'every' ? null : Number(e.target.value) })}>
+          <option value="every">every solved frame (60 Hz)</option>
+          {LINK_RATES.map((r) => <option key={r} value={r}>{r} Hz</option>)}
+        </select>
+      </fieldset>
+    </details>
   );
 }
