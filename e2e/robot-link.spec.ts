@@ -184,7 +184,8 @@ test('a server that goes away and comes back: the status says so, nothing is pub
   }
 });
 
-test('the link settings are saved in this browser, not in the program', async ({ page }) => {
+test('the link settings are saved in this browser, not in the program', async ({ page, consoleGuard }) => {
+  consoleGuard.allow(REFUSED); // it connects to a port where nothing serves
   const pb = await openKiosk(page);
   const link = new LinkPanel(page);
   await link.show();
