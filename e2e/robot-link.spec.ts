@@ -47,8 +47,14 @@ class LinkPanel {
     await this.button('Connect').click();
     await expect(this.status()).toContainText('Connected to brio stand-in robot · 2 topics', { timeout: 20_000 });
   }
-  ghostJoint(name: string): Promise<number | undefined> {
-    return this.page.evaluate((n) => window.__brioLink!.feedback.getState().positions.get(n), name);
+  /** The largest |commanded − measured| over the program's joints, read at one moment (Infinity before feedback). */
+  worstFollowError(): Promise<number> {
+    return this.page.evaluate(() => {
+      const live = window.__brio!.live.getState();
+      const measured = window.__brioLink!.feedback.getState().positions;
+      if (!measured.size) return Infinity;
+      return Math.max(...live.jointNames.map((n, i) => Math.abs(live.jointValues[i] - (measured.get(n) ?? Infinity))));
+    });
   }
 }
 
@@ -81,12 +87,23 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
     await expect(link.stop()).toHaveAttribute('data-armed', 'true');
     await pb.button('Play').click();
     await expect(pb.events()).toContainText('Idle', { timeout: 20_000 });
-    await page.waitForTimeout(3000);
+
+    // The ghost (the robot's own joint states) follows the command: every joint within 0.1 rad.
+    await expect.poll(() => link.worstFollowError(), { timeout: 10_000 }).toBeLessThan(0.1);
+    await page.getByRole('region', { name: 'Robot simulator' }).screenshot({ path: 'test-results/screenshots/robot-link-ghost.png' });
+
+    // The robot sends the event: the state switches within a frame or two of its arrival.
+    robot.event('person approaches');
+    await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Greeting', { timeout: 5000 });
+    await expect(await pb.eventLog()).toContainText('"person approaches" from the robot: Idle → Greeting');
+    await pb.showTab('Joints');
+    await page.getByRole('region', { name: 'Playback details' }).screenshot({ path: 'test-results/screenshots/robot-link-joint-error.png' });
+    await link.show();
+
+    await page.waitForTimeout(2000);
     await expect(link.status()).toContainText(/armed · publishing (5[5-9]|6\d)\/s/);
     await link.page.screenshot({ path: 'test-results/screenshots/robot-link-armed.png' });
     await link.region().screenshot({ path: 'test-results/screenshots/robot-link-panel.png' });
-    await page.getByRole('region', { name: 'Robot simulator' }).screenshot({ path: 'test-results/screenshots/robot-link-ghost.png' });
-
     const names = await pb.jointNames();
     const commands = robot.commands();
     expect(commands.length).toBeGreaterThan(120);
@@ -96,17 +113,6 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
     }
     const recent = commands.filter((c) => c.t > commands.at(-1)!.t - 2);
     expect.soft(receivedRate(recent), 'commands per second the robot received').toBeGreaterThanOrEqual(55);
-    // The ghost (the robot's own joint states) follows the command.
-    const commanded = await pb.jointValue('HipPitch');
-    await expect.poll(async () => Math.abs(((await link.ghostJoint('HipPitch')) ?? 99) - commanded), { timeout: 5000 }).toBeLessThan(0.05);
-
-    // The robot sends the event: the state switches within a frame or two of its arrival.
-    robot.event('person approaches');
-    await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Greeting', { timeout: 5000 });
-    await expect(await pb.eventLog()).toContainText('"person approaches" from the robot: Idle → Greeting');
-    await pb.showTab('Joints');
-    await page.getByRole('region', { name: 'Playback details' }).screenshot({ path: 'test-results/screenshots/robot-link-joint-error.png' });
-    await link.show();
 
     // The always-visible Stop: nothing arrives 100 ms after it.
     await link.stop().click();
@@ -189,7 +195,7 @@ test('the link settings are saved in this browser, not in the program', async ({
   const pb = await openKiosk(page);
   const link = new LinkPanel(page);
   await link.show();
-  await link.region().getByText('Topics and rate').click();
+  await link.region().locator('summary', { hasText: 'Topics and rate' }).click();
   await link.region().getByLabel('Command topic').fill('/arm/joint_command');
   await link.region().getByLabel('Rate').selectOption('30');
   await link.region().getByLabel('Server').fill('ws://127.0.0.1:8770');
@@ -198,7 +204,7 @@ test('the link settings are saved in this browser, not in the program', async ({
   await page.reload();
   await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
   await link.show();
-  await link.region().getByText('Topics and rate').click();
+  await link.region().locator('summary', { hasText: 'Topics and rate' }).click();
   await expect(link.region().getByLabel('Command topic')).toHaveValue('/arm/joint_command');
   await expect(link.region().getByLabel('Rate')).toHaveValue('30');
   await expect(link.region().getByLabel('Server')).toHaveValue('ws://127.0.0.1:8770');

@@ -105,6 +105,31 @@ describe('FoxgloveLink against the stand-in robot', () => {
     expect(commander.message).toBe('stopped by the test');
     commander.dispose();
   }, 20_000);
+
+  it('stops publishing by itself: solver behind its budget, program ended, run stopped, speed changed', () => {
+    const commander = new LinkCommander(link);
+    commander.robotJoints = ['HeadYaw'];
+    const frame = (over: Partial<Parameters<LinkCommander['frame']>[0]>) => ({ jointNames: ['HeadYaw'], positions: [0], solverTime: 1, mode: 'playing' as const, speed: 1, overrun: null, ...over });
+    const halts = [
+      [{ overrun: { budgetMs: 16.7, solveMs: 300, droppedSteps: 17 } }, /^the solver fell behind its 16\.7 ms budget \(301 ms without a command; last solve 300\.0 ms\): stopped publishing$/],
+      [{ mode: 'ended' as const }, /^the program ended: stopped publishing$/],
+      [{ speed: 2 }, /^playback speed changed to ×2: stopped publishing$/],
+    ] as const;
+    for (const [over, message] of halts) {
+      expect(commander.arm(['HeadYaw'], 1)).toEqual({ ok: true });
+      expect(commander.frame(frame(over))).toBe(false);
+      expect(commander.armed).toBe(false);
+      expect(commander.message).toMatch(message);
+    }
+    // One late solve (a step skipped) is not falling behind; preview before the run waits, after it halts.
+    expect(commander.arm(['HeadYaw'], 1)).toEqual({ ok: true });
+    expect(commander.frame(frame({ mode: 'preview', solverTime: 0.5 }))).toBe(false);
+    expect(commander.armed).toBe(true);
+    expect(commander.frame(frame({ overrun: { budgetMs: 16.7, solveMs: 20, droppedSteps: 1 } }))).toBe(true);
+    expect(commander.frame(frame({ mode: 'preview', solverTime: 2 }))).toBe(false);
+    expect(commander.message).toBe('playback stopped: stopped publishing');
+    commander.dispose();
+  });
 });
 
 type Exit = { code: number | null; stdout: string; stderr: string };
