@@ -59,7 +59,7 @@ export class LinkCommander {
   private previous: { positions: number[]; time: number } | null = null;
   private sawRun = false;
   private readonly rate = new RateCounter();
-  private readonly dropped = new RateCounter();
+  private dropped = new RateCounter();
   private readonly listeners = new Set<() => void>();
   private readonly unsubscribe: Unsubscribe[];
   private readonly now: () => number;
@@ -106,6 +106,7 @@ export class LinkCommander {
     this.message = null;
     this.previous = null;
     this.sawRun = false;
+    this.dropped = new RateCounter(); // steps skipped before arming do not count
     this.notify();
     return { ok: true };
   }
