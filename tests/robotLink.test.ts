@@ -106,9 +106,10 @@ describe('FoxgloveLink against the stand-in robot', () => {
     commander.dispose();
   }, 20_000);
 
-  it('stops publishing by itself: solver behind its budget, program ended, run stopped, speed changed', () => {
+  it('stops publishing by itself: solver behind its budget, program ended, run stopped, speed changed', async () => {
+    if (link.status().phase !== 'connected') link.connect(robot.url, DEFAULT_TOPICS);
     const commander = new LinkCommander(link);
-    commander.robotJoints = ['HeadYaw'];
+    await until(() => link.status().phase === 'connected' && commander.robotJoints !== null);
     const frame = (over: Partial<Parameters<LinkCommander['frame']>[0]>) => ({ jointNames: ['HeadYaw'], positions: [0], solverTime: 1, mode: 'playing' as const, speed: 1, overrun: null, ...over });
     const halts = [
       [{ overrun: { budgetMs: 16.7, solveMs: 300, droppedSteps: 17 } }, /^the solver fell behind its 16\.7 ms budget \(301 ms without a command; last solve 300\.0 ms\): stopped publishing$/],
