@@ -95,7 +95,13 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
     // The robot sends the event: the state switches within a frame or two of its arrival.
     robot.event('person approaches');
     await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Greeting', { timeout: 5000 });
-    await expect(await pb.eventLog()).toContainText('"person approaches" from the robot: Idle → Greeting');
+    const log = await pb.eventLog();
+    await expect(log).toContainText('"person approaches" from the robot: Idle → Greeting');
+    // Within one frame: the transition's playback time is at most one 60 Hz step after the event arrived.
+    const arrived = await page.evaluate(() => window.__brioLink!.ui.getState().lastEvent!.playbackTime!);
+    const fired = Number((await log.locator('li', { hasText: 'from the robot' }).locator('time').textContent())!.replace(' s', ''));
+    expect(fired - arrived).toBeGreaterThanOrEqual(-0.01); // the log rounds to 10 ms
+    expect(fired - arrived).toBeLessThanOrEqual(1 / 60 + 0.01);
     await pb.showTab('Joints');
     await page.getByRole('region', { name: 'Playback details' }).screenshot({ path: 'test-results/screenshots/robot-link-joint-error.png' });
     await link.show();

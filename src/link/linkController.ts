@@ -31,6 +31,7 @@ function recordFeedback(sample: JointSample) {
 }
 
 function fireRobotEvent(label: string) {
+  useLinkStore.setState({ lastEvent: { label, playbackTime: liveStore.getState().playbackTime } });
   const playback = usePlaybackStore.getState();
   const labels = new Set(useProgramStore.getState().program.transitions.flatMap((t) => (t.trigger.type === 'event' ? [t.trigger.label] : [])));
   if (!labels.has(label)) return useLinkStore.setState({ message: `the robot sent "${label.slice(0, 60)}", which is no event of this program: ignored` });

@@ -17,6 +17,8 @@ export type LinkUiState = {
   robotJoints: string[] | null;
   /** Commands sent in the last second (sampled a few times a second). */
   publishedPerSecond: number;
+  /** The last event the robot sent and the playback time it arrived at (null when not playing). */
+  lastEvent: { label: string; playbackTime: number | null } | null;
 };
 
 export const useLinkStore = create<LinkUiState>()(() => ({
@@ -26,6 +28,7 @@ export const useLinkStore = create<LinkUiState>()(() => ({
   message: null,
   robotJoints: null,
   publishedPerSecond: 0,
+  lastEvent: null,
 }));
 
 export type FeedbackState = {

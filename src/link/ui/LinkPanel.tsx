@@ -17,6 +17,7 @@ export function LinkPanel() {
   const armed = useLinkStore((s) => s.armed);
   const message = useLinkStore((s) => s.message);
   const perSecond = useLinkStore((s) => s.publishedPerSecond);
+  const lastEvent = useLinkStore((s) => s.lastEvent);
   const speed = usePlaybackStore((s) => s.speed);
   const [url, setUrl] = useState(settings.url);
   const id = useId();
@@ -51,6 +52,11 @@ export function LinkPanel() {
         {connected && <> · <strong data-armed={armed}>{describePublishing(armed, perSecond, status.canPublish)}</strong></>}
       </p>
       <p id={`${id}-message`} className="link-message" role="alert">{message}</p>
+      {connected && lastEvent && (
+        <p className="muted" data-testid="link-last-event">
+          Last robot event: “{lastEvent.label.slice(0, 60)}”{lastEvent.playbackTime !== null && ` at ${lastEvent.playbackTime.toFixed(2)} s`}
+        </p>
+      )}
       <TopicFields disabled={open} />
       {connected && status.topics.length > 0 && (
         <details className="link-topics">
