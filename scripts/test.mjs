@@ -9,7 +9,7 @@ import { gates } from './lib/gates.mjs';
 import { venvPython } from './lib/python.mjs';
 import { root, setup } from './setup.mjs';
 
-await setup({ withBrowser: true, withPython: true });
+await setup({ withBrowser: true, withPython: true, withRobotLink: true });
 
 const results = [];
 const reports = join(root, 'test-results', 'reports');

@@ -6,12 +6,8 @@ import { redo, undo } from '../store/documentActions';
 import { copySelection, deleteSelection, duplicateSelection, pasteClipboard } from '../store/programActions';
 import { useSelectionStore } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
+import { isTyping } from '../ui/isTyping';
 import { saveDocument } from './fileActions';
-
-function typing(target: EventTarget | null): boolean {
-  const el = target as HTMLElement | null;
-  return !!el && (el.tagName === 'INPUT' || el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable);
-}
 
 export function useShortcuts() {
   useEffect(() => {
@@ -20,7 +16,7 @@ export function useShortcuts() {
       const mod = e.ctrlKey || e.metaKey;
       const key = e.key.toLowerCase();
       if (mod && key === 's') return e.preventDefault(), saveDocument();
-      if (ui.dialog !== null || typing(e.target)) return;
+      if (ui.dialog !== null || isTyping(e.target)) return;
       if (mod && key === 'z') return e.preventDefault(), e.shiftKey ? redo() : undo();
       if (mod && key === 'y') return e.preventDefault(), redo();
       if (mod && key === 'c') return copySelection();

@@ -3,7 +3,7 @@
 import { useEffect, useMemo } from 'react';
 import { selectIsRunning, usePlaybackStore, useTimerRemaining } from '../../store/playbackStore';
 import { useProgramStore } from '../../store/programStore';
-import { isTyping } from './PlaybackControls';
+import { isTyping } from '../../ui/isTyping';
 
 export function EventButtons() {
   const activeStateId = usePlaybackStore((s) => s.activeStateId);

@@ -55,8 +55,3 @@ const MODE_TEXT: Record<string, string> = {
   paused: 'paused',
   ended: 'ended',
 };
-
-export function isTyping(target: EventTarget | null): boolean {
-  const el = target as HTMLElement | null;
-  return !!el && (el.tagName === 'INPUT' || el.tagName === 'TEXTAREA' || el.tagName === 'SELECT' || el.isContentEditable);
-}
