@@ -17,7 +17,10 @@ async function expectInViewAndApart(editor: EditorPage, name: string) {
   expect(node, name).toBeDefined();
   expect(inside(node, pane), `${name} is on screen`).toBe(true);
   const others = nodes.filter((n) => n !== node);
-  expect(others.filter((o) => boxesOverlap(node, o)).map((o) => o.name), `${name} sits on`).toEqual([]);
+  expect(
+    others.filter((o) => boxesOverlap(node, o)).map((o) => o.name),
+    `${name} sits on`,
+  ).toEqual([]);
   return node;
 }
 

@@ -37,12 +37,18 @@ for (const example of EXAMPLES) {
     await editor.settle();
 
     // every piece of text in a state, at its on-screen size
-    const sizes = await editor.canvas().locator('.state-node').evaluateAll((nodes) => {
-      const zoom = new DOMMatrixReadOnly(getComputedStyle(document.querySelector('.react-flow__viewport')!).transform).a;
-      return nodes.flatMap((n) =>
-        [...n.querySelectorAll('.state-name, .item-name, .group-name, .item-weight, .priority, .state-summary')].map((el) => ({ text: el.textContent, px: parseFloat(getComputedStyle(el).fontSize) * zoom })),
-      );
-    });
+    const sizes = await editor
+      .canvas()
+      .locator('.state-node')
+      .evaluateAll((nodes) => {
+        const zoom = new DOMMatrixReadOnly(getComputedStyle(document.querySelector('.react-flow__viewport')!).transform).a;
+        return nodes.flatMap((n) =>
+          [...n.querySelectorAll('.state-name, .item-name, .group-name, .item-weight, .priority, .state-summary')].map((el) => ({
+            text: el.textContent,
+            px: parseFloat(getComputedStyle(el).fontSize) * zoom,
+          })),
+        );
+      });
     expect(sizes.length).toBeGreaterThan(6);
     for (const s of sizes) expect(s.px, `“${s.text}” on screen`).toBeGreaterThanOrEqual(11);
 
@@ -70,7 +76,9 @@ test('Arrange lays out a tangled program in one undoable step (button and Shift+
   const kiosk = JSON.parse(readFileSync('public/examples/kiosk.brio.json', 'utf8'));
   kiosk.name = 'Piled up';
   kiosk.states = kiosk.states.map((s: { position: unknown }) => ({ ...s, position: { x: 100, y: 100 } }));
-  await page.getByLabel('Import a program file').setInputFiles({ name: 'piled.brio.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(kiosk)) });
+  await page
+    .getByLabel('Import a program file')
+    .setInputFiles({ name: 'piled.brio.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(kiosk)) });
   await expect(editor.state('Greeting')).toBeVisible();
   await editor.settle();
   expect(overlapping((await editor.boxes()).nodes).length).toBeGreaterThan(0);
@@ -103,7 +111,10 @@ test('the studio with the Cobot example (the README screenshot)', async ({ page 
   await editor.fileMenu('Example: Cobot keyframes (Panda)');
   await expect(editor.state('Above pick')).toBeVisible();
   await studio.waitForMeshes();
-  await editor.state('Above pick').getByRole('button', { name: /^Gripper position/ }).click();
+  await editor
+    .state('Above pick')
+    .getByRole('button', { name: /^Gripper position/ })
+    .click();
   await expect(editor.inspector().getByRole('heading', { name: 'Position Match' })).toBeVisible();
   await dismissNotice(page);
   await studio.waitForFrames(60);

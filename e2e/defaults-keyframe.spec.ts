@@ -37,7 +37,9 @@ test('a new Position Match targets the end effector at its pose; Orientation Liv
   const link = editor.inspector().getByRole('combobox', { name: 'Link' });
   await expect(link).toHaveValue('panda_hand');
   let added = flat(await stateItems(editor, 'Above pick')).find((i) => i.name === 'Position Match')!;
-  const hand = (await page.evaluate(() => window.__brio!.live.getState().lastState!.frames.find((f) => f.link === 'panda_hand')!.world.translation)) as number[];
+  const hand = (await page.evaluate(
+    () => window.__brio!.live.getState().lastState!.frames.find((f) => f.link === 'panda_hand')!.world.translation,
+  )) as number[];
   (added.goal!.value as number[]).forEach((v, i) => expect(v).toBeCloseTo(hand[i], 2));
   await expect.poll(() => costOf(page, added.id), { timeout: 20_000 }).toBeLessThan(0.05);
   await editor.screenshot('default-position-match-panda');

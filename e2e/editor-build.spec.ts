@@ -28,7 +28,10 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   await expect(editor.state('Reach').getByRole('button', { name: /^Position Match/ })).toBeVisible();
 
   // set the property's link and goal in the inspector (link from the robot, never free text)
-  await editor.state('Reach').getByRole('button', { name: /^Position Match/ }).click();
+  await editor
+    .state('Reach')
+    .getByRole('button', { name: /^Position Match/ })
+    .click();
   const inspector = editor.inspector();
   const link = inspector.getByRole('combobox', { name: 'Link' });
   await expect(link.locator('option', { hasText: /^panda_hand$/ })).toHaveCount(1);

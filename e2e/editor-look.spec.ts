@@ -11,12 +11,18 @@ test('the Kiosk and Cobot examples open from the File menu and show their states
   await editor.fileMenu('Example: Kiosk (Pepper)');
   await expect(editor.state('Greeting')).toBeVisible();
   await expect(editor.edge('Idle', 'Greeting')).toContainText('person approaches');
-  await editor.state('Idle').getByRole('button', { name: /^Torso sway/ }).click();
+  await editor
+    .state('Idle')
+    .getByRole('button', { name: /^Torso sway/ })
+    .click();
   await expect(editor.inspector().getByRole('heading', { name: 'Position Liveliness' })).toBeVisible();
   await editor.screenshot('kiosk');
   await editor.fileMenu('Example: Cobot keyframes (Panda)');
   await expect(editor.state('Above place')).toBeVisible();
-  await editor.state('Pick').getByRole('button', { name: /^Gripper points down/ }).click();
+  await editor
+    .state('Pick')
+    .getByRole('button', { name: /^Gripper points down/ })
+    .click();
   await expect(editor.inspector().getByRole('spinbutton', { name: 'Rotation roll' })).toHaveValue('180');
   await editor.screenshot('cobot');
   await page.getByRole('button', { name: 'Help and shortcuts' }).click();

@@ -14,7 +14,10 @@ for (const how of ['the ? button', 'the ? key'] as const) {
     const helpButton = page.getByRole('button', { name: 'Help and shortcuts' });
     if (how === 'the ? button') await helpButton.click();
     else {
-      await editor.canvas().locator('.react-flow__pane').click({ position: { x: 20, y: 20 } });
+      await editor
+        .canvas()
+        .locator('.react-flow__pane')
+        .click({ position: { x: 20, y: 20 } });
       await page.keyboard.press('?');
     }
     const dialog = page.getByRole('dialog', { name: 'Help and shortcuts' });

@@ -18,7 +18,10 @@ async function openCobot(pb: PlaybackPage) {
 test('dragging a position goal gizmo edits the program and the hand follows', async ({ page }) => {
   const pb = new PlaybackPage(page);
   await openCobot(pb);
-  const goalButton = pb.canvas().getByRole('group', { name: 'State Above pick' }).getByRole('button', { name: /^Gripper position, Position Match/ });
+  const goalButton = pb
+    .canvas()
+    .getByRole('group', { name: 'State Above pick' })
+    .getByRole('button', { name: /^Gripper position, Position Match/ });
   await goalButton.click();
   const original: Vec3 = [0.5, 0.25, 0.45];
   await expect.poll(async () => dist((await pb.linkPosition('panda_hand'))!, original), { timeout: 20_000 }).toBeLessThan(0.02);
@@ -27,7 +30,9 @@ test('dragging a position goal gizmo edits the program and the hand follows', as
   const from = await pb.project(original);
   await pb.dragFrom(original, { x: from.x - 50, y: from.y + 40 });
   const goal = async (): Promise<Vec3> => {
-    const program = (await pb.autosaved()) as unknown as { states: { id: string; items: { type: string; items?: { id: string; goal: { value: Vec3 } }[] }[] }[] };
+    const program = (await pb.autosaved()) as unknown as {
+      states: { id: string; items: { type: string; items?: { id: string; goal: { value: Vec3 } }[] }[] }[];
+    };
     const group = program.states.find((s) => s.id === 'above-pick')!.items.find((i) => i.type === 'group')!;
     return group.items!.find((p) => p.id === 'above-pick-position')!.goal.value;
   };
@@ -42,7 +47,7 @@ test('dragging a position goal gizmo edits the program and the hand follows', as
   await expect.poll(async () => dist((await pb.linkPosition('panda_hand'))!, original), { timeout: 20_000 }).toBeLessThan(0.02);
 });
 
-test('a box added in the robot\'s path is avoided: proximity stays positive through the run', async ({ page }) => {
+test("a box added in the robot's path is avoided: proximity stays positive through the run", async ({ page }) => {
   const pb = new PlaybackPage(page);
   await openCobot(pb);
   await pb.scene().getByRole('combobox', { name: 'Add object' }).selectOption('Box');
@@ -51,7 +56,9 @@ test('a box added in the robot\'s path is avoided: proximity stays positive thro
   const start = (await program()).environment.find((s) => s.name === 'box 1')!.pose.translation;
   // Drag the box by its gizmo's centre to between the pick and place waypoints.
   await pb.dragFrom(start, await pb.project([0.5, 0, 0.42]));
-  await expect.poll(async () => Math.abs((await program()).environment.find((s) => s.name === 'box 1')!.pose.translation[1]), { timeout: 10_000 }).toBeLessThan(0.12);
+  await expect
+    .poll(async () => Math.abs((await program()).environment.find((s) => s.name === 'box 1')!.pose.translation[1]), { timeout: 10_000 })
+    .toBeLessThan(0.12);
   const placed = (await program()).environment.find((s) => s.name === 'box 1')!.pose.translation;
   await pb.scene().getByRole('checkbox', { name: 'Proximity lines' }).check();
 
@@ -66,7 +73,9 @@ test('a box added in the robot\'s path is avoided: proximity stays positive thro
   await pb.screenshot('box-in-path');
   expect(distances.length).toBeGreaterThan(5); // the arm came near the box…
   expect(Math.min(...distances)).toBeGreaterThan(0); // …and never touched it
-  console.log(`box at [${placed.map((v) => v.toFixed(2))}], closest approach ${(Math.min(...distances) * 1000).toFixed(1)} mm over ${distances.length} samples`);
+  console.log(
+    `box at [${placed.map((v) => v.toFixed(2))}], closest approach ${(Math.min(...distances) * 1000).toFixed(1)} mm over ${distances.length} samples`,
+  );
 });
 
 test('a run ends at Power Off and exports as CSV and JSON with one row per solved frame', async ({ page }) => {
@@ -83,7 +92,9 @@ test('a run ends at Power Off and exports as CSV and JSON with one row per solve
 
   const [csvDownload] = await Promise.all([page.waitForEvent('download'), exporter.getByRole('button', { name: 'Export CSV' }).click()]);
   expect(csvDownload.suggestedFilename()).toBe('Cobot-keyframes-trajectory.csv');
-  const rows = readFileSync((await csvDownload.path())!, 'utf8').trim().split('\n');
+  const rows = readFileSync((await csvDownload.path())!, 'utf8')
+    .trim()
+    .split('\n');
   const header = rows[0].split(',');
   expect(header.slice(0, 10)).toEqual(['t', 'state', 'events', 'base_x', 'base_y', 'base_z', 'base_qx', 'base_qy', 'base_qz', 'base_qw']);
   expect(header.slice(10)).toEqual(await pb.jointNames());

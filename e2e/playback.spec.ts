@@ -34,7 +34,11 @@ test('Kiosk: play, fire "person approaches", the active state changes and the he
   await expect(pb.mode()).toHaveText('previewing');
 
   // Not playing, selecting a property previews its state; its joint goal shows as an arc on the joint.
-  await pb.canvas().getByRole('group', { name: 'State Greeting' }).getByRole('button', { name: /^Raise the right arm, Joint Match/ }).click();
+  await pb
+    .canvas()
+    .getByRole('group', { name: 'State Greeting' })
+    .getByRole('button', { name: /^Raise the right arm, Joint Match/ })
+    .click();
   await expect.poll(async () => Math.abs((await pb.jointValue('RShoulderPitch')) - -1.2), { timeout: 30_000 }).toBeLessThan(0.1);
   await pb.screenshot('kiosk-joint-goal');
 });

@@ -35,7 +35,14 @@ test('Kiosk on UR5: the counter keeps its place, is in view, and is flagged as i
   const view = (await page.getByTestId('simulator').boundingBox())!;
   const inView = (p: { x: number; y: number }) => p.x > view.x && p.x < view.x + view.width && p.y > view.y && p.y < view.y + view.height;
   // (the program is refused on the UR5, so it stands at its start pose: base at the origin, arm out along the counter)
-  for (const point of [[0, 0, 0], [0, 0, 0.1], [0.85, 0, 0.35], [1, 0.5, 0.7], [0.7, -0.5, 0], [1, -0.5, 0.7]] as [number, number, number][])
+  for (const point of [
+    [0, 0, 0],
+    [0, 0, 0.1],
+    [0.85, 0, 0.35],
+    [1, 0.5, 0.7],
+    [0.7, -0.5, 0],
+    [1, -0.5, 0.7],
+  ] as [number, number, number][])
     expect(inView(await pb.project(point)), `world point ${point} on screen`).toBe(true);
   await page.screenshot({ path: 'test-results/screenshots/robot-change-obstacle.png' });
 
@@ -81,13 +88,19 @@ test('number fields show 2 to 4 decimals, the whole value in their title', async
   const capture = editor.inspector().getByRole('group', { name: 'Use current pose' });
   await expect.poll(() => page.evaluate(() => window.__brio!.live.getState().frame), { timeout: 20_000 }).toBeGreaterThan(30);
   await capture.getByRole('button', { name: 'Capture panda_hand pose' }).click();
-  await editor.state('Pick').getByRole('button', { name: /^Gripper position/ }).click();
+  await editor
+    .state('Pick')
+    .getByRole('button', { name: /^Gripper position/ })
+    .click();
   const x = editor.inspector().getByRole('spinbutton', { name: 'Position x' });
   await expect(x).toHaveValue(/^-?\d+(\.\d{1,4})?$/);
   const full = Number(await x.getAttribute('title'));
   expect(String(full).split('.')[1]?.length ?? 0).toBeGreaterThan(4); // a solved pose has more digits than serve
   expect(Number(await x.inputValue())).toBeCloseTo(full, 4);
-  await editor.state('Pick').getByRole('button', { name: /^Gripper points down/ }).click();
+  await editor
+    .state('Pick')
+    .getByRole('button', { name: /^Gripper points down/ })
+    .click();
   const roll = editor.inspector().getByRole('spinbutton', { name: /roll/ }).first();
   await expect(roll).toHaveValue(/^-?\d+(\.\d{1,2})?$/);
   await editor.screenshot('number-fields');

@@ -73,7 +73,10 @@ const lateCommands = (robot: StandInRobot, since: number, ms = 100) => robot.com
 // A run, a robot and its checks: longer than the default minute on a busy two-core machine.
 test.describe.configure({ timeout: 180_000 });
 
-test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity limits, the ghost follows, a robot event switches the state', async ({ page, consoleGuard }) => {
+test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity limits, the ghost follows, a robot event switches the state', async ({
+  page,
+  consoleGuard,
+}) => {
   consoleGuard.allow(REFUSED); // the robot stops before the page closes; the link retries
   const robot = await new StandInRobot({ port: 8766 }).start();
   try {

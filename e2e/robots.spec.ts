@@ -40,7 +40,7 @@ test('the URDF editor validates live with line numbers, and an edited URDF becom
 
   await robot.urdfText().fill(text.replace('<child link="panda_link3"/>', '<child link="panda_link33"/>'));
   await expect(robot.urdfCheck()).toHaveAttribute('data-valid', 'false');
-  await expect(robot.urdfCheck()).toContainText("panda_link33");
+  await expect(robot.urdfCheck()).toContainText('panda_link33');
   const line = text.split('\n').findIndex((l) => l.includes('<child link="panda_link3"/>')) + 1;
   const shownLine = Number(await robot.urdfCheck().getAttribute('data-line'));
   expect(shownLine).toBeGreaterThan(line - 10);
@@ -69,7 +69,10 @@ test('a zip with a missing mesh loads, shows a placeholder and names the file', 
   await page.goto('/');
   await robot.waitForRobot('panda');
   await robot.openDialog();
-  await robot.dialog().getByLabel('URDF or zip file').setInputFiles({ name: 'zipbot.zip', mimeType: 'application/zip', buffer: Buffer.from(zip) });
+  await robot
+    .dialog()
+    .getByLabel('URDF or zip file')
+    .setInputFiles({ name: 'zipbot.zip', mimeType: 'application/zip', buffer: Buffer.from(zip) });
   await expect(robot.urdfCheck()).toContainText('Valid: “zipbot”');
   await robot.dialog().getByRole('button', { name: 'Use this URDF' }).click();
   await robot.waitForRobot('custom');

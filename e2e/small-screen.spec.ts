@@ -47,13 +47,21 @@ test('a long state name is cut with an ellipsis on the node, the inspector headi
   await editor.fileMenu('Example: Kiosk (Pepper)');
   await expect(editor.state('Greeting')).toBeVisible();
   // a state nothing leads to (a Problems entry naming it), then the long name
-  await editor.canvas().locator('.react-flow__pane').click({ position: { x: 20, y: 20 } });
+  await editor
+    .canvas()
+    .locator('.react-flow__pane')
+    .click({ position: { x: 20, y: 20 } });
   await editor.block('State').click();
   await editor.renameState('State', LONG);
 
   const cut = (el: Element) => {
     const s = getComputedStyle(el);
-    return { overflowing: el.scrollWidth > el.clientWidth || el.scrollHeight > el.clientHeight, ellipsis: s.textOverflow === 'ellipsis' || s.webkitLineClamp !== 'none', title: el.closest('[title]')?.getAttribute('title'), width: el.getBoundingClientRect().width };
+    return {
+      overflowing: el.scrollWidth > el.clientWidth || el.scrollHeight > el.clientHeight,
+      ellipsis: s.textOverflow === 'ellipsis' || s.webkitLineClamp !== 'none',
+      title: el.closest('[title]')?.getAttribute('title'),
+      width: el.getBoundingClientRect().width,
+    };
   };
   const onNode = await editor.state(LONG).locator('.state-name').evaluate(cut);
   expect(onNode).toMatchObject({ overflowing: true, ellipsis: true, title: LONG });

@@ -26,7 +26,10 @@ test('smoke: the studio loads with the Panda, plays an example and takes an even
   await expect(pb.mode()).toHaveText('playing');
   await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Idle', { timeout: 20_000 });
   await pb.waitForMoreFrames(10);
-  await pb.events().getByRole('button', { name: /person approaches/ }).click();
+  await pb
+    .events()
+    .getByRole('button', { name: /person approaches/ })
+    .click();
   await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Greeting');
   await page.screenshot({ path: `test-results/screenshots/smoke-${info.project.name}.png` });
 });

@@ -37,7 +37,10 @@ export const test = base.extend<{ consoleGuard: Guard }>({
       page.on('response', (r) => r.status() >= 400 && note(`HTTP ${r.status()}: ${r.url()}`));
       await use({ allow: (pattern) => extra.push(pattern) });
       if (testInfo.status !== testInfo.expectedStatus) {
-        const snapshot = await page.locator('body').ariaSnapshot({ timeout: 2000 }).catch((e: Error) => `(no snapshot: ${e.message})`);
+        const snapshot = await page
+          .locator('body')
+          .ariaSnapshot({ timeout: 2000 })
+          .catch((e: Error) => `(no snapshot: ${e.message})`);
         console.log(`--- ${testInfo.title}: the page at the failure\n${trail.join('\n')}\n--- its accessibility tree\n${snapshot.slice(0, 6000)}\n---`);
       }
       expect(problems, 'the page logged errors').toEqual([]);

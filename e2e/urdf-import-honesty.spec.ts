@@ -50,7 +50,9 @@ test('an import with bad goal values, a dangling transition and two Power On sta
   program.transitions[0].to = 'nowhere';
   program.states.find((s: { kind: string }) => s.kind === 'powerOff').kind = 'powerOn';
   await page.goto('/');
-  await page.getByLabel('Import a program file').setInputFiles({ name: 'broken.brio.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(program)) });
+  await page
+    .getByLabel('Import a program file')
+    .setInputFiles({ name: 'broken.brio.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(program)) });
   const problems = page.getByRole('list', { name: 'Import problems' });
   await expect(problems).toContainText('.goal');
   await expect(problems).toContainText('no state with id "nowhere"');

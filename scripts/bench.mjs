@@ -68,7 +68,12 @@ for (const row of [...buildScenarios(wasm, only), ...(await studioScenarios(wasm
     log(`  cold × ${processes}${before ? ' (as before)' : ''}…`);
     const c = runCold(row, { processes, before });
     if (!sameTrajectory(c.positions, w.positions)) throw new Error(`${row.robot} ${row.scenario}: the cold trajectory differs from the warm one`);
-    emit(before ? BEFORE : 'cold', { ...id, ...coldColumns(c, warmMedian, round), ...baseline, ratio: l ? round(livelyMedian / quantile(c.first, 0.5), 1) : null });
+    emit(before ? BEFORE : 'cold', {
+      ...id,
+      ...coldColumns(c, warmMedian, round),
+      ...baseline,
+      ratio: l ? round(livelyMedian / quantile(c.first, 0.5), 1) : null,
+    });
   }
   const c = clearance(w.minBoxDistance);
   const lc = l ? clearance(l.minBoxDistance) : null;
@@ -118,6 +123,8 @@ function pythonRow(row, w, n, l, livelyMedian) {
 }
 
 if (!json) {
-  console.log(`${new Date().toISOString().slice(0, 10)} · ${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length} · Node ${process.version} · load ${loadStart.toFixed(1)} → ${loadavg()[0].toFixed(1)}`);
+  console.log(
+    `${new Date().toISOString().slice(0, 10)} · ${cpus()[0]?.model ?? 'unknown CPU'} × ${cpus().length} · Node ${process.version} · load ${loadStart.toFixed(1)} → ${loadavg()[0].toFixed(1)}`,
+  );
   for (const [set, rows] of Object.entries(sets)) if (rows.length) printTable(set, rows);
 }

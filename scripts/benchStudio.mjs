@@ -21,7 +21,10 @@ const runs = Number(opt('--runs', 3));
 const programMode = args.includes('--program');
 const log = (m) => process.stderr.write(`${m}\n`);
 const catalog = JSON.parse(readFileSync(`${root}robots/catalog.json`, 'utf8'));
-const EXAMPLES = [{ title: 'Kiosk (Pepper)', robot: 'pepper' }, { title: 'Cobot keyframes (Panda)', robot: 'panda' }];
+const EXAMPLES = [
+  { title: 'Kiosk (Pepper)', robot: 'pepper' },
+  { title: 'Cobot keyframes (Panda)', robot: 'panda' },
+];
 
 const builds = [currentBuild(root, args.includes('--rebuild'))];
 if (opt('--base')) builds.unshift(baseBuild(root, opt('--base')));
@@ -79,7 +82,11 @@ builds.forEach((build, b) => {
 if (programMode) rows.push({ build: 'this', row: 'compile 200×10 (Node)', compile_ms: Number((await compileMs(root, program)).toFixed(1)) });
 if (args.includes('--json')) rows.forEach((r) => console.log(JSON.stringify(r)));
 else {
-  const flat = rows.map((r) => Object.fromEntries(Object.entries(r).flatMap(([k, v]) => (v && typeof v === 'object' ? Object.entries(v).map(([k2, v2]) => [`${k}.${k2}`, v2]) : [[k, v]]))));
+  const flat = rows.map((r) =>
+    Object.fromEntries(
+      Object.entries(r).flatMap(([k, v]) => (v && typeof v === 'object' ? Object.entries(v).map(([k2, v2]) => [`${k}.${k2}`, v2]) : [[k, v]])),
+    ),
+  );
   const cols = [...new Set(flat.flatMap((r) => Object.keys(r)))];
   console.log(`| ${cols.join(' | ')} |\n|${cols.map(() => '---').join('|')}|`);
   for (const r of flat) console.log(`| ${cols.map((c) => r[c] ?? '–').join(' | ')} |`);

@@ -29,7 +29,9 @@ const cargo = spawnSync('cargo', ['test', '-q', '-p', 'brio-core', '--test', 'fu
   encoding: 'utf8',
 });
 const ok = cargo.status === 0;
-console.log(`Rust proptest (URDF parsing, construction, solve): ${count} cases per target, ${ok ? 'all kept the contract' : 'FAILED'} in ${((Date.now() - started) / 1000).toFixed(1)} s`);
+console.log(
+  `Rust proptest (URDF parsing, construction, solve): ${count} cases per target, ${ok ? 'all kept the contract' : 'FAILED'} in ${((Date.now() - started) / 1000).toFixed(1)} s`,
+);
 if (!ok) {
   console.log(cargo.stdout.slice(-4000), cargo.stderr.slice(-4000));
   failed = true;

@@ -7,9 +7,18 @@ import { extname, join, relative, resolve, sep } from 'node:path';
 import type { Connect, Plugin } from 'vite';
 
 const TYPES: Record<string, string> = {
-  '.urdf': 'application/xml', '.xml': 'application/xml', '.dae': 'model/vnd.collada+xml', '.stl': 'model/stl',
-  '.obj': 'text/plain', '.mtl': 'text/plain', '.glb': 'model/gltf-binary', '.gltf': 'model/gltf+json',
-  '.png': 'image/png', '.jpg': 'image/jpeg', '.json': 'application/json', '.md': 'text/markdown',
+  '.urdf': 'application/xml',
+  '.xml': 'application/xml',
+  '.dae': 'model/vnd.collada+xml',
+  '.stl': 'model/stl',
+  '.obj': 'text/plain',
+  '.mtl': 'text/plain',
+  '.glb': 'model/gltf-binary',
+  '.gltf': 'model/gltf+json',
+  '.png': 'image/png',
+  '.jpg': 'image/jpeg',
+  '.json': 'application/json',
+  '.md': 'text/markdown',
 };
 
 /** What the middleware does with one request path: serve a file, answer an error, or pass it on. */

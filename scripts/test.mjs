@@ -31,7 +31,8 @@ function suite(name, cmd, args, count, cwd = root) {
 }
 
 const cargoCount = (r) => {
-  let passed = 0, failed = 0;
+  let passed = 0,
+    failed = 0;
   for (const m of `${r.stdout}\n${r.stderr}`.matchAll(/test result: \w+\. (\d+) passed; (\d+) failed/g)) {
     passed += Number(m[1]);
     failed += Number(m[2]);
@@ -59,13 +60,21 @@ const pytestXml = join(reports, 'pytest.xml');
 suite('pytest', venvPython(root), ['-m', 'pytest', 'python/tests', '-q', '-p', 'no:cacheprovider', `--junitxml=${pytestXml}`], pytestCount(pytestXml));
 suite('type check', bin('tsc'), ['-p', '.'], single);
 const vitestJson = join(reports, 'vitest.json');
-suite('vitest', bin('vitest'), ['run', '--reporter=default', '--reporter=json', `--outputFile.json=${vitestJson}`],
-  jsonCount(vitestJson, (j) => ({ passed: j.numPassedTests, failed: j.numFailedTests })));
+suite(
+  'vitest',
+  bin('vitest'),
+  ['run', '--reporter=default', '--reporter=json', `--outputFile.json=${vitestJson}`],
+  jsonCount(vitestJson, (j) => ({ passed: j.numPassedTests, failed: j.numFailedTests })),
+);
 suite('vite build', bin('vite'), ['build'], single);
 const pwJson = join(reports, 'playwright.json');
 env.PLAYWRIGHT_JSON_OUTPUT_NAME = pwJson;
-suite('playwright', bin('playwright'), ['test', '--reporter=list,json'],
-  jsonCount(pwJson, (j) => ({ passed: j.stats.expected + j.stats.flaky, failed: j.stats.unexpected })));
+suite(
+  'playwright',
+  bin('playwright'),
+  ['test', '--reporter=list,json'],
+  jsonCount(pwJson, (j) => ({ passed: j.stats.expected + j.stats.flaky, failed: j.stats.unexpected })),
+);
 
 const passed = results.reduce((s, r) => s + r.passed, 0);
 const failed = results.reduce((s, r) => s + r.failed, 0);

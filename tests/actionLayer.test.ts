@@ -28,9 +28,7 @@ function directEdits(text: string, methods: string[]): string[] {
     new RegExp(`\\buseProgramStore\\(\\s*\\(?(\\w+)\\)?\\s*=>\\s*\\1\\.(?:${m})\\b`, 'g'),
     ...handles.map((h) => new RegExp(`\\b${h}\\.(?:${m})\\b`, 'g')),
   ];
-  return forms.flatMap((form) =>
-    [...code.matchAll(form)].map((hit) => `${code.slice(0, hit.index).split('\n').length}: ${hit[0]}`),
-  );
+  return forms.flatMap((form) => [...code.matchAll(form)].map((hit) => `${code.slice(0, hit.index).split('\n').length}: ${hit[0]}`));
 }
 
 function sources(dir: string): string[] {

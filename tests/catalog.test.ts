@@ -51,16 +51,19 @@ describe('the behaviour catalog and the Rust objective kinds', () => {
     expect(rustKinds.length).toBeGreaterThan(0);
   });
 
-  it.each(BEHAVIOR_LIST.map((b) => [b.kind, b] as const))('%s: the solver builds it with its default goal and takes the goal type its record names', (_, record) => {
-    const solver = build(record.kind);
-    try {
-      const state = solver.solve({ time: 1 / 60 });
-      expect(state.jointValues.every(Number.isFinite)).toBe(true);
-      const wrong = goalNotOf(record.goalType);
-      expect(solveError(solver, wrong)).toBe(`wrongGoalType: objective 'probe' takes a ${record.goalType ?? 'no'} goal, got ${wrong.type}`);
-      if (record.goal) expect(solveError(solver, record.goal.start({}))).toBeNull();
-    } finally {
-      solver.free();
-    }
-  });
+  it.each(BEHAVIOR_LIST.map((b) => [b.kind, b] as const))(
+    '%s: the solver builds it with its default goal and takes the goal type its record names',
+    (_, record) => {
+      const solver = build(record.kind);
+      try {
+        const state = solver.solve({ time: 1 / 60 });
+        expect(state.jointValues.every(Number.isFinite)).toBe(true);
+        const wrong = goalNotOf(record.goalType);
+        expect(solveError(solver, wrong)).toBe(`wrongGoalType: objective 'probe' takes a ${record.goalType ?? 'no'} goal, got ${wrong.type}`);
+        if (record.goal) expect(solveError(solver, record.goal.start({}))).toBeNull();
+      } finally {
+        solver.free();
+      }
+    },
+  );
 });

@@ -31,11 +31,14 @@ describe.each(cases)('example $file', ({ file, preset, urdf }) => {
     if (parsed.ok) expect(parsed.program.robot).toEqual({ preset });
   });
 
-  it.skipIf(!robotInstalled(urdf))(`validates cleanly against the real ${preset}'s RobotInfo (skipped when robots/${urdf} is not installed: run node scripts/setup.mjs)`, () => {
-    if (!parsed.ok) throw new Error('does not parse');
-    const info = wasm.inspectUrdf(readRobotFile(urdf));
-    expect(validateProgram(parsed.program, info)).toEqual([]);
-  });
+  it.skipIf(!robotInstalled(urdf))(
+    `validates cleanly against the real ${preset}'s RobotInfo (skipped when robots/${urdf} is not installed: run node scripts/setup.mjs)`,
+    () => {
+      if (!parsed.ok) throw new Error('does not parse');
+      const info = wasm.inspectUrdf(readRobotFile(urdf));
+      expect(validateProgram(parsed.program, info)).toEqual([]);
+    },
+  );
 
   it.skipIf(!robotInstalled(urdf))(`compiles to objectives the real solver builds and solves for every state`, () => {
     if (!parsed.ok) throw new Error('does not parse');

@@ -14,11 +14,15 @@ describe('fuzz: the solver and the program reader keep their contract on hostile
     ['solve()', fuzzSolve],
     ['new Solver()', fuzzConstruct],
     ['inspectUrdf()', fuzzUrdf],
-  ] as const)('%s', async (_, target) => {
-    const report = target(await loadWasm(), SEED, CASES);
-    expect(report.failures).toEqual([]);
-    expect(report.refused).toBeGreaterThan(CASES / 10);
-  }, 120_000);
+  ] as const)(
+    '%s',
+    async (_, target) => {
+      const report = target(await loadWasm(), SEED, CASES);
+      expect(report.failures).toEqual([]);
+      expect(report.refused).toBeGreaterThan(CASES / 10);
+    },
+    120_000,
+  );
 
   it('parseProgram()', () => {
     const report = fuzzParseProgram(readFileSync('public/examples/kiosk.brio.json', 'utf8'), SEED, CASES);
@@ -39,8 +43,29 @@ describe('fuzz: the solver and the program reader keep their contract on hostile
     let deep: unknown = 1;
     for (let i = 0; i < 100_000; i++) deep = [deep];
     const bad: [string, () => unknown][] = [
-      ['throwing getter', () => s.solve({ get time() { throw new Error('boom'); } } as unknown as SolveInput)],
-      ['throwing Proxy', () => s.solve(new Proxy({}, { ownKeys() { throw new Error('trap'); } }) as SolveInput)],
+      [
+        'throwing getter',
+        () =>
+          s.solve({
+            get time() {
+              throw new Error('boom');
+            },
+          } as unknown as SolveInput),
+      ],
+      [
+        'throwing Proxy',
+        () =>
+          s.solve(
+            new Proxy(
+              {},
+              {
+                ownKeys() {
+                  throw new Error('trap');
+                },
+              },
+            ) as SolveInput,
+          ),
+      ],
       ['cyclic goal', () => s.solve({ time: 1, goals: { reach: cyclic } } as unknown as SolveInput)],
       ['deep input', () => s.solve({ time: 1, goals: deep } as unknown as SolveInput)],
       ['deep URDF', () => api.inspectUrdf(`<robot name="r">${'<a>'.repeat(3000)}${'</a>'.repeat(3000)}</robot>`)],

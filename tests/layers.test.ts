@@ -43,7 +43,10 @@ describe('the import-graph reader', () => {
       ['d/r.ts', []],
     ]);
     expect(fileCycles(g)).toEqual([['a/x.ts', 'b/y.ts'], ['c/z.ts']]);
-    expect(unitCycles(g, (f) => f.split('/')[0]).map((c) => c.sort())).toEqual([['a', 'b'], ['d', 'e']]);
+    expect(unitCycles(g, (f) => f.split('/')[0]).map((c) => c.sort())).toEqual([
+      ['a', 'b'],
+      ['d', 'e'],
+    ]);
   });
 
   it('reads the layer list and places files in the most specific folder', () => {

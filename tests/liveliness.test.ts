@@ -14,7 +14,12 @@ const FRAMES = 600; // 10 s
 
 async function run(lively: ObjectiveSpec, extra: ObjectiveSpec[] = [], goals = {}): Promise<SolverState[]> {
   const { Solver } = await loadWasm();
-  const solver = new Solver({ urdf: readRobotFile('panda/urdf/panda_collision.urdf'), objectives: [...baseline, ...extra, lively], initialJoints: ready, options: { seed: 7 } });
+  const solver = new Solver({
+    urdf: readRobotFile('panda/urdf/panda_collision.urdf'),
+    objectives: [...baseline, ...extra, lively],
+    initialJoints: ready,
+    options: { seed: 7 },
+  });
   const states = Array.from({ length: FRAMES }, (_, i) => solver.solve({ time: i / 60, goals }));
   solver.free();
   return states;
@@ -41,13 +46,31 @@ function expectSpan(series: number[], amplitude: number) {
 describe('liveliness reaches its amplitude with the default smoothness', () => {
   it('Position Liveliness: each axis of the hand spans ±amplitude', async () => {
     const a = 0.05;
-    const states = await run({ name: 'sway', kind: 'PositionLiveliness', link: 'panda_hand', frequency: 0.5, weight: 50, goal: { type: 'Size', value: [a, a, a] } });
-    for (const k of [0, 1, 2]) expectSpan(states.map((s) => hand(s).translation[k]), a);
+    const states = await run({
+      name: 'sway',
+      kind: 'PositionLiveliness',
+      link: 'panda_hand',
+      frequency: 0.5,
+      weight: 50,
+      goal: { type: 'Size', value: [a, a, a] },
+    });
+    for (const k of [0, 1, 2])
+      expectSpan(
+        states.map((s) => hand(s).translation[k]),
+        a,
+      );
   });
 
   it('Orientation Liveliness: the hand turns ±amplitude about each world axis', async () => {
     const a = 0.15;
-    const states = await run({ name: 'turn', kind: 'OrientationLiveliness', link: 'panda_hand', frequency: 0.5, weight: 50, goal: { type: 'Size', value: [a, a, a] } });
+    const states = await run({
+      name: 'turn',
+      kind: 'OrientationLiveliness',
+      link: 'panda_hand',
+      frequency: 0.5,
+      weight: 50,
+      goal: { type: 'Size', value: [a, a, a] },
+    });
     // Rotation vectors relative to the first frame (small angles: per-axis angles).
     const q0 = hand(states[0]).rotation;
     const rel = states.map((s) => {
@@ -60,18 +83,33 @@ describe('liveliness reaches its amplitude with the default smoothness', () => {
       ];
       return [x, y, z].map((v) => (2 * v) / Math.sign(w || 1));
     });
-    for (const k of [0, 1, 2]) expectSpan(rel.map((r) => r[k]), a);
+    for (const k of [0, 1, 2])
+      expectSpan(
+        rel.map((r) => r[k]),
+        a,
+      );
   });
 
   it('Joint Liveliness: the joint spans ±amplitude', async () => {
     const a = 0.2;
     const states = await run({ name: 'wag', kind: 'JointLiveliness', joint: 'panda_joint1', frequency: 0.5, weight: 50, goal: { type: 'Scalar', value: a } });
-    expectSpan(states.map((s) => joint(s, 'panda_joint1')), a);
+    expectSpan(
+      states.map((s) => joint(s, 'panda_joint1')),
+      a,
+    );
   });
 
   it('Relative Motion Liveliness: the distance between two links spans ±amplitude', async () => {
     const a = 0.04;
-    const states = await run({ name: 'breathe', kind: 'RelativeMotionLiveliness', link1: 'panda_hand', link2: 'panda_link0', frequency: 0.5, weight: 50, goal: { type: 'Scalar', value: a } });
+    const states = await run({
+      name: 'breathe',
+      kind: 'RelativeMotionLiveliness',
+      link1: 'panda_hand',
+      link2: 'panda_link0',
+      frequency: 0.5,
+      weight: 50,
+      goal: { type: 'Scalar', value: a },
+    });
     const d = states.map((s) => {
       const p = hand(s).translation;
       const b = s.frames.find((f) => f.link === 'panda_link0')!.world.translation;

@@ -33,11 +33,15 @@ describe('npm run play, streamed output', () => {
     const out = (ext: string) => join(dir, `kiosk.${ext}`);
     const args = (ext: string) => [KIOSK, '--events', KIOSK_EVENTS, '--duration', '3.5', '--out', out(ext)];
     const [csv, jsonl, json] = await Promise.all([run(...args('csv')), run(...args('jsonl')), run(...args('json'))]);
-    for (const r of [csv, jsonl, json]) expect(r).toMatchObject({ code: 0, stdout: expect.stringMatching(/^wrote 211 frames \(3\.50 s, ended in Greeting\) to /) });
+    for (const r of [csv, jsonl, json])
+      expect(r).toMatchObject({ code: 0, stdout: expect.stringMatching(/^wrote 211 frames \(3\.50 s, ended in Greeting\) to /) });
     const whole = await playFile({ program: KIOSK, events: KIOSK_EVENTS, duration: 3.5, out: null, rate: 60 });
     expect(readFileSync(out('csv'), 'utf8')).toBe(trajectoryToCsv(whole));
     expect(readFileSync(out('json'), 'utf8')).toBe(trajectoryToJson(whole));
-    const [header, ...lines] = readFileSync(out('jsonl'), 'utf8').split('\n').filter(Boolean).map((l) => JSON.parse(l));
+    const [header, ...lines] = readFileSync(out('jsonl'), 'utf8')
+      .split('\n')
+      .filter(Boolean)
+      .map((l) => JSON.parse(l));
     const { program, robot, seed, jointNames } = whole;
     expect(header).toEqual({ format: 'brio.trajectory.lines', version: 1, program, robot, seed, jointNames, rate: 60 });
     const strip = ({ type: _, ...rest }: { type: string }) => rest;
@@ -66,7 +70,9 @@ describe('npm run play, streamed output', () => {
       child.kill(signal);
       const r = await exit;
       expect(r.code).toBe(signal === 'SIGINT' ? 130 : 143);
-      expect(r.stderr.trim().split('\n').at(-1)).toMatch(new RegExp(`^play: stopped by ${signal}: wrote \\d+ frames \\([\\d.]+ s, ended in Idle\\) to ${out}$`));
+      expect(r.stderr.trim().split('\n').at(-1)).toMatch(
+        new RegExp(`^play: stopped by ${signal}: wrote \\d+ frames \\([\\d.]+ s, ended in Idle\\) to ${out}$`),
+      );
       const text = readFileSync(out, 'utf8');
       expect(text.endsWith('\n')).toBe(true);
       const [header, ...body] = text.trimEnd().split('\n');
@@ -80,7 +86,9 @@ describe('npm run play, streamed output', () => {
         for (const c of cells.slice(3)) expect(Number.isFinite(Number(c))).toBe(true);
       });
       // The same values as a short whole run, row for row.
-      const short = trajectoryToCsv(await playFile({ program: KIOSK, events: null, duration: 2, out: null, rate: 60 })).trimEnd().split('\n');
+      const short = trajectoryToCsv(await playFile({ program: KIOSK, events: null, duration: 2, out: null, rate: 60 }))
+        .trimEnd()
+        .split('\n');
       const n = Math.min(short.length, body.length + 1) - 1;
       expect(text.split('\n').slice(0, n)).toEqual(short.slice(0, n));
     }, 120_000);
@@ -97,22 +105,38 @@ describe('npm run play, exit codes', () => {
     const notList = events('not-list', { t: 1, event: 'a' });
     const noT = events('no-t', [{ t: 1, event: 'a' }, { event: 'b' }]);
     const negative = events('negative', [{ t: -2, event: 'a' }]);
-    const noEvent = events('no-event', [{ t: 1, event: 'a' }, { t: 2, event: 'b' }, { t: 3, event: 7 }]);
+    const noEvent = events('no-event', [
+      { t: 1, event: 'a' },
+      { t: 2, event: 'b' },
+      { t: 3, event: 7 },
+    ]);
     const notObject = events('not-object', [3]);
     const cases: [string[], number, string | RegExp][] = [
       [[KIOSK, '--duration', '0.1', '--out', join(dir, 'ok.csv')], 0, /^wrote 7 frames \(0\.10 s, ended in Power On\) to /],
-      [['package.json', '--duration', '1'], 1, 'play: package.json is not a valid program: $.format: must be "brio.program" (found undefined): this is not a Brio program'],
+      [
+        ['package.json', '--duration', '1'],
+        1,
+        'play: package.json is not a valid program: $.format: must be "brio.program" (found undefined): this is not a Brio program',
+      ],
       [[KIOSK, '--duration', '1', '--rate', '1e7'], 2, 'play: --rate must be a number above 0 and at most 1000, got "1e7"'],
       [[KIOSK, '--duration', '1', '--speed', '2'], 2, /^play: unknown option --speed \(usage: npm run play -- /],
       [[KIOSK, '--duration', '1', '--out', 'x.txt'], 2, 'play: --out must end in .csv, .jsonl or .json, got "x.txt"'],
-      [[KIOSK, '--duration', '1', '--out', join(dir, 'no-such', 'x.csv')], 2, `play: cannot write the output file ${join(dir, 'no-such', 'x.csv')}: no such folder`],
+      [
+        [KIOSK, '--duration', '1', '--out', join(dir, 'no-such', 'x.csv')],
+        2,
+        `play: cannot write the output file ${join(dir, 'no-such', 'x.csv')}: no such folder`,
+      ],
       [['no-such.brio.json', '--duration', '1'], 2, 'play: cannot read the program file no-such.brio.json: no such file'],
       [[KIOSK, '--duration', '1', '--events', 'no-such.json'], 2, /^play: cannot read the events file .*no-such\.json: no such file$/],
       [[KIOSK, '--duration', '1', '--events', notList], 2, `play: bad events file ${notList}: it must hold a JSON list of { "t": seconds, "event": label }`],
       [[KIOSK, '--duration', '1', '--events', noT], 2, `play: bad events file ${noT}: event [1]: "t" must be a number of seconds ≥ 0, got undefined`],
       [[KIOSK, '--duration', '1', '--events', negative], 2, `play: bad events file ${negative}: event [0]: "t" must be a number of seconds ≥ 0, got -2`],
       [[KIOSK, '--duration', '1', '--events', noEvent], 2, `play: bad events file ${noEvent}: event [2]: "event" must be a non-empty label, got 7`],
-      [[KIOSK, '--duration', '1', '--events', notObject], 2, `play: bad events file ${notObject}: event [0] must be an object { "t": seconds, "event": label }`],
+      [
+        [KIOSK, '--duration', '1', '--events', notObject],
+        2,
+        `play: bad events file ${notObject}: event [0] must be an object { "t": seconds, "event": label }`,
+      ],
     ];
     const results = await Promise.all(cases.map(([args]) => run(...args)));
     results.forEach((r, i) => {

@@ -30,8 +30,12 @@ describe('npm run play with an embedded URDF', () => {
   it('plays a custom 2-link arm: the joint match is reached', async () => {
     const p = twoStateProgram();
     p.robot = { urdf: TWO_LINK, name: 'Two link' };
-    p.states[1].items = [{ type: 'property', id: 'bend', name: 'Bend', behavior: { kind: 'JointMatch', joint: 'elbow' }, goal: { type: 'Scalar', value: 0.8 } }];
-    p.states[2].items = [{ type: 'property', id: 'lift', name: 'Lift', behavior: { kind: 'JointMatch', joint: 'shoulder' }, goal: { type: 'Scalar', value: 0.5 } }];
+    p.states[1].items = [
+      { type: 'property', id: 'bend', name: 'Bend', behavior: { kind: 'JointMatch', joint: 'elbow' }, goal: { type: 'Scalar', value: 0.8 } },
+    ];
+    p.states[2].items = [
+      { type: 'property', id: 'lift', name: 'Lift', behavior: { kind: 'JointMatch', joint: 'shoulder' }, goal: { type: 'Scalar', value: 0.5 } },
+    ];
     const t = await play(write(p), 3);
     expect(t.robot).toBe('Two link');
     expect(t.jointNames).toEqual(['shoulder', 'elbow']);

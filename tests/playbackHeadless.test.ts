@@ -12,7 +12,10 @@ beforeAll(async () => {
   makeSolver = (config) => new api.Solver(config);
 });
 const base = (): Omit<HeadlessRun, 'program' | 'events' | 'duration'> => ({
-  makeSolver, urdf: readRobotFile('panda/urdf/panda.urdf'), programName: 'test', robotName: 'Franka Panda',
+  makeSolver,
+  urdf: readRobotFile('panda/urdf/panda.urdf'),
+  programName: 'test',
+  robotName: 'Franka Panda',
 });
 
 describe('headless playback', () => {
@@ -27,7 +30,16 @@ describe('headless playback', () => {
   });
 
   it('fires scheduled events at their times and reports the ones no transition takes', () => {
-    const t = runHeadless({ ...base(), program: greeterProgram(), events: [{ t: 0.2, event: 'person approaches' }, { t: 1, event: 'person approaches' }, { t: 1.5, event: 'wave' }], duration: 2 });
+    const t = runHeadless({
+      ...base(),
+      program: greeterProgram(),
+      events: [
+        { t: 0.2, event: 'person approaches' },
+        { t: 1, event: 'person approaches' },
+        { t: 1.5, event: 'wave' },
+      ],
+      duration: 2,
+    });
     const described = t.frames.flatMap((f) => f.events.map((e) => `${f.t.toFixed(3)} ${e}`));
     expect(described).toEqual([
       '0.000 start at Power On',
@@ -59,7 +71,13 @@ describe('headless playback', () => {
   });
 
   it('checks its command line', () => {
-    expect(parseArgs(['p.brio.json', '--duration', '3', '--out', 'x.csv'])).toEqual({ program: 'p.brio.json', events: null, duration: 3, out: 'x.csv', rate: 60 });
+    expect(parseArgs(['p.brio.json', '--duration', '3', '--out', 'x.csv'])).toEqual({
+      program: 'p.brio.json',
+      events: null,
+      duration: 3,
+      out: 'x.csv',
+      rate: 60,
+    });
     expect(() => parseArgs(['p.brio.json'])).toThrow('--duration is required');
     expect(() => parseArgs(['p.brio.json', '--duration', 'soon'])).toThrow('--duration must be a number above 0 and at most 3600, got "soon"');
     expect(() => parseArgs(['p.brio.json', '--duration', '1e9'])).toThrow('--duration must be a number above 0 and at most 3600');

@@ -73,7 +73,14 @@ describe('FoxgloveLink against the stand-in robot', () => {
   it('arms only for joints the robot has, publishes nothing unarmed or after a halt, and the robot follows', async () => {
     const commander = new LinkCommander(link);
     await until(() => commander.robotJoints !== null);
-    const frame = (values: number[], t: number) => ({ jointNames: ['HeadYaw', 'HeadPitch'], positions: values, solverTime: t, mode: 'playing' as const, speed: 1, overrun: null });
+    const frame = (values: number[], t: number) => ({
+      jointNames: ['HeadYaw', 'HeadPitch'],
+      positions: values,
+      solverTime: t,
+      mode: 'playing' as const,
+      speed: 1,
+      overrun: null,
+    });
     const t0 = Date.now();
     expect(commander.frame(frame([0.1, 0.1], 0))).toBe(false); // not armed
     expect(commander.arm(['HeadYaw', 'Gripper'], 1)).toEqual({
@@ -110,9 +117,20 @@ describe('FoxgloveLink against the stand-in robot', () => {
     if (link.status().phase !== 'connected') link.connect(robot.url, DEFAULT_TOPICS);
     const commander = new LinkCommander(link);
     await until(() => link.status().phase === 'connected' && commander.robotJoints !== null);
-    const frame = (over: Partial<Parameters<LinkCommander['frame']>[0]>) => ({ jointNames: ['HeadYaw'], positions: [0], solverTime: 1, mode: 'playing' as const, speed: 1, overrun: null, ...over });
+    const frame = (over: Partial<Parameters<LinkCommander['frame']>[0]>) => ({
+      jointNames: ['HeadYaw'],
+      positions: [0],
+      solverTime: 1,
+      mode: 'playing' as const,
+      speed: 1,
+      overrun: null,
+      ...over,
+    });
     const halts = [
-      [{ overrun: { budgetMs: 16.7, solveMs: 300, droppedSteps: 17 } }, /^the solver fell behind its 16\.7 ms budget \(301 ms without a command; last solve 300\.0 ms\): stopped publishing$/],
+      [
+        { overrun: { budgetMs: 16.7, solveMs: 300, droppedSteps: 17 } },
+        /^the solver fell behind its 16\.7 ms budget \(301 ms without a command; last solve 300\.0 ms\): stopped publishing$/,
+      ],
       [{ mode: 'ended' as const }, /^the program ended: stopped publishing$/],
       [{ speed: 2 }, /^playback speed changed to ×2: stopped publishing$/],
     ] as const;
@@ -217,17 +235,21 @@ describe('npm run play -- --realtime --link', () => {
     expect(bad).toMatchObject({ code: 2, stderr: 'play: --link needs --realtime: a robot is commanded at the pace of the wall clock\n' });
   }, 60_000);
 
-  it.runIf(process.env.BRIO_LINK_SOAK === '1')('soak, 30 s: publish interval p99 jitter ≤ 5 ms', async () => {
-    const robot = await new StandInRobot({ port: 8770 }).start();
-    try {
-      const r = await play([KIOSK, '--realtime', '--link', robot.url, '--duration', '30', '--out', join(dir, 'soak.csv')]).exit;
-      expect(r.code, r.stderr).toBe(0);
-      const jitter = jitterOf(r.stderr);
-      console.log(`headless realtime, 30 s: ${JSON.stringify(jitter)}`);
-      expect(receivedRate(robot.commands())).toBeGreaterThanOrEqual(55);
-      expect(jitter.p99).toBeLessThanOrEqual(5);
-    } finally {
-      await robot.stop();
-    }
-  }, 120_000);
+  it.runIf(process.env.BRIO_LINK_SOAK === '1')(
+    'soak, 30 s: publish interval p99 jitter ≤ 5 ms',
+    async () => {
+      const robot = await new StandInRobot({ port: 8770 }).start();
+      try {
+        const r = await play([KIOSK, '--realtime', '--link', robot.url, '--duration', '30', '--out', join(dir, 'soak.csv')]).exit;
+        expect(r.code, r.stderr).toBe(0);
+        const jitter = jitterOf(r.stderr);
+        console.log(`headless realtime, 30 s: ${JSON.stringify(jitter)}`);
+        expect(receivedRate(robot.commands())).toBeGreaterThanOrEqual(55);
+        expect(jitter.p99).toBeLessThanOrEqual(5);
+      } finally {
+        await robot.stop();
+      }
+    },
+    120_000,
+  );
 });

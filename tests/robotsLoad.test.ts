@@ -33,7 +33,8 @@ describe('presets', () => {
     expect(s.info!.links).toContain(preset.endEffector);
     expect(s.info!.jointNames.length).toBeGreaterThanOrEqual(6);
     const solver = new api.Solver({
-      urdf: s.urdf!, objectives: [{ name: 'reach', kind: 'PositionMatch', link: preset.endEffector, weight: 1 }],
+      urdf: s.urdf!,
+      objectives: [{ name: 'reach', kind: 'PositionMatch', link: preset.endEffector, weight: 1 }],
     });
     expect(solver.solve({ time: 0 }).frames.length).toBe(s.info!.links.length);
     solver.free();
@@ -54,7 +55,12 @@ describe('broken URDFs', () => {
   const cases: [string, string, RegExp, number | null][] = [
     ['an unclosed tag', '<robot name="r">\n  <link name="a">\n</robot>', /<\/robot> found where <link> \(opened on line 2\) should close/, 3],
     ['a joint naming a missing link', good.replace('<child link="forearm_link"/>', '<child link="forarm_link"/>'), /forarm_link.*does not exist/, null],
-    ['a cycle', '<robot name="c">\n<link name="a"/>\n<link name="b"/>\n<joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>\n<joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint>\n</robot>', /cycle.*joint 'ab' closes the loop (a → b → a|b → a → b)/, 4],
+    [
+      'a cycle',
+      '<robot name="c">\n<link name="a"/>\n<link name="b"/>\n<joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>\n<joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint>\n</robot>',
+      /cycle.*joint 'ab' closes the loop (a → b → a|b → a → b)/,
+      4,
+    ],
     ['no links', '<robot name="empty">\n</robot>', /no links/, 1],
     ['a huge number', good.replace('xyz="0.0 0.0 0.089159"', 'xyz="0.0 0.0 1e300"'), /out-of-range origin value 1e\+300/, null],
   ];

@@ -54,7 +54,19 @@ describe('the parity fixture shared with the Python package', () => {
     actual.robots.forEach((r, i) => expect(r).toEqual(expected.robots[i]));
     // Every error kind is among the cases.
     expect(new Set(actual.errors.map((e) => e.kind))).toEqual(
-      new Set(['invalidUrdf', 'unsupportedJoint', 'emptyRobot', 'unknownLink', 'unknownJoint', 'unknownObjective', 'duplicateObjective', 'wrongGoalType', 'invalidNumber', 'invalidInput', 'tooLarge']),
+      new Set([
+        'invalidUrdf',
+        'unsupportedJoint',
+        'emptyRobot',
+        'unknownLink',
+        'unknownJoint',
+        'unknownObjective',
+        'duplicateObjective',
+        'wrongGoalType',
+        'invalidNumber',
+        'invalidInput',
+        'tooLarge',
+      ]),
     );
   });
 });

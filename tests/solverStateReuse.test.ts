@@ -12,7 +12,13 @@ beforeAll(async () => {
   api = await loadWasm();
 });
 
-const box = (name: string, x: number, y: number, z: number): ShapeSpec => ({ name, frame: 'world', pose: { translation: [x, y, z], rotation: [0, 0, 0, 1] }, type: 'Box', size: [0.05, 0.05, 0.05] });
+const box = (name: string, x: number, y: number, z: number): ShapeSpec => ({
+  name,
+  frame: 'world',
+  pose: { translation: [x, y, z], rotation: [0, 0, 0, 1] },
+  type: 'Box',
+  size: [0.05, 0.05, 0.05],
+});
 const config = (): SolverConfig => ({
   urdf: readRobotFile('panda/urdf/panda_collision.urdf'),
   objectives: [

@@ -14,7 +14,9 @@ const trajectory = (api: WasmApi) => {
     ],
     initialJoints: { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571 },
   });
-  const states = Array.from({ length: 30 }, (_, i) => solver.solve({ time: i / 60, goals: { reach: { type: 'Translation', value: [0.4, 0.05 * Math.cos(i / 10), 0.5] } } }));
+  const states = Array.from({ length: 30 }, (_, i) =>
+    solver.solve({ time: i / 60, goals: { reach: { type: 'Translation', value: [0.4, 0.05 * Math.cos(i / 10), 0.5] } } }),
+  );
   solver.free();
   return states;
 };

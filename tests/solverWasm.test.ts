@@ -27,12 +27,14 @@ function errorName(f: () => unknown): string {
 }
 
 function run(solver: { solve(i: unknown): SolverState }, frames: number, firstUpdates: unknown[] = []): number[][] {
-  return Array.from({ length: frames }, (_, i) =>
-    solver.solve({
-      time: i / 60,
-      goals: { reach: { type: 'Translation', value: [0.45, 0.2 * Math.sin(i / 30), 0.5] } },
-      shapeUpdates: i === 0 ? firstUpdates : [],
-    }).jointValues,
+  return Array.from(
+    { length: frames },
+    (_, i) =>
+      solver.solve({
+        time: i / 60,
+        goals: { reach: { type: 'Translation', value: [0.45, 0.2 * Math.sin(i / 30), 0.5] } },
+        shapeUpdates: i === 0 ? firstUpdates : [],
+      }).jointValues,
   );
 }
 
@@ -115,7 +117,19 @@ describe('the solver through wasm', () => {
     expect(s.costs.map((c) => c.name)).toEqual(objectives.map((o) => o.name));
     expect(typeof s.converged).toBe('boolean');
     // The state is assembled on the JS side from one number buffer: same fields, in the Rust order.
-    expect(Object.keys(s)).toEqual(['time', 'jointValues', 'joints', 'origin', 'frames', 'proximity', 'centerOfMass', 'costs', 'totalCost', 'iterations', 'converged']);
+    expect(Object.keys(s)).toEqual([
+      'time',
+      'jointValues',
+      'joints',
+      'origin',
+      'frames',
+      'proximity',
+      'centerOfMass',
+      'costs',
+      'totalCost',
+      'iterations',
+      'converged',
+    ]);
     expect(Object.keys(s.frames[0])).toEqual(['link', 'world', 'local']);
     expect(s.jointValues).toHaveLength(new Solver(config()).robotInfo().jointNames.length);
     expect(Number.isInteger(s.iterations)).toBe(true);

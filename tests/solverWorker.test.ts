@@ -11,7 +11,11 @@ let send: (msg: ToSolver) => FromSolver;
 const panda = () => readRobotFile('panda/urdf/panda_collision.urdf');
 const ready = { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 };
 const box = (translation: [number, number, number]): ShapeSpec => ({
-  name: 'box', frame: 'world', type: 'Box', size: [0.1, 0.1, 0.1], pose: { translation, rotation: [0, 0, 0, 1] },
+  name: 'box',
+  frame: 'world',
+  type: 'Box',
+  size: [0.1, 0.1, 0.1],
+  pose: { translation, rotation: [0, 0, 0, 1] },
 });
 const config = (shapes: ShapeSpec[]): SolverConfig => ({ urdf: panda(), objectives: [], initialJoints: ready, shapes });
 

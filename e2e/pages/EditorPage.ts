@@ -37,19 +37,26 @@ export class EditorPage {
 
   /** The canvas's zoom (React Flow's viewport scale). */
   zoom(): Promise<number> {
-    return this.canvas().locator('.react-flow__viewport').evaluate((el) => new DOMMatrixReadOnly(getComputedStyle(el).transform).a);
+    return this.canvas()
+      .locator('.react-flow__viewport')
+      .evaluate((el) => new DOMMatrixReadOnly(getComputedStyle(el).transform).a);
   }
 
   /** Waits until the view stops moving (fit and pan animations done). */
   async settle() {
     const viewport = this.canvas().locator('.react-flow__viewport');
     let last = '';
-    await expect.poll(async () => {
-      const now = await viewport.evaluate((el) => getComputedStyle(el).transform);
-      const still = now === last;
-      last = now;
-      return still;
-    }, { intervals: [150, 150, 150, 250, 250, 500] }).toBe(true);
+    await expect
+      .poll(
+        async () => {
+          const now = await viewport.evaluate((el) => getComputedStyle(el).transform);
+          const still = now === last;
+          last = now;
+          return still;
+        },
+        { intervals: [150, 150, 150, 250, 250, 500] },
+      )
+      .toBe(true);
   }
 
   /** On-screen boxes of the state nodes and of the transition labels. */
@@ -77,7 +84,12 @@ export class EditorPage {
   }
 
   async dragBlockIntoState(label: string, state: string) {
-    await this.block(label).dragTo(this.state(state).getByRole('list', { name: `Properties of ${state}` }).locator('li').last());
+    await this.block(label).dragTo(
+      this.state(state)
+        .getByRole('list', { name: `Properties of ${state}` })
+        .locator('li')
+        .last(),
+    );
   }
 
   async renameState(from: string, to: string) {

@@ -34,7 +34,10 @@ export class PlaybackPage {
   }
 
   async showTab(name: 'Joints' | 'Costs' | 'Event log') {
-    await this.page.getByRole('tablist', { name: 'Playback views' }).getByRole('tab', { name: new RegExp(`^${name}`) }).click();
+    await this.page
+      .getByRole('tablist', { name: 'Playback views' })
+      .getByRole('tab', { name: new RegExp(`^${name}`) })
+      .click();
   }
 
   /** The event log (opens its tab). */

@@ -20,7 +20,15 @@ export class RobotPage {
     await this.robotButton().click();
     // CI once saw the first click open nothing (never reproduced here). A second click keeps the
     // test going, and the log and the test's annotations say it happened, so it is not hidden.
-    if (!(await this.dialog().isVisible()) && !(await this.dialog().waitFor({ timeout: 5_000 }).then(() => true, () => false))) {
+    if (
+      !(await this.dialog().isVisible()) &&
+      !(await this.dialog()
+        .waitFor({ timeout: 5_000 })
+        .then(
+          () => true,
+          () => false,
+        ))
+    ) {
       const why = 'the Robot dialog did not open on the first click; clicked again';
       console.log(`[RobotPage] ${why}`);
       test.info().annotations.push({ type: 'retried click', description: why });

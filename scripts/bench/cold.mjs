@@ -15,12 +15,19 @@ export function runCold(row, { processes = 3, before = false } = {}) {
   const args = [child, file, ...(before ? ['--before'] : [])];
   const runs = Array.from({ length: processes }, () => JSON.parse(execFileSync('node', args, { maxBuffer: 1 << 28, encoding: 'utf8' })));
   const first = runs[0];
-  if (runs.some((r) => JSON.stringify(r.positions) !== JSON.stringify(first.positions))) throw new Error(`${row.robot} ${row.scenario}: cold runs differ (not deterministic)`);
+  if (runs.some((r) => JSON.stringify(r.positions) !== JSON.stringify(first.positions)))
+    throw new Error(`${row.robot} ${row.scenario}: cold runs differ (not deterministic)`);
   const quiet = first.timesMs.map((_, i) => Math.min(...runs.map((r) => r.timesMs[i])));
   return {
     positions: first.positions,
-    loadMs: quantile(runs.map((r) => r.loadMs), 0.5),
-    warmUpMs: quantile(runs.map((r) => r.warmUpMs), 0.5),
+    loadMs: quantile(
+      runs.map((r) => r.loadMs),
+      0.5,
+    ),
+    warmUpMs: quantile(
+      runs.map((r) => r.warmUpMs),
+      0.5,
+    ),
     first: first.timesMs,
     quiet,
   };

@@ -10,10 +10,30 @@ export const FRAMES = 360; // 6 s at 60 Hz
 export const WARMUP = 60; // frames to reach the circle before errors count
 
 export const ROBOTS = {
-  ur5: { urdf: 'robots/ur5/urdf/ur5_robot.urdf', ee: 'tool0', ready: { shoulder_lift_joint: -1.2, elbow_joint: 1.5, wrist_1_joint: -1.9, wrist_2_joint: -1.57 }, livelyJoints: ['shoulder_pan_joint', 'wrist_3_joint'] },
-  panda: { urdf: 'robots/panda/urdf/panda.urdf', ee: 'panda_hand', ready: { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 }, livelyJoints: ['panda_joint1', 'panda_joint7'] },
-  panda_collision: { urdf: 'robots/panda/urdf/panda_collision.urdf', ee: 'panda_hand', ready: { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 }, livelyJoints: ['panda_joint1', 'panda_joint7'] },
-  romeo: { urdf: 'robots/romeo/urdf/romeo.urdf', ee: 'r_wrist', ready: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 }, livelyJoints: ['HeadYaw', 'LShoulderPitch'] },
+  ur5: {
+    urdf: 'robots/ur5/urdf/ur5_robot.urdf',
+    ee: 'tool0',
+    ready: { shoulder_lift_joint: -1.2, elbow_joint: 1.5, wrist_1_joint: -1.9, wrist_2_joint: -1.57 },
+    livelyJoints: ['shoulder_pan_joint', 'wrist_3_joint'],
+  },
+  panda: {
+    urdf: 'robots/panda/urdf/panda.urdf',
+    ee: 'panda_hand',
+    ready: { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 },
+    livelyJoints: ['panda_joint1', 'panda_joint7'],
+  },
+  panda_collision: {
+    urdf: 'robots/panda/urdf/panda_collision.urdf',
+    ee: 'panda_hand',
+    ready: { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 },
+    livelyJoints: ['panda_joint1', 'panda_joint7'],
+  },
+  romeo: {
+    urdf: 'robots/romeo/urdf/romeo.urdf',
+    ee: 'r_wrist',
+    ready: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 },
+    livelyJoints: ['HeadYaw', 'LShoulderPitch'],
+  },
 };
 
 export const coreObjectives = (ee) => [
@@ -64,7 +84,14 @@ export function buildScenarios(wasm, only) {
   }
   for (const id of ['ur5', 'panda']) {
     add(id, 'lively', (config, robot) => {
-      config.objectives.push({ name: 'wander', weight: 10, kind: 'PositionLiveliness', link: robot.ee, frequency: 1, goal: { type: 'Size', value: [0.02, 0.02, 0.02] } });
+      config.objectives.push({
+        name: 'wander',
+        weight: 10,
+        kind: 'PositionLiveliness',
+        link: robot.ee,
+        frequency: 1,
+        goal: { type: 'Size', value: [0.02, 0.02, 0.02] },
+      });
       robot.livelyJoints.forEach((joint, i) =>
         config.objectives.push({ name: `sway${i}`, weight: 10, kind: 'JointLiveliness', joint, frequency: 0.5, goal: { type: 'Scalar', value: 0.1 } }),
       );

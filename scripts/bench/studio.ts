@@ -22,7 +22,11 @@ const catalog = JSON.parse(readFileSync(new URL('robots/catalog.json', root), 'u
 const UR_READY = { shoulder_lift_joint: -1.2, elbow_joint: 1.5, wrist_1_joint: -1.9, wrist_2_joint: -1.57 };
 const READY: Record<string, Record<string, number>> = {
   panda: { panda_joint2: -0.785, panda_joint4: -2.356, panda_joint6: 1.571, panda_joint7: 0.785 },
-  ur3: UR_READY, ur5: UR_READY, ur10: UR_READY, ur3e: UR_READY, ur5e: UR_READY,
+  ur3: UR_READY,
+  ur5: UR_READY,
+  ur10: UR_READY,
+  ur3e: UR_READY,
+  ur5e: UR_READY,
   romeo: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 },
   pepper: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 },
   nao: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 },

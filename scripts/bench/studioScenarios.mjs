@@ -6,7 +6,10 @@ import { boxesNearPath } from './boxes.mjs';
 import { circleFrames, coreObjectives, endEffectorPose } from './scenarios.mjs';
 
 const BOXES = 20;
-const EXAMPLES = [['kiosk', 3.5], ['cobot', 4]];
+const EXAMPLES = [
+  ['kiosk', 3.5],
+  ['cobot', 4],
+];
 
 const wanted = (only, ...names) => !only || names.some((n) => only.includes(n) || only.some((o) => n.startsWith(o)));
 
@@ -22,7 +25,14 @@ export async function studioScenarios(wasm, only) {
     const frames = circleFrames(pose.translation);
     const boxes = boxesNearPath(wasm, config, frames, pose.translation, BOXES, robot.solverShapes);
     const avoid = [...objectives, { name: 'avoid', weight: 20, kind: 'CollisionAvoidance' }];
-    const row = (scenario, shapes, extra) => ({ robot: robot.id, scenario, endEffector: robot.endEffector, config: { ...config, objectives: avoid, shapes }, frames, ...extra });
+    const row = (scenario, shapes, extra) => ({
+      robot: robot.id,
+      scenario,
+      endEffector: robot.endEffector,
+      config: { ...config, objectives: avoid, shapes },
+      frames,
+      ...extra,
+    });
     // lively_runner.py gives lively-tk world boxes only: it runs where the robot has no fitted link shapes.
     rows.push(row('studio-collision', [...robot.solverShapes, ...boxes], robot.solverShapes.length ? { lively: false } : {}));
     rows.push(row('studio-nohulls', boxes, { lively: false }));

@@ -26,7 +26,12 @@ export function runWasm(wasm, row, { freshState = false } = {}) {
     timesMs.push(performance.now() - t0);
     iterations.push(state.iterations);
     positions.push([...state.frames.find((l) => l.link === row.endEffector).world.translation]);
-    const d = probe ? probe.solve({ ...input, proximity: true }).proximity.filter((p) => p.shape2.startsWith('box')).map((p) => p.distance) : [];
+    const d = probe
+      ? probe
+          .solve({ ...input, proximity: true })
+          .proximity.filter((p) => p.shape2.startsWith('box'))
+          .map((p) => p.distance)
+      : [];
     minBoxDistance.push(d.length ? Math.min(...d) : null);
   }
   solver.free?.();

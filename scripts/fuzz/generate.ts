@@ -37,9 +37,20 @@ export function hostile(rng: Rng, original: unknown): unknown {
     case 0:
       return rng.pick(BAD_NUMBERS);
     case 1:
-      return { get value() { throw new Error('boom'); } };
+      return {
+        get value() {
+          throw new Error('boom');
+        },
+      };
     case 2:
-      return new Proxy({}, { ownKeys() { throw new Error('trap'); } });
+      return new Proxy(
+        {},
+        {
+          ownKeys() {
+            throw new Error('trap');
+          },
+        },
+      );
     case 3: {
       const g: Record<string, unknown> = { type: 'Translation', value: [0, 0, 0] };
       g.self = g;
@@ -108,15 +119,40 @@ export function mutate(rng: Rng, value: unknown): unknown {
 
 /** URDF text with 1–3 edits: bad values, cut or copied pieces, deep nesting. */
 export function mutateText(rng: Rng, text: string): string {
-  const pieces = ['1e308', '-1e309', 'nan', '', '1 2', 'abc', '<', '>', '"', '<joint>', '</link>', '<limit/>', 'type="spinny"',
-    '<mimic joint="j1" multiplier="1e200"/>', '<!--', '&amp;', '<link name="l1"/>', '<a>'.repeat(3000)];
+  const pieces = [
+    '1e308',
+    '-1e309',
+    'nan',
+    '',
+    '1 2',
+    'abc',
+    '<',
+    '>',
+    '"',
+    '<joint>',
+    '</link>',
+    '<limit/>',
+    'type="spinny"',
+    '<mimic joint="j1" multiplier="1e200"/>',
+    '<!--',
+    '&amp;',
+    '<link name="l1"/>',
+    '<a>'.repeat(3000),
+  ];
   let t = text;
   for (let e = 1 + rng.int(3); e > 0; e--) {
     const i = rng.int(t.length + 1);
     const j = Math.min(t.length, i + rng.int(40));
     const op = rng.int(4);
     const piece = rng.pick(pieces);
-    t = op === 0 ? t.slice(0, i) + piece + t.slice(j) : op === 1 ? t.slice(0, i) + t.slice(j) : op === 2 ? t.slice(0, j) + t.slice(i, j) + t.slice(j) : t.slice(0, i) + piece + t.slice(i);
+    t =
+      op === 0
+        ? t.slice(0, i) + piece + t.slice(j)
+        : op === 1
+          ? t.slice(0, i) + t.slice(j)
+          : op === 2
+            ? t.slice(0, j) + t.slice(i, j) + t.slice(j)
+            : t.slice(0, i) + piece + t.slice(i);
   }
   return t;
 }

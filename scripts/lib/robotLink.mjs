@@ -29,7 +29,8 @@ export function robotLinkVenv(root) {
   const venv = join(root, '.venv-robot');
   rmSync(venv, { recursive: true, force: true });
   const made = run(systemPython(), ['-m', 'venv', venv], { capture: true, allowFailure: true });
-  if (made.status !== 0) throw new StepError(`could not create ${venv} (on Debian: apt-get install python3-venv): ${(made.stderr || '').trim().split('\n').at(-1)}`);
+  if (made.status !== 0)
+    throw new StepError(`could not create ${venv} (on Debian: apt-get install python3-venv): ${(made.stderr || '').trim().split('\n').at(-1)}`);
   run(python, ['-m', 'pip', 'install', '--quiet', '--disable-pip-version-check', `foxglove-sdk==${FOXGLOVE_SDK_VERSION}`]);
   const now = installedVersion(python);
   if (now !== FOXGLOVE_SDK_VERSION) throw new StepError(`foxglove-sdk ${FOXGLOVE_SDK_VERSION} did not import after installing (found ${now ?? 'none'})`);

@@ -22,7 +22,9 @@ function sourceNote(robot, pkg, pkgName) {
 - Path inside the package: \`${pkg.root}/${robot.folder}\`
 - Copied: ${robot.include.map((i) => `\`${i}\``).join(', ')}
 - URDF: \`${robot.urdf}\`${robot.exclude ? `\n- Not copied: files ending in ${robot.exclude.map((e) => `\`${e}\``).join(', ')}` : ''}${
-    robot.transforms?.length ? `\n- Transformed at install time: ${robot.transforms.map((t) => `\`${t}\``).join(', ')} (src/robots/urdfText.ts); the original is kept as \`${robot.urdf}.orig\`` : ''
+    robot.transforms?.length
+      ? `\n- Transformed at install time: ${robot.transforms.map((t) => `\`${t}\``).join(', ')} (src/robots/urdfText.ts); the original is kept as \`${robot.urdf}.orig\``
+      : ''
   }${robot.visuals === 'primitives' ? '\n- Meshes: **not installed** (their license forbids copying or publishing them); the viewer draws shapes fitted to the links' : ''}
 - Generated: \`collision-shapes.json\` (convex hulls of mesh-only collisions, or fitted shapes) and \`converted/\` (the visual meshes as meshopt-compressed glTF binaries, which the viewer loads; \`converted/manifest.json\` lists them and any kept as they are); generator v${GENERATOR_VERSION}
 - License: ${robot.license}

@@ -46,8 +46,7 @@ export function parseArgs(argv: string[]): PlayArgs {
       args.link = value();
       const problem = urlProblem(args.link);
       if (problem) throw new UsageError(`--link: ${problem}`);
-    }
-    else if (a === '--duration' || a === '--rate') {
+    } else if (a === '--duration' || a === '--rate') {
       const raw = value();
       const n = Number(raw);
       const max = a === '--duration' ? MAX_DURATION : MAX_RATE;
@@ -63,7 +62,8 @@ export function parseArgs(argv: string[]): PlayArgs {
   if (args.duration === undefined && args.realtime) args.duration = MAX_DURATION; // until the program ends or Ctrl-C
   if (args.duration === undefined) throw new UsageError(`--duration is required (${USAGE})`);
   if (args.realtime && args.out && extname(args.out) === '.json') throw new UsageError('--realtime writes as it goes: --out must end in .csv or .jsonl');
-  if (args.out && !['.csv', '.jsonl', '.json'].includes(extname(args.out))) throw new UsageError(`--out must end in .csv, .jsonl or .json, got "${args.out.slice(0, 200)}"`);
+  if (args.out && !['.csv', '.jsonl', '.json'].includes(extname(args.out)))
+    throw new UsageError(`--out must end in .csv, .jsonl or .json, got "${args.out.slice(0, 200)}"`);
   return args as PlayArgs;
 }
 
@@ -73,7 +73,9 @@ function readJson(path: string, what: string): unknown {
     text = readFileSync(path, 'utf8');
   } catch (e) {
     const code = (e as NodeJS.ErrnoException).code;
-    throw new UsageError(`cannot read the ${what} ${path}: ${code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'it is a folder' : (e as Error).message}`);
+    throw new UsageError(
+      `cannot read the ${what} ${path}: ${code === 'ENOENT' ? 'no such file' : code === 'EISDIR' ? 'it is a folder' : (e as Error).message}`,
+    );
   }
   try {
     return JSON.parse(text);
@@ -169,7 +171,10 @@ async function playRealtime(args: PlayArgs): Promise<number> {
   try {
     const r = await streamRun(run, fd, args.out && extname(args.out) === '.jsonl' ? 'jsonl' : 'csv', warnRejected, pacer.pace);
     const report = pacer.finish();
-    if (args.link) console.error(`link: ${report.jitter ? formatJitter(report.jitter) : `${report.published} published`}; ${report.stoppedPublishing ?? 'publishing stopped'}`);
+    if (args.link)
+      console.error(
+        `link: ${report.jitter ? formatJitter(report.jitter) : `${report.published} published`}; ${report.stoppedPublishing ?? 'publishing stopped'}`,
+      );
     console.error(`play: ${r.stoppedBy ? `stopped by ${r.stoppedBy}: ` : ''}wrote ${summary(r.frames, r.last, args.out ?? 'stdout')}`);
     return 0;
   } finally {

@@ -63,7 +63,9 @@ async function armedLink(link: RealtimeLink, jointNames: readonly string[]): Pro
   if (!ready) {
     const s = robot.status();
     robot.disconnect();
-    throw new Error(s.phase === 'connected' ? `no joint states on ${DEFAULT_TOPICS.feedback} within ${timeout / 1000} s` : `cannot reach the robot: ${describeStatus(s)}`);
+    throw new Error(
+      s.phase === 'connected' ? `no joint states on ${DEFAULT_TOPICS.feedback} within ${timeout / 1000} s` : `cannot reach the robot: ${describeStatus(s)}`,
+    );
   }
   const armed = commander.arm(jointNames, 1);
   if (!armed.ok) {
@@ -94,7 +96,8 @@ export function realtimePacer(run: HeadlessRun, link: RealtimeLink | null): Pace
   const publish = (f: SessionFrame, jointNames: string[], late: number) => {
     // Later than the next tick: that tick's step was skipped, as the studio's fixed-rate loop counts it.
     const overrun = late > period ? { budgetMs: period, solveMs, droppedSteps: Math.floor(late / period) } : null;
-    if (connected?.commander.frame({ jointNames, positions: f.state.jointValues, solverTime: f.solverTime, mode: f.mode, speed: 1, overrun })) sent.push(performance.now());
+    if (connected?.commander.frame({ jointNames, positions: f.state.jointValues, solverTime: f.solverTime, mode: f.mode, speed: 1, overrun }))
+      sent.push(performance.now());
   };
   return {
     pace: async (recorder) => {

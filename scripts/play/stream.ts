@@ -15,7 +15,7 @@ export const SIGNAL_EXIT: Record<(typeof SIGNALS)[number], number> = { SIGINT: 1
 
 function writeAll(fd: number, text: string) {
   const bytes = Buffer.from(text);
-  for (let done = 0; done < bytes.length; ) done += writeSync(fd, bytes, done);
+  for (let done = 0; done < bytes.length;) done += writeSync(fd, bytes, done);
 }
 
 /**
@@ -23,7 +23,13 @@ function writeAll(fd: number, text: string) {
  * given, is awaited after every step instead of the short yields (the real-time runner waits for
  * the frame's tick there).
  */
-export async function streamRun(run: HeadlessRun, fd: number, format: StreamFormat, onLog: (log: TrajectoryLogEntry[]) => void, pace?: (recorder: TrajectoryRecorder) => Promise<void>): Promise<StreamResult> {
+export async function streamRun(
+  run: HeadlessRun,
+  fd: number,
+  format: StreamFormat,
+  onLog: (log: TrajectoryLogEntry[]) => void,
+  pace?: (recorder: TrajectoryRecorder) => Promise<void>,
+): Promise<StreamResult> {
   const lines = trajectoryLines(format);
   let stoppedBy: NodeJS.Signals | null = null;
   const onSignal = (signal: NodeJS.Signals) => (stoppedBy ??= signal);

@@ -33,7 +33,14 @@ export function App() {
   const dialogOpen = useUiStore((s) => s.dialog !== null);
   return (
     <div className="app">
-      <TopBar playControls={<><PlaybackControls /><LinkStopButton /></>} />
+      <TopBar
+        playControls={
+          <>
+            <PlaybackControls />
+            <LinkStopButton />
+          </>
+        }
+      />
       <main className="workspace">
         <SplitPanes
           panes={[

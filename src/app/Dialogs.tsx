@@ -17,19 +17,25 @@ function OpenDialog({ onClose }: { onClose: () => void }) {
       <ul className="open-list">
         {entries.map((e) => (
           <li key={e.name}>
-            <button type="button" onClick={() => openFromLibrary(e.name)}>{e.name}</button>
+            <button type="button" onClick={() => openFromLibrary(e.name)}>
+              {e.name}
+            </button>
             <span className="hint"> saved {new Date(e.savedAt).toLocaleString()}</span>
           </li>
         ))}
         {unreadable.map((u) => (
-          <li key={u.name} className="hint">{u.name}: cannot be read ({u.issues[0]?.path}: {u.issues[0]?.message})</li>
+          <li key={u.name} className="hint">
+            {u.name}: cannot be read ({u.issues[0]?.path}: {u.issues[0]?.message})
+          </li>
         ))}
       </ul>
       <h3>Examples</h3>
       <ul className="open-list">
         {EXAMPLES.map((x) => (
           <li key={x.file}>
-            <button type="button" onClick={() => void openExample(x.file)}>{x.title}</button>
+            <button type="button" onClick={() => void openExample(x.file)}>
+              {x.title}
+            </button>
             <span className="hint"> {x.description}</span>
           </li>
         ))}
@@ -50,8 +56,12 @@ function SaveAsDialog({ onClose }: { onClose: () => void }) {
           <input type="text" value={name} onChange={(e) => setName(e.target.value)} />
         </label>
         <div className="button-row">
-          <button type="submit" className="primary">Save</button>
-          <button type="button" onClick={onClose}>Cancel</button>
+          <button type="submit" className="primary">
+            Save
+          </button>
+          <button type="button" onClick={onClose}>
+            Cancel
+          </button>
         </div>
       </form>
     </Modal>
@@ -68,7 +78,9 @@ export function Dialogs() {
   if (dialog === 'settings') return <SettingsDialog onClose={close} />;
   return (
     <Modal title={`Cannot import ${dialog.fileName}`} onClose={close} wide>
-      <p>The file has {dialog.issues.length} problem{dialog.issues.length === 1 ? '' : 's'}. Your open program was not changed.</p>
+      <p>
+        The file has {dialog.issues.length} problem{dialog.issues.length === 1 ? '' : 's'}. Your open program was not changed.
+      </p>
       <ul className="import-issues" aria-label="Import problems">
         {dialog.issues.map((i, k) => (
           <li key={k}>
@@ -77,7 +89,9 @@ export function Dialogs() {
         ))}
       </ul>
       <div className="button-row">
-        <button type="button" className="primary" onClick={close}>OK</button>
+        <button type="button" className="primary" onClick={close}>
+          OK
+        </button>
       </div>
     </Modal>
   );

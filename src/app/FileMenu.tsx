@@ -58,7 +58,9 @@ export function FileMenu() {
 
   return (
     <div className="menu-wrap">
-      <button ref={button} type="button" aria-haspopup="menu" aria-expanded={open} onClick={() => setOpen((o) => !o)}>File ▾</button>
+      <button ref={button} type="button" aria-haspopup="menu" aria-expanded={open} onClick={() => setOpen((o) => !o)}>
+        File ▾
+      </button>
       {open && (
         <div ref={menu} className="menu" role="menu" aria-label="File" onKeyDown={onMenuKeyDown}>
           {items.map((item) => (

@@ -14,7 +14,9 @@ export function Notice() {
   return (
     <div className={`notice ${notice.tone}`} role={notice.tone === 'error' ? 'alert' : 'status'}>
       <span>{notice.text}</span>
-      <button type="button" className="icon-button" aria-label="Dismiss notice" onClick={dismiss}>✕</button>
+      <button type="button" className="icon-button" aria-label="Dismiss notice" onClick={dismiss}>
+        ✕
+      </button>
     </div>
   );
 }

@@ -31,23 +31,43 @@ export function StatusBar() {
     }, SAMPLE_MS);
     return () => clearInterval(id);
   }, []);
-  const meshText = meshes.total === 0 ? 'meshes: —' : `meshes: ${meshes.loaded}/${meshes.total}${meshes.failed.length ? `, ${meshes.failed.length} failed` : ''}`;
+  const meshText =
+    meshes.total === 0 ? 'meshes: —' : `meshes: ${meshes.loaded}/${meshes.total}${meshes.failed.length ? `, ${meshes.failed.length} failed` : ''}`;
   const worst = live.solveTimes.worst(now);
   const overrun = live.overrun && now - live.overrun.at < OVERRUN_SHOWN_MS ? overrunText(live.overrun) : null;
   return (
-    <footer className="status-bar" role="status" aria-label="Solver status" data-testid="status"
-      data-frames={live.frame} data-mesh-failures={meshes.failed.length} data-meshes-done={meshes.done}>
+    <footer
+      className="status-bar"
+      role="status"
+      aria-label="Solver status"
+      data-testid="status"
+      data-frames={live.frame}
+      data-mesh-failures={meshes.failed.length}
+      data-meshes-done={meshes.done}
+    >
       <span>{info ? `${name || info.name} · ${info.jointNames.length} joints` : 'loading robot…'}</span>
       <span data-testid="solve-ms">solve {live.solveMs.toFixed(2)} ms</span>
-      <span data-testid="worst-solve" title={`the slowest solve of the last ${WORST_FRAME_WINDOW_MS / 1000} s`}>{worst ? `worst ${worst.ms.toFixed(2)} ms` : ''}</span>
+      <span data-testid="worst-solve" title={`the slowest solve of the last ${WORST_FRAME_WINDOW_MS / 1000} s`}>
+        {worst ? `worst ${worst.ms.toFixed(2)} ms` : ''}
+      </span>
       <span title="the worker's solver loop rate · solved frames received in the last second · frames the simulator drew in the last second">
         {rate} Hz · <span data-testid="solved-fps">{solvedPerSecond(now)} solved/s</span> · <span data-testid="drawn-fps">{drawnPerSecond(now)} fps drawn</span>
       </span>
       <span>{live.frame} frames</span>
       <span data-testid="total-cost">{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>
-      <span className={meshes.failed.length ? 'warn' : ''} title={meshes.failed.join('\n')}>{meshText}</span>
-      {overrun && <span className="overrun" data-testid="overrun" title={overrun}>{overrun}</span>}
-      {problem && <span className="problem" role="alert" data-testid="playback-problem" title={problem.message}>{problem.message}</span>}
+      <span className={meshes.failed.length ? 'warn' : ''} title={meshes.failed.join('\n')}>
+        {meshText}
+      </span>
+      {overrun && (
+        <span className="overrun" data-testid="overrun" title={overrun}>
+          {overrun}
+        </span>
+      )}
+      {problem && (
+        <span className="problem" role="alert" data-testid="playback-problem" title={problem.message}>
+          {problem.message}
+        </span>
+      )}
     </footer>
   );
 }

@@ -15,24 +15,33 @@ export function TopBar({ playControls }: { playControls?: ReactNode }) {
   const openDialog = useUiStore((s) => s.openDialog);
   return (
     <header className="top-bar">
-      <span className="brand" aria-label="Brio">Brio</span>
+      <span className="brand" aria-label="Brio">
+        Brio
+      </span>
       <FileMenu />
-      <input
-        className="program-name-input"
-        aria-label="Program name"
-        value={name}
-        onChange={(e) => renameProgram(e.target.value)}
-      />
-      <span className="doc-state hint" aria-live="polite">{docName ? `saved as “${docName}” · autosaved` : 'autosaved'}</span>
+      <input className="program-name-input" aria-label="Program name" value={name} onChange={(e) => renameProgram(e.target.value)} />
+      <span className="doc-state hint" aria-live="polite">
+        {docName ? `saved as “${docName}” · autosaved` : 'autosaved'}
+      </span>
       <RobotButton />
       <div className="button-group" role="group" aria-label="History">
-        <button type="button" aria-label="Undo" aria-keyshortcuts="Control+Z" title="Undo (Ctrl+Z)" disabled={!canUndo} onClick={undo}>↶</button>
-        <button type="button" aria-label="Redo" aria-keyshortcuts="Control+Shift+Z" title="Redo (Ctrl+Shift+Z)" disabled={!canRedo} onClick={redo}>↷</button>
+        <button type="button" aria-label="Undo" aria-keyshortcuts="Control+Z" title="Undo (Ctrl+Z)" disabled={!canUndo} onClick={undo}>
+          ↶
+        </button>
+        <button type="button" aria-label="Redo" aria-keyshortcuts="Control+Shift+Z" title="Redo (Ctrl+Shift+Z)" disabled={!canRedo} onClick={redo}>
+          ↷
+        </button>
       </div>
-      <div className="play-controls" role="group" aria-label="Playback">{playControls}</div>
+      <div className="play-controls" role="group" aria-label="Playback">
+        {playControls}
+      </div>
       <span className="spacer" />
-      <button type="button" aria-label="Program settings" onClick={() => openDialog('settings')}>⚙ Settings</button>
-      <button type="button" aria-label="Help and shortcuts" aria-keyshortcuts="?" onClick={() => openDialog('help')}>?</button>
+      <button type="button" aria-label="Program settings" onClick={() => openDialog('settings')}>
+        ⚙ Settings
+      </button>
+      <button type="button" aria-label="Help and shortcuts" aria-keyshortcuts="?" onClick={() => openDialog('help')}>
+        ?
+      </button>
     </header>
   );
 }

@@ -10,7 +10,7 @@ export const SHORTCUTS = [
   { keys: 'Enter / F2', does: 'On a focused state (Tab to it): select it / rename it' },
   { keys: 'Ctrl/⌘ + S', does: 'Save (Save as the first time)' },
   { keys: 'Space', does: 'Play / pause (from the page or the 3D view)' },
-  { keys: '1 – 9', does: 'While playing: fire the active state\'s n-th event transition' },
+  { keys: '1 – 9', does: "While playing: fire the active state's n-th event transition" },
   { keys: '?', does: 'This help' },
   { keys: 'Escape', does: 'Close a dialog, clear the selection' },
 ];

@@ -15,7 +15,10 @@ export function GroupRow({ group, stateId, index, weights }: Props) {
   const [overBefore, setOverBefore] = useState(false);
   const [overInto, setOverInto] = useState(false);
   return (
-    <li className={`group-row${overBefore ? ' drop-before' : ''}${group.muted ? ' muted' : ''}`} {...dropTarget({ stateId, groupId: null, index }, setOverBefore)}>
+    <li
+      className={`group-row${overBefore ? ' drop-before' : ''}${group.muted ? ' muted' : ''}`}
+      {...dropTarget({ stateId, groupId: null, index }, setOverBefore)}
+    >
       <button
         type="button"
         className={`group-header nodrag${selected ? ' selected' : ''}${overInto ? ' drop-into' : ''}`}
@@ -31,7 +34,11 @@ export function GroupRow({ group, stateId, index, weights }: Props) {
         }}
         {...dropTarget({ stateId, groupId: group.id }, setOverInto)}
       >
-        <span aria-hidden="true">▣</span> <span className="group-name" title={group.name}>{group.name}</span> <span className={`priority priority-${group.priority}`}>{group.priority}</span>
+        <span aria-hidden="true">▣</span>{' '}
+        <span className="group-name" title={group.name}>
+          {group.name}
+        </span>{' '}
+        <span className={`priority priority-${group.priority}`}>{group.priority}</span>
       </button>
       <ul className="group-items">
         {group.items.length === 0 && <li className="hint drop-hint">Drop properties here</li>}

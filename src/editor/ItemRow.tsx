@@ -46,9 +46,16 @@ export function ItemRow({ property, stateId, groupId, index, weight }: Props) {
           }
         }}
       >
-        <span className="item-icon" aria-hidden="true">{style.icon}</span>
-        <span className="item-name">{property.name}{on && <span className="item-target"> · {on}</span>}</span>
-        <span className="item-weight" aria-hidden="true">{weightText(property, weight)}</span>
+        <span className="item-icon" aria-hidden="true">
+          {style.icon}
+        </span>
+        <span className="item-name">
+          {property.name}
+          {on && <span className="item-target"> · {on}</span>}
+        </span>
+        <span className="item-weight" aria-hidden="true">
+          {weightText(property, weight)}
+        </span>
       </button>
     </li>
   );

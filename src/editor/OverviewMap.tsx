@@ -19,5 +19,15 @@ export function OverviewMap() {
     return false;
   });
   if (!offScreen) return null;
-  return <MiniMap pannable zoomable ariaLabel="State machine minimap" nodeColor={minimapColor} style={{ width: 150, height: 96 }} bgColor="#151a24" maskColor="rgba(10, 12, 18, 0.55)" />;
+  return (
+    <MiniMap
+      pannable
+      zoomable
+      ariaLabel="State machine minimap"
+      nodeColor={minimapColor}
+      style={{ width: 150, height: 96 }}
+      bgColor="#151a24"
+      maskColor="rgba(10, 12, 18, 0.55)"
+    />
+  );
 }

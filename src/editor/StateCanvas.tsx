@@ -45,7 +45,10 @@ export function StateCanvas() {
           const { x, y, zoom } = flow.getViewport();
           return { x: -x / zoom, y: -y / zoom, width: paneWidth / zoom, height: paneHeight / zoom };
         },
-        sizes: () => Object.fromEntries(flow.getNodes().flatMap((n) => (n.measured?.width && n.measured.height ? [[n.id, { width: n.measured.width, height: n.measured.height }]] : []))),
+        sizes: () =>
+          Object.fromEntries(
+            flow.getNodes().flatMap((n) => (n.measured?.width && n.measured.height ? [[n.id, { width: n.measured.width, height: n.measured.height }]] : [])),
+          ),
         center: (r) => void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: flow.getZoom(), duration: 200 }),
         fit: () => void flow.fitView({ ...FIT, duration: 200 }),
       }),
@@ -70,15 +73,15 @@ export function StateCanvas() {
   const edges: TransitionEdgeType[] = useMemo(() => {
     const lanes = edgeLanes(program.transitions, transitionLabel);
     return program.transitions.map((t) => ({
-        id: t.id,
-        source: t.from,
-        target: t.to,
-        type: 'transition',
-        markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
-        focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
-        selected: selection?.kind === 'transition' && selection.transitionId === t.id,
-        data: { transition: t, fromName: names[t.from] ?? t.from, toName: names[t.to] ?? t.to, lane: lanes[t.id] },
-      }));
+      id: t.id,
+      source: t.from,
+      target: t.to,
+      type: 'transition',
+      markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
+      focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
+      selected: selection?.kind === 'transition' && selection.transitionId === t.id,
+      data: { transition: t, fromName: names[t.from] ?? t.from, toName: names[t.to] ?? t.to, lane: lanes[t.id] },
+    }));
   }, [program.transitions, selection, names]);
 
   const onNodesChange = (changes: NodeChange<StateNodeType>[]) => {
@@ -126,7 +129,14 @@ export function StateCanvas() {
   };
 
   return (
-    <div className="state-canvas" role="region" aria-label="State machine" onKeyDown={onCanvasKey} onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))} onDrop={onDrop}>
+    <div
+      className="state-canvas"
+      role="region"
+      aria-label="State machine"
+      onKeyDown={onCanvasKey}
+      onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))}
+      onDrop={onDrop}
+    >
       <ReactFlow<StateNodeType, TransitionEdgeType>
         nodes={nodes}
         edges={edges}

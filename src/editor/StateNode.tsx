@@ -59,10 +59,17 @@ export function StateNode({ data, selected }: NodeProps<StateNodeType>) {
   const count = state.items.length;
   const active = usePlaybackStore((s) => s.activeStateId === state.id);
   return (
-    <div className={`state-node kind-${state.kind}${selected ? ' selected' : ''}${active ? ' active' : ''}`} role="group" aria-label={`${KIND_LABEL[state.kind]} ${state.name}`} aria-current={active ? 'step' : undefined}>
+    <div
+      className={`state-node kind-${state.kind}${selected ? ' selected' : ''}${active ? ' active' : ''}`}
+      role="group"
+      aria-label={`${KIND_LABEL[state.kind]} ${state.name}`}
+      aria-current={active ? 'step' : undefined}
+    >
       {state.kind !== 'powerOn' && <Handle type="target" position={Position.Left} aria-label={`Into ${state.name}`} />}
       <header className="state-header">
-        <span className="state-kind" aria-hidden="true">{state.kind === 'powerOn' ? '▶' : state.kind === 'powerOff' ? '■' : '▭'}</span>
+        <span className="state-kind" aria-hidden="true">
+          {state.kind === 'powerOn' ? '▶' : state.kind === 'powerOff' ? '■' : '▭'}
+        </span>
         <InlineName state={state} />
         {state.kind === 'state' && (
           <button
@@ -78,7 +85,9 @@ export function StateNode({ data, selected }: NodeProps<StateNodeType>) {
       </header>
       {state.kind === 'state' &&
         (state.collapsed ? (
-          <p className="state-summary">{count} item{count === 1 ? '' : 's'}</p>
+          <p className="state-summary">
+            {count} item{count === 1 ? '' : 's'}
+          </p>
         ) : (
           <ul className="state-items" aria-label={`Properties of ${state.name}`}>
             {state.items.map((item, i) =>

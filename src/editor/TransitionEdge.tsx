@@ -40,7 +40,12 @@ export function TransitionEdge({ id, source, target, markerEnd, data, selected }
         >
           <span className="edge-trigger">{triggerLabel(t)}</span>
           <span className="edge-blend"> · {t.blend} s</span>
-          {remaining !== null && <span className="edge-countdown" data-testid={`countdown-${t.id}`}> · fires in {remaining.toFixed(1)} s</span>}
+          {remaining !== null && (
+            <span className="edge-countdown" data-testid={`countdown-${t.id}`}>
+              {' '}
+              · fires in {remaining.toFixed(1)} s
+            </span>
+          )}
         </button>
       </EdgeLabelRenderer>
     </>

@@ -39,7 +39,14 @@ function spotFor(kind: StateKind, near?: Point): { at: Point; size: Size } {
   const selected = sel && sel.kind !== 'transition' ? states.find((s) => s.id === sel.stateId) : undefined;
   const visible = view?.visible() ?? { x: 0, y: 0, width: 800, height: 600 };
   const center = near ?? preferredCenter(visible, selected ? rectOf(selected, sizes) : null, size);
-  return { at: freeSpot(states.map((s) => rectOf(s, sizes)), size, center), size };
+  return {
+    at: freeSpot(
+      states.map((s) => rectOf(s, sizes)),
+      size,
+      center,
+    ),
+    size,
+  };
 }
 
 /** Brings a new state into view when it is not wholly on screen. */

@@ -10,7 +10,9 @@ const labelsOverlap = (a: { labelX: number; labelY: number }, b: { labelX: numbe
 
 describe('edgeLanes', () => {
   it('gives opposite transitions between the same states two lanes, others one', () => {
-    const lanes = edgeLanes([tr('a', 'idle', 'greet', 'person approaches'), tr('b', 'greet', 'idle'), tr('c', 'on', 'idle')], (t) => (t.trigger.type === 'event' ? t.trigger.label : ''));
+    const lanes = edgeLanes([tr('a', 'idle', 'greet', 'person approaches'), tr('b', 'greet', 'idle'), tr('c', 'on', 'idle')], (t) =>
+      t.trigger.type === 'event' ? t.trigger.label : '',
+    );
     expect(lanes.a).toEqual({ index: 0, count: 2, forward: false, widestLabel: 'person approaches' });
     expect(lanes.b).toEqual({ index: 1, count: 2, forward: true, widestLabel: 'person approaches' });
     expect(lanes.c).toMatchObject({ index: 0, count: 1 });
@@ -31,7 +33,9 @@ describe('labelStep', () => {
   it('is 0 across a horizontal line (the lanes are apart already), a label height along a vertical one', () => {
     expect(labelStep({ x: 1, y: 0 }, { x: 0, y: 1 }, label, 30, 6)).toBe(0);
     expect(Math.abs(labelStep({ x: 0, y: 1 }, { x: -1, y: 0 }, label, 30, 6))).toBe(28);
-    expect(Math.abs(labelStep({ x: Math.SQRT1_2, y: Math.SQRT1_2 }, { x: -Math.SQRT1_2, y: Math.SQRT1_2 }, label, 30, 6))).toBeCloseTo((28 - 30 * Math.SQRT1_2) / Math.SQRT1_2);
+    expect(Math.abs(labelStep({ x: Math.SQRT1_2, y: Math.SQRT1_2 }, { x: -Math.SQRT1_2, y: Math.SQRT1_2 }, label, 30, 6))).toBeCloseTo(
+      (28 - 30 * Math.SQRT1_2) / Math.SQRT1_2,
+    );
   });
 });
 
@@ -60,7 +64,8 @@ describe('routeEdge', () => {
     expect(back.path).toMatch(/ Q /);
     expect(labelsOverlap(go, back)).toBe(false);
     // each still runs from its own source's border to its own target's border
-    const within = (p: { x: number; y: number }, r: Rect, gap: number) => p.x >= r.x - gap - 1e-9 && p.x <= r.x + r.width + gap + 1e-9 && p.y >= r.y - gap - 1e-9 && p.y <= r.y + r.height + gap + 1e-9;
+    const within = (p: { x: number; y: number }, r: Rect, gap: number) =>
+      p.x >= r.x - gap - 1e-9 && p.x <= r.x + r.width + gap + 1e-9 && p.y >= r.y - gap - 1e-9 && p.y <= r.y + r.height + gap + 1e-9;
     expect(within(go.source, idle, 0) && within(go.target, greet, 2)).toBe(true);
     expect(within(back.source, greet, 0) && within(back.target, idle, 2)).toBe(true);
   });

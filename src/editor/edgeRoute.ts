@@ -122,7 +122,14 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
     }
   }
   const { source, control, target } = route;
-  if (!control) return { path: `M ${source.x},${source.y} L ${target.x},${target.y}`, labelX: (source.x + target.x) / 2, labelY: (source.y + target.y) / 2, source, target };
+  if (!control)
+    return {
+      path: `M ${source.x},${source.y} L ${target.x},${target.y}`,
+      labelX: (source.x + target.x) / 2,
+      labelY: (source.y + target.y) / 2,
+      source,
+      target,
+    };
   // the label where the curve is k steps along the line from the middle of the gap between the two
   // states (the curve's along-line coordinate is linear in t: its control point sits over the middle)
   const along = (pt: Point) => dot({ x: pt.x - mid.x, y: pt.y - mid.y }, dir);

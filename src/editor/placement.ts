@@ -21,7 +21,12 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
     let best: Point | null = null;
     let bestDistance = Infinity;
     for (let i = -ring; i <= ring; i++) {
-      for (const [dx, dy] of [[i, -ring], [i, ring], [-ring, i], [ring, i]]) {
+      for (const [dx, dy] of [
+        [i, -ring],
+        [i, ring],
+        [-ring, i],
+        [ring, i],
+      ]) {
         const p = { x: origin.x + dx * step, y: origin.y + dy * step };
         const d = Math.hypot(dx, dy);
         if (d < bestDistance && free(p)) {

@@ -17,15 +17,23 @@ export function CapturePoseFields({ state }: { state: ProgramState }) {
       <legend>Use current pose</legend>
       <p className="hint">Make the robot’s pose as shown the goals of {state.name} (one Undo step).</p>
       <div className="button-row">
-        <button type="button" disabled={!info} onClick={() => captureCurrentPose(state.id, { joints: true })}
-          title="A Joint Match for every actuated joint, at its current value">
+        <button
+          type="button"
+          disabled={!info}
+          onClick={() => captureCurrentPose(state.id, { joints: true })}
+          title="A Joint Match for every actuated joint, at its current value"
+        >
           Capture all joints
         </button>
       </div>
       <NamePicker label="Capture link" value={link} options={names.links} loading={!info} onPick={setPicked} />
       <div className="button-row">
-        <button type="button" disabled={!info || !link} onClick={() => captureCurrentPose(state.id, { link })}
-          title={`A Position Match and an Orientation Match of ${link} at its current pose`}>
+        <button
+          type="button"
+          disabled={!info || !link}
+          onClick={() => captureCurrentPose(state.id, { link })}
+          title={`A Position Match and an Orientation Match of ${link} at its current pose`}
+        >
           Capture {link || 'link'} pose
         </button>
       </div>

@@ -26,9 +26,21 @@ export function GoalEditor({ goal, unit, onCommit }: Props) {
     case 'Rotation':
       return <RotationField label="Rotation" value={goal.value} onCommit={(value) => onCommit({ ...goal, value })} />;
     case 'Scalar':
-      return <NumberField label="Value" value={goal.value} unit={unit.unit} scale={unit.scale} step={unit.step} onCommit={(value) => onCommit({ ...goal, value })} />;
+      return (
+        <NumberField label="Value" value={goal.value} unit={unit.unit} scale={unit.scale} step={unit.step} onCommit={(value) => onCommit({ ...goal, value })} />
+      );
     case 'Size':
-      return <VectorField label="Amplitude" value={goal.value} unit={unit.unit} scale={unit.scale} step={unit.step} rule={nonNeg} onCommit={(value: Vec3) => onCommit({ ...goal, value })} />;
+      return (
+        <VectorField
+          label="Amplitude"
+          value={goal.value}
+          unit={unit.unit}
+          scale={unit.scale}
+          step={unit.step}
+          rule={nonNeg}
+          onCommit={(value: Vec3) => onCommit({ ...goal, value })}
+        />
+      );
     case 'Ellipse':
       return (
         <>
@@ -41,14 +53,37 @@ export function GoalEditor({ goal, unit, onCommit }: Props) {
       return (
         <>
           <RotationField label="Centre rotation" value={goal.rotation} onCommit={(rotation) => onCommit({ ...goal, rotation })} />
-          <NumberField label="Allowed angle" value={goal.delta} unit="°" scale={1 / DEG} step={1} rule={nonNeg} onCommit={(delta) => onCommit({ ...goal, delta })} />
+          <NumberField
+            label="Allowed angle"
+            value={goal.delta}
+            unit="°"
+            scale={1 / DEG}
+            step={1}
+            rule={nonNeg}
+            onCommit={(delta) => onCommit({ ...goal, delta })}
+          />
         </>
       );
     case 'ScalarRange':
       return (
         <>
-          <NumberField label="Centre" value={goal.value} unit={unit.unit} scale={unit.scale} step={unit.step} onCommit={(value) => onCommit({ ...goal, value })} />
-          <NumberField label="Allowed range ±" value={goal.delta} unit={unit.unit} scale={unit.scale} step={unit.step} rule={nonNeg} onCommit={(delta) => onCommit({ ...goal, delta })} />
+          <NumberField
+            label="Centre"
+            value={goal.value}
+            unit={unit.unit}
+            scale={unit.scale}
+            step={unit.step}
+            onCommit={(value) => onCommit({ ...goal, value })}
+          />
+          <NumberField
+            label="Allowed range ±"
+            value={goal.delta}
+            unit={unit.unit}
+            scale={unit.scale}
+            step={unit.step}
+            rule={nonNeg}
+            onCommit={(delta) => onCommit({ ...goal, delta })}
+          />
         </>
       );
   }

@@ -22,7 +22,9 @@ export function GroupFields({ group }: { group: GroupItem }) {
         <span className="field-label">Priority</span>
         <select value={group.priority} onChange={(e) => edit({ priority: e.target.value as GroupItem['priority'] })}>
           {PRIORITIES.map((p) => (
-            <option key={p} value={p}>{label(p)} (×{PRIORITY_FACTOR[p]})</option>
+            <option key={p} value={p}>
+              {label(p)} (×{PRIORITY_FACTOR[p]})
+            </option>
           ))}
         </select>
       </label>

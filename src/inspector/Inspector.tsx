@@ -33,7 +33,11 @@ function Selected() {
     );
   }
   if (!found) return null;
-  return found.item.type === 'group' ? <GroupFields key={found.item.id} group={found.item} /> : <PropertyFields key={found.item.id} property={found.item} inferred={inferred[found.item.id] ?? 0} />;
+  return found.item.type === 'group' ? (
+    <GroupFields key={found.item.id} group={found.item} />
+  ) : (
+    <PropertyFields key={found.item.id} property={found.item} inferred={inferred[found.item.id] ?? 0} />
+  );
 }
 
 export function Inspector() {

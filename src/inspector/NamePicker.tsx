@@ -11,12 +11,23 @@ export function NamePicker({ label, value, options, loading, onPick }: Props) {
     <label className={`field name-picker${missing ? ' invalid' : ''}`} htmlFor={id}>
       <span className="field-label">{label}</span>
       <select id={id} value={value} aria-invalid={missing || undefined} onChange={(e) => onPick(e.target.value)}>
-        {(missing || loading) && <option value={value}>{value || '(none)'}{missing ? ' — not on this robot' : ''}</option>}
+        {(missing || loading) && (
+          <option value={value}>
+            {value || '(none)'}
+            {missing ? ' — not on this robot' : ''}
+          </option>
+        )}
         {options.map((name) => (
-          <option key={name} value={name}>{name}</option>
+          <option key={name} value={name}>
+            {name}
+          </option>
         ))}
       </select>
-      {missing && <span className="field-error" role="alert">{label}: the robot has no “{value}”</span>}
+      {missing && (
+        <span className="field-error" role="alert">
+          {label}: the robot has no “{value}”
+        </span>
+      )}
     </label>
   );
 }

@@ -28,7 +28,11 @@ export function TextField({ label, value, allowEmpty = false, onCommit }: Props)
           if (allowEmpty || e.target.value.trim() !== '') onCommit(e.target.value);
         }}
       />
-      {blank && <span className="field-error" role="alert">{label}: must not be empty</span>}
+      {blank && (
+        <span className="field-error" role="alert">
+          {label}: must not be empty
+        </span>
+      )}
     </label>
   );
 }

@@ -23,7 +23,10 @@ export function TransitionRow({ transition, program }: Props) {
         <span className="field-label">Goes to</span>
         <select value={transition.to} onChange={(e) => apply({ to: e.target.value })}>
           {targets.map((s) => (
-            <option key={s.id} value={s.id}>{s.name}{s.kind !== 'state' ? ` (${KIND_LABEL[s.kind]})` : ''}</option>
+            <option key={s.id} value={s.id}>
+              {s.name}
+              {s.kind !== 'state' ? ` (${KIND_LABEL[s.kind]})` : ''}
+            </option>
           ))}
         </select>
       </label>
@@ -37,7 +40,14 @@ export function TransitionRow({ transition, program }: Props) {
       {t.type === 'event' ? (
         <TextField label="Event label" value={t.label} onCommit={(label) => apply({ trigger: { type: 'event', label: label.trim() || label } }, 'label')} />
       ) : (
-        <NumberField label="After" value={t.seconds} unit="s" step={0.1} rule={{ min: 0, minExclusive: true }} onCommit={(seconds) => apply({ trigger: { type: 'timer', seconds } }, 'seconds')} />
+        <NumberField
+          label="After"
+          value={t.seconds}
+          unit="s"
+          step={0.1}
+          rule={{ min: 0, minExclusive: true }}
+          onCommit={(seconds) => apply({ trigger: { type: 'timer', seconds } }, 'seconds')}
+        />
       )}
       <NumberField label="Blend" value={transition.blend} unit="s" step={0.1} rule={{ min: 0 }} onCommit={(blend) => apply({ blend }, 'blend')} />
       <button type="button" className="danger" aria-label={`Delete transition ${name}`} onClick={() => deleteTransition(transition.id)}>

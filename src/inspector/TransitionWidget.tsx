@@ -25,11 +25,15 @@ export function TransitionWidget({ state, program }: { state: ProgramState; prog
             <select value={target} onChange={(e) => setTarget(e.target.value)}>
               <option value="">Choose a state…</option>
               {targets.map((s) => (
-                <option key={s.id} value={s.id}>{s.name}</option>
+                <option key={s.id} value={s.id}>
+                  {s.name}
+                </option>
               ))}
             </select>
           </label>
-          <button type="button" disabled={!target} onClick={() => (connect(state.id, target), setTarget(''))}>Add transition</button>
+          <button type="button" disabled={!target} onClick={() => (connect(state.id, target), setTarget(''))}>
+            Add transition
+          </button>
         </div>
       )}
     </section>

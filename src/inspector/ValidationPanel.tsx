@@ -32,13 +32,20 @@ export function ValidationPanel() {
   return (
     <section className="inspector-section validation-panel" aria-label="Problems">
       <h3>
-        Problems <span className={`count${errors ? ' bad' : ''}`}>{issues.length === 0 ? 'none' : `${errors} error${errors === 1 ? '' : 's'}, ${issues.length - errors} warning${issues.length - errors === 1 ? '' : 's'}`}</span>
+        Problems{' '}
+        <span className={`count${errors ? ' bad' : ''}`}>
+          {issues.length === 0
+            ? 'none'
+            : `${errors} error${errors === 1 ? '' : 's'}, ${issues.length - errors} warning${issues.length - errors === 1 ? '' : 's'}`}
+        </span>
       </h3>
       <ul>
         {issues.map((issue, i) => (
           <li key={i}>
             <button type="button" className={`issue ${issue.severity}`} title={issue.message} onClick={() => select(selectionFor(issue.target))}>
-              <span className="issue-icon" aria-hidden="true">{issue.severity === 'error' ? '✖' : '▲'}</span>
+              <span className="issue-icon" aria-hidden="true">
+                {issue.severity === 'error' ? '✖' : '▲'}
+              </span>
               <span className="visually-hidden">{issue.severity}: </span>
               <span className="issue-text">{issue.message}</span>
             </button>

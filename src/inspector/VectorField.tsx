@@ -17,7 +17,15 @@ type Props = {
 export function VectorField({ label, value, axes = ['x', 'y', 'z'], unit, scale, step, rule, onCommit }: Props) {
   return (
     <fieldset className="vector-field">
-      <legend>{label}{unit && <span className="unit" aria-hidden="true"> · {unit}</span>}</legend>
+      <legend>
+        {label}
+        {unit && (
+          <span className="unit" aria-hidden="true">
+            {' '}
+            · {unit}
+          </span>
+        )}
+      </legend>
       {axes.map((axis, i) => (
         <NumberField
           key={axis}

@@ -39,7 +39,11 @@ export const MAX_GAP_MS = 250;
 /** Skipped steps in one second (a quarter at 60 Hz) beyond which the solver is taken to have fallen behind. */
 export const MAX_DROPPED_PER_SECOND = 15;
 
-const list = (names: readonly string[], max = 6) => names.slice(0, max).map((n) => `"${n}"`).join(', ') + (names.length > max ? ` and ${names.length - max} more` : '');
+const list = (names: readonly string[], max = 6) =>
+  names
+    .slice(0, max)
+    .map((n) => `"${n}"`)
+    .join(', ') + (names.length > max ? ` and ${names.length - max} more` : '');
 
 /** Why the program's joints cannot drive this robot, or null when every one of them is the robot's. */
 export function jointMismatch(programJoints: readonly string[], robotJoints: readonly string[]): string | null {
@@ -65,14 +69,18 @@ export class LinkCommander {
   private readonly now: () => number;
   private readonly wallClock: () => number;
 
-  constructor(private readonly link: RobotLink, options: CommanderOptions = {}) {
+  constructor(
+    private readonly link: RobotLink,
+    options: CommanderOptions = {},
+  ) {
     this.rateHz = options.rateHz ?? null;
     this.now = options.now ?? (() => performance.now());
     this.wallClock = options.wallClock ?? (() => Date.now() / 1000);
     this.unsubscribe = [
       link.onStatus((s) => {
         if (s.phase !== 'connected') this.robotJoints = null;
-        if (this.armed && s.phase !== 'connected') this.halt(s.phase === 'lost' ? `${s.message}: stopped publishing` : 'the link was closed: stopped publishing');
+        if (this.armed && s.phase !== 'connected')
+          this.halt(s.phase === 'lost' ? `${s.message}: stopped publishing` : 'the link was closed: stopped publishing');
       }),
       link.onJoints((sample) => {
         if (this.robotJoints?.length !== sample.names.length || this.robotJoints.some((n, i) => n !== sample.names[i])) {

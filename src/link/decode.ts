@@ -22,7 +22,9 @@ export function decoderFor(channel: ChannelSchema): Decoder {
     const reader = new Ros1Reader(parseMessageDefinition(channel.schema));
     return (data) => reader.readMessage(data);
   }
-  throw new Error(`${topic}: messages in ${encoding}${schemaEncoding ? ` (schema ${schemaEncoding})` : ''} cannot be read; the link reads ROS 2 CDR, ROS 1 and JSON`);
+  throw new Error(
+    `${topic}: messages in ${encoding}${schemaEncoding ? ` (schema ${schemaEncoding})` : ''} cannot be read; the link reads ROS 2 CDR, ROS 1 and JSON`,
+  );
 }
 
 const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null;

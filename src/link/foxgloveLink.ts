@@ -34,11 +34,18 @@ export class FoxgloveLink implements RobotLink {
   private retry: ReturnType<typeof setTimeout> | null = null;
   private probeTimer: ReturnType<typeof setInterval> | null = null;
   private probe: { id: string; sentAt: number } | null = null;
-  private readonly listeners = { status: new Set<(s: LinkStatus) => void>(), joints: new Set<(s: JointSample) => void>(), events: new Set<(l: string) => void>() };
+  private readonly listeners = {
+    status: new Set<(s: LinkStatus) => void>(),
+    joints: new Set<(s: JointSample) => void>(),
+    events: new Set<(l: string) => void>(),
+  };
   private readonly now: () => number;
   private readonly retryMs: number;
 
-  constructor(private readonly makeSocket: SocketFactory, options: FoxgloveLinkOptions = {}) {
+  constructor(
+    private readonly makeSocket: SocketFactory,
+    options: FoxgloveLinkOptions = {},
+  ) {
     this.now = options.now ?? (() => performance.now());
     this.retryMs = options.retryMs ?? RETRY_MS;
   }
@@ -105,17 +112,40 @@ export class FoxgloveLink implements RobotLink {
     const client = new FoxgloveClient({ ws: socket });
     const conn: Connection = { socket, client, info: null };
     this.conn = conn;
-    const mine = <A extends unknown[]>(fn: (...args: A) => void) => (...args: A) => {
-      if (this.conn === conn) fn(...args);
-    };
-    client.on('serverInfo', mine((info: ServerInfo) => this.onServerInfo(conn, info)));
-    client.on('advertise', mine((chs: Channel[]) => this.onAdvertise(chs)));
-    client.on('unadvertise', mine((ids: number[]) => this.onUnadvertise(ids)));
-    client.on('message', mine((m) => this.onMessage(m.subscriptionId, m.data)));
-    client.on('parameterValues', mine((p) => this.onParameterValues(p.id)));
-    client.on('status', mine((s) => s.level >= 1 && this.patchConnected({ serverMessage: s.message })));
+    const mine =
+      <A extends unknown[]>(fn: (...args: A) => void) =>
+      (...args: A) => {
+        if (this.conn === conn) fn(...args);
+      };
+    client.on(
+      'serverInfo',
+      mine((info: ServerInfo) => this.onServerInfo(conn, info)),
+    );
+    client.on(
+      'advertise',
+      mine((chs: Channel[]) => this.onAdvertise(chs)),
+    );
+    client.on(
+      'unadvertise',
+      mine((ids: number[]) => this.onUnadvertise(ids)),
+    );
+    client.on(
+      'message',
+      mine((m) => this.onMessage(m.subscriptionId, m.data)),
+    );
+    client.on(
+      'parameterValues',
+      mine((p) => this.onParameterValues(p.id)),
+    );
+    client.on(
+      'status',
+      mine((s) => s.level >= 1 && this.patchConnected({ serverMessage: s.message })),
+    );
     client.on('error', () => {}); // a close follows; its handler reports
-    client.on('close', mine(() => this.onClose(conn)));
+    client.on(
+      'close',
+      mine(() => this.onClose(conn)),
+    );
   }
 
   private onServerInfo(conn: Connection, info: ServerInfo) {
@@ -205,7 +235,11 @@ export class FoxgloveLink implements RobotLink {
     const wasConnected = conn.info !== null;
     this.closeConnection();
     if (!this.topics) return;
-    const message = wasConnected ? `the server at ${this.url} went away` : this.current.phase === 'lost' ? this.current.message : `no server answered at ${this.url}`;
+    const message = wasConnected
+      ? `the server at ${this.url} went away`
+      : this.current.phase === 'lost'
+        ? this.current.message
+        : `no server answered at ${this.url}`;
     this.setStatus({ phase: 'lost', url: this.url, message, attempt: this.attempt + 1 });
     this.retry = setTimeout(() => {
       this.retry = null;

@@ -8,8 +8,7 @@ export const ROS1_JOINT_STATE = 'sensor_msgs/JointState';
 const encoder = new TextEncoder();
 
 /** The command schema name for a server: ROS 1 style if its joint states are named that way. */
-export const commandSchemaName = (feedbackSchemaName: string | undefined) =>
-  feedbackSchemaName === ROS1_JOINT_STATE ? ROS1_JOINT_STATE : ROS2_JOINT_STATE;
+export const commandSchemaName = (feedbackSchemaName: string | undefined) => (feedbackSchemaName === ROS1_JOINT_STATE ? ROS1_JOINT_STATE : ROS2_JOINT_STATE);
 
 /** The JSON bytes of one command (an empty effort list: position control). */
 export function encodeJointCommand(sample: JointSample, schemaName: string): Uint8Array {

@@ -40,14 +40,26 @@ describe('decoding', () => {
   it('reads a ROS 2 CDR JointState, as foxglove_bridge sends it', () => {
     const msg = { header: { stamp: { sec: 12, nanosec: 500_000_000 }, frame_id: '' }, name: ['a', 'b'], position: [0.5, -1], velocity: [0.1, 0.2], effort: [] };
     const bytes = new Ros2Writer(parse(ROS2_JOINT_STATE, { ros2: true })).writeMessage(msg);
-    const decode = decoderFor({ topic: '/joint_states', encoding: 'cdr', schemaName: 'sensor_msgs/msg/JointState', schema: ROS2_JOINT_STATE, schemaEncoding: 'ros2msg' });
+    const decode = decoderFor({
+      topic: '/joint_states',
+      encoding: 'cdr',
+      schemaName: 'sensor_msgs/msg/JointState',
+      schema: ROS2_JOINT_STATE,
+      schemaEncoding: 'ros2msg',
+    });
     expect(readJointState(decode(bytes), 0)).toEqual({ names: ['a', 'b'], positions: [0.5, -1], velocities: [0.1, 0.2], stamp: 12.5 });
   });
 
   it('reads ROS 1 and JSON JointStates and String events', () => {
     const ros1 = { header: { seq: 1, stamp: { sec: 3, nsec: 0 }, frame_id: '' }, name: ['j'], position: [2], velocity: [], effort: [] };
     const bytes = new Ros1Writer(parse(ROS1_JOINT_STATE)).writeMessage(ros1);
-    const decode1 = decoderFor({ topic: '/joint_states', encoding: 'ros1', schemaName: 'sensor_msgs/JointState', schema: ROS1_JOINT_STATE, schemaEncoding: 'ros1msg' });
+    const decode1 = decoderFor({
+      topic: '/joint_states',
+      encoding: 'ros1',
+      schemaName: 'sensor_msgs/JointState',
+      schema: ROS1_JOINT_STATE,
+      schemaEncoding: 'ros1msg',
+    });
     expect(readJointState(decode1(bytes), 0)).toEqual({ names: ['j'], positions: [2], velocities: [], stamp: 3 });
     const json = decoderFor({ topic: '/brio/events', encoding: 'json', schemaName: 'std_msgs/String', schema: '' });
     expect(readEventLabel(json(new TextEncoder().encode('{"data":"wave"}')))).toBe('wave');
@@ -70,7 +82,11 @@ describe('the command', () => {
   it('is a JSON JointState with a ROS 2 or ROS 1 stamp and velocities over the solver step', () => {
     const sample = { names: ['a'], positions: [1], velocities: [0.5], stamp: 10.25 };
     expect(JSON.parse(new TextDecoder().decode(encodeJointCommand(sample, 'sensor_msgs/msg/JointState')))).toEqual({
-      header: { stamp: { sec: 10, nanosec: 250_000_000 }, frame_id: '' }, name: ['a'], position: [1], velocity: [0.5], effort: [],
+      header: { stamp: { sec: 10, nanosec: 250_000_000 }, frame_id: '' },
+      name: ['a'],
+      position: [1],
+      velocity: [0.5],
+      effort: [],
     });
     expect(JSON.parse(new TextDecoder().decode(encodeJointCommand(sample, 'sensor_msgs/JointState'))).header.stamp).toEqual({ secs: 10, nsecs: 250_000_000 });
     expect(commandVelocities([1, 2], null, 0)).toEqual([0, 0]);

@@ -26,7 +26,11 @@ function recordFeedback(sample: JointSample) {
   const fb = feedbackStore.getState();
   const t = live.joints.latestTime();
   // One sample per solved frame, on the joint plot's time axis; joints the robot lacks are NaN (not drawn).
-  if (live.joints.size && (fb.history.size === 0 || t > fb.history.latestTime())) fb.history.push(t, live.jointNames.map((n) => positions.get(n) ?? NaN));
+  if (live.joints.size && (fb.history.size === 0 || t > fb.history.latestTime()))
+    fb.history.push(
+      t,
+      live.jointNames.map((n) => positions.get(n) ?? NaN),
+    );
   feedbackStore.setState({ frame: fb.frame + 1, positions });
 }
 

@@ -18,7 +18,13 @@ const SECTIONS: { title: string; entries: Entry[] }[] = [
   { title: 'Structures', entries: STRUCTURES },
   ...CATEGORIES.map((c) => ({
     title: c,
-    entries: BEHAVIOR_LIST.filter((b) => b.category === c).map((b) => ({ block: { type: 'behavior', kind: b.kind } as Block, label: b.label, description: b.description, color: CATEGORY_STYLE[c].color, icon: CATEGORY_STYLE[c].icon })),
+    entries: BEHAVIOR_LIST.filter((b) => b.category === c).map((b) => ({
+      block: { type: 'behavior', kind: b.kind } as Block,
+      label: b.label,
+      description: b.description,
+      color: CATEGORY_STYLE[c].color,
+      icon: CATEGORY_STYLE[c].icon,
+    })),
   })),
 ];
 
@@ -27,12 +33,21 @@ export function BlockPicker() {
   const sections = useMemo(() => {
     const q = query.trim().toLowerCase();
     if (!q) return SECTIONS;
-    return SECTIONS.map((s) => ({ ...s, entries: s.entries.filter((e) => `${e.label} ${e.description} ${s.title}`.toLowerCase().includes(q)) })).filter((s) => s.entries.length > 0);
+    return SECTIONS.map((s) => ({ ...s, entries: s.entries.filter((e) => `${e.label} ${e.description} ${s.title}`.toLowerCase().includes(q)) })).filter(
+      (s) => s.entries.length > 0,
+    );
   }, [query]);
 
   return (
     <nav className="block-picker" aria-label="Block picker">
-      <input className="picker-search" type="search" placeholder="Search blocks…" aria-label="Search blocks" value={query} onChange={(e) => setQuery(e.target.value)} />
+      <input
+        className="picker-search"
+        type="search"
+        placeholder="Search blocks…"
+        aria-label="Search blocks"
+        value={query}
+        onChange={(e) => setQuery(e.target.value)}
+      />
       <div className="picker-sections">
         {sections.length === 0 && <p className="hint">No block matches “{query}”.</p>}
         {sections.map((s) => (
@@ -51,7 +66,9 @@ export function BlockPicker() {
                     onDragStart={(ev) => writeBlock(ev, e.block)}
                     onClick={() => placeBlock(e.block)}
                   >
-                    <span className="block-icon" aria-hidden="true">{e.icon}</span>
+                    <span className="block-icon" aria-hidden="true">
+                      {e.icon}
+                    </span>
                     <span className="block-text">
                       <span className="block-label">{e.label}</span>
                       <span className="block-description">{e.description}</span>

@@ -28,10 +28,26 @@ describe('blending math', () => {
 
   it('interpolates every goal type', () => {
     const cases: [Goal, Goal, Goal][] = [
-      [{ type: 'Translation', value: [0, 0, 0] }, { type: 'Translation', value: [1, 2, 3] }, { type: 'Translation', value: [0.5, 1, 1.5] }],
-      [{ type: 'Size', value: [0, 0, 0] }, { type: 'Size', value: [2, 2, 2] }, { type: 'Size', value: [1, 1, 1] }],
-      [{ type: 'Scalar', value: -1 }, { type: 'Scalar', value: 1 }, { type: 'Scalar', value: 0 }],
-      [{ type: 'ScalarRange', value: 0, delta: 0.2 }, { type: 'ScalarRange', value: 1, delta: 0.4 }, { type: 'ScalarRange', value: 0.5, delta: 0.30000000000000004 }],
+      [
+        { type: 'Translation', value: [0, 0, 0] },
+        { type: 'Translation', value: [1, 2, 3] },
+        { type: 'Translation', value: [0.5, 1, 1.5] },
+      ],
+      [
+        { type: 'Size', value: [0, 0, 0] },
+        { type: 'Size', value: [2, 2, 2] },
+        { type: 'Size', value: [1, 1, 1] },
+      ],
+      [
+        { type: 'Scalar', value: -1 },
+        { type: 'Scalar', value: 1 },
+        { type: 'Scalar', value: 0 },
+      ],
+      [
+        { type: 'ScalarRange', value: 0, delta: 0.2 },
+        { type: 'ScalarRange', value: 1, delta: 0.4 },
+        { type: 'ScalarRange', value: 0.5, delta: 0.30000000000000004 },
+      ],
     ];
     for (const [from, to, mid] of cases) expect(interpolateGoal(from, to, 0.5)).toEqual(mid);
     const e = interpolateGoal(
@@ -62,7 +78,10 @@ describe('blending math', () => {
 describe('shared properties across states', () => {
   const identity = (name: string) => ({ reachA: 'hand', reachB: 'hand', headA: 'head' })[name];
   it('pairs objectives doing the same thing and slides their goal from one state to the next', () => {
-    const from: Targets = { weights: { reachA: 50, reachB: 0, headA: 10 }, goals: { reachA: { type: 'Scalar', value: 0 }, headA: { type: 'Scalar', value: 3 } } };
+    const from: Targets = {
+      weights: { reachA: 50, reachB: 0, headA: 10 },
+      goals: { reachA: { type: 'Scalar', value: 0 }, headA: { type: 'Scalar', value: 3 } },
+    };
     const to: Targets = { weights: { reachA: 0, reachB: 50, headA: 0 }, goals: { reachB: { type: 'Scalar', value: 1 } } };
     const pairs = sharedPairs(from, to, identity);
     expect(pairs).toEqual([['reachB', 'reachA']]);

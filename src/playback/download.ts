@@ -11,4 +11,8 @@ export function downloadText(fileName: string, text: string, type: string) {
 }
 
 /** A file-name-safe version of a program name. */
-export const fileStem = (name: string) => name.trim().replace(/[^\p{L}\p{N}._-]+/gu, '-').replace(/^-+|-+$/g, '') || 'program';
+export const fileStem = (name: string) =>
+  name
+    .trim()
+    .replace(/[^\p{L}\p{N}._-]+/gu, '-')
+    .replace(/^-+|-+$/g, '') || 'program';

@@ -2,14 +2,9 @@
 // (shortest arc) for rotations. `alpha` 0 gives `from`, 1 gives `to`, exactly.
 import type { Goal, Quat, Vec3 } from '../solver/types';
 
-export const lerp = (a: number, b: number, alpha: number): number =>
-  alpha <= 0 ? a : alpha >= 1 ? b : a + (b - a) * alpha;
+export const lerp = (a: number, b: number, alpha: number): number => (alpha <= 0 ? a : alpha >= 1 ? b : a + (b - a) * alpha);
 
-export const lerpVec3 = (a: Vec3, b: Vec3, alpha: number): Vec3 => [
-  lerp(a[0], b[0], alpha),
-  lerp(a[1], b[1], alpha),
-  lerp(a[2], b[2], alpha),
-];
+export const lerpVec3 = (a: Vec3, b: Vec3, alpha: number): Vec3 => [lerp(a[0], b[0], alpha), lerp(a[1], b[1], alpha), lerp(a[2], b[2], alpha)];
 
 function normalize(q: Quat): Quat {
   const n = Math.hypot(q[0], q[1], q[2], q[3]);

@@ -117,9 +117,14 @@ export class PlaybackRuntime {
       const due = this.timers()[0];
       if (!due || due.firesAt > time) break;
       if (fired >= MAX_TRANSITIONS_PER_ADVANCE) {
-        throw new PlaybackError(`more than ${MAX_TRANSITIONS_PER_ADVANCE} timed transitions fired at once around state "${this.activeStateId}": the timers loop`);
+        throw new PlaybackError(
+          `more than ${MAX_TRANSITIONS_PER_ADVANCE} timed transitions fired at once around state "${this.activeStateId}": the timers loop`,
+        );
       }
-      this.enter(this.program.transitions.find((t) => t.id === due.transitionId)!, due.firesAt);
+      this.enter(
+        this.program.transitions.find((t) => t.id === due.transitionId)!,
+        due.firesAt,
+      );
     }
     this.time = time;
     if (this.blend && blendProgress(this.blend, time) >= 1) this.blend = null;
@@ -136,9 +141,7 @@ export class PlaybackRuntime {
     };
     const state = this.activeState();
     if (this.ended) return reject(`"${label}" came after the run ended at ${state.name}`);
-    const transition = this.program.transitions.find(
-      (t) => t.from === this.activeStateId && t.trigger.type === 'event' && t.trigger.label === label,
-    );
+    const transition = this.program.transitions.find((t) => t.from === this.activeStateId && t.trigger.type === 'event' && t.trigger.label === label);
     if (!transition) {
       const offered = this.events();
       return reject(
@@ -176,7 +179,15 @@ export class PlaybackRuntime {
     const from = this.targetsAt(at);
     const pairs = sharedPairs(from, stateTargets(this.program.states[transition.to]), (n) => this.identities.get(n));
     this.blend = { from, pairs, fromStateId: this.activeStateId, toStateId: transition.to, start: at, duration: transition.blend };
-    this.log.push({ time: at, kind: 'transition', transitionId: transition.id, from: transition.from, to: transition.to, trigger: transition.trigger, ...(source ? { source } : {}) });
+    this.log.push({
+      time: at,
+      kind: 'transition',
+      transitionId: transition.id,
+      from: transition.from,
+      to: transition.to,
+      trigger: transition.trigger,
+      ...(source ? { source } : {}),
+    });
     this.activeStateId = transition.to;
     this.enteredAt = at;
     if (this.activeState().kind === 'powerOff') this.end(at);

@@ -63,7 +63,11 @@ export class PlaybackSession {
   /** Whether frames list the proximity pairs (the studio's proximity lines, when shown); the solver skips them otherwise. */
   proximity = false;
 
-  constructor(private readonly makeSolver: SolverFactory, urdf: string, program: CompiledProgram) {
+  constructor(
+    private readonly makeSolver: SolverFactory,
+    urdf: string,
+    program: CompiledProgram,
+  ) {
     this.urdf = urdf;
     this.program = program;
     this.key = structureKey(urdf, program);

@@ -11,7 +11,12 @@ describe('trajectory export', () => {
     const names: Record<string, string> = { on: 'Power On', idle: 'Idle, waiting' };
     const rec = new TrajectoryRecorder({ program: 'p', robot: 'r', seed: 1, jointNames: ['j1', 'j2'] }, (id) => names[id]);
     rec.add(0, 'on', [{ time: 0, kind: 'start', stateId: 'on' }], state([0, 0]));
-    rec.add(0.5, 'idle', [{ time: 0.5, kind: 'transition', transitionId: 't', from: 'on', to: 'idle', trigger: { type: 'timer', seconds: 0.5 } }], state([0.1, -0.2]));
+    rec.add(
+      0.5,
+      'idle',
+      [{ time: 0.5, kind: 'transition', transitionId: 't', from: 'on', to: 'idle', trigger: { type: 'timer', seconds: 0.5 } }],
+      state([0.1, -0.2]),
+    );
     rec.addLog([{ time: 0.6, kind: 'rejected', event: 'say "hi"', stateId: 'idle', message: 'no transition' }]);
     const csv = trajectoryToCsv(rec.result()).trim().split('\n');
     expect(csv[0]).toBe('t,state,events,base_x,base_y,base_z,base_qx,base_qy,base_qz,base_qw,j1,j2');

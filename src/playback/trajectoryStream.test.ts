@@ -43,7 +43,11 @@ describe('streamed trajectory', () => {
       text += lines.chunk(frames, log);
       if (format === 'csv') expect(text).toBe(trajectoryToCsv(rec.result()));
       else {
-        const kinds = text.trimEnd().split('\n').map((l) => JSON.parse(l)).map((o) => (o.type === 'frame' ? `frame ${o.t}` : o.type === 'log' ? `log ${o.kind}` : o.format));
+        const kinds = text
+          .trimEnd()
+          .split('\n')
+          .map((l) => JSON.parse(l))
+          .map((o) => (o.type === 'frame' ? `frame ${o.t}` : o.type === 'log' ? `log ${o.kind}` : o.format));
         expect(kinds).toEqual(['brio.trajectory.lines', 'frame 0', 'log start', 'frame 0.5', 'log transition', 'frame 1']);
       }
     }

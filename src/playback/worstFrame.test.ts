@@ -22,7 +22,7 @@ describe('WorstFrameWindow', () => {
     const w = new WorstFrameWindow(50);
     const frames: { at: number; ms: number }[] = [];
     let seed = 1;
-    const rand = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    const rand = () => (seed = (seed * 16807) % 2147483647) / 2147483647;
     for (let i = 0, at = 0; i < 2000; i++) {
       at += rand() * 10;
       const ms = rand() < 0.05 ? 5 * rand() : rand() * 0.3;

@@ -24,11 +24,12 @@ export function JointPlot() {
     const tStart = tEnd - HISTORY_SECONDS;
     let lo = Infinity;
     let hi = -Infinity;
-    for (let j = 0; j < joints.width; j++) for (let k = 0; k < n; k++) {
-      const v = joints.value(j, k);
-      lo = Math.min(lo, v);
-      hi = Math.max(hi, v);
-    }
+    for (let j = 0; j < joints.width; j++)
+      for (let k = 0; k < n; k++) {
+        const v = joints.value(j, k);
+        lo = Math.min(lo, v);
+        hi = Math.max(hi, v);
+      }
     if (hi - lo < 0.1) [lo, hi] = [(lo + hi) / 2 - 0.05, (lo + hi) / 2 + 0.05];
     const x = (t: number) => PAD.left + ((t - tStart) / HISTORY_SECONDS) * (w - PAD.left - PAD.right);
     const y = (v: number) => PAD.top + (1 - (v - lo) / (hi - lo)) * (h - PAD.top - PAD.bottom);
@@ -64,7 +65,16 @@ export function JointPlot() {
       <canvas ref={ref} role="img" aria-label={`Joint values of ${names.length} joints over the last ${HISTORY_SECONDS} seconds`} />
       <div className="legend">
         {names.map((n, i) => (
-          <span key={n}><i style={{ background: seriesColor(i) }} />{n}{errors && <span className="joint-error" title="commanded − measured on the robot"> {errors[i]}</span>}</span>
+          <span key={n}>
+            <i style={{ background: seriesColor(i) }} />
+            {n}
+            {errors && (
+              <span className="joint-error" title="commanded − measured on the robot">
+                {' '}
+                {errors[i]}
+              </span>
+            )}
+          </span>
         ))}
       </div>
     </figure>

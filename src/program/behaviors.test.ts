@@ -7,7 +7,12 @@ describe('behavior catalog', () => {
     expect(CATEGORIES).toHaveLength(6);
     expect(BEHAVIOR_LIST.filter((b) => !b.extension)).toHaveLength(24);
     expect(BEHAVIOR_LIST.map((b) => b.kind)).toEqual(Object.keys(BEHAVIORS));
-    expect(behaviorsIn('Liveliness').map((b) => b.label)).toEqual(['Position Liveliness', 'Orientation Liveliness', 'Joint Liveliness', 'Relative Motion Liveliness']);
+    expect(behaviorsIn('Liveliness').map((b) => b.label)).toEqual([
+      'Position Liveliness',
+      'Orientation Liveliness',
+      'Joint Liveliness',
+      'Relative Motion Liveliness',
+    ]);
   });
 
   it('gives every kind a default goal of its goal type and a schema-valid default behaviour', () => {
@@ -33,7 +38,13 @@ describe('behavior catalog', () => {
 
   it('starts pose and joint goals where the robot is now', () => {
     const pose = { translation: [0.3, -0.1, 0.6] as [number, number, number], rotation: [1, 0, 0, 0] as [number, number, number, number] };
-    const names = { links: ['base', 'hand'], joints: ['j1', 'j2'], endEffector: 'hand', poseOf: (l: string) => (l === 'hand' ? pose : null), jointValue: (j: string) => (j === 'j1' ? 0.7 : null) };
+    const names = {
+      links: ['base', 'hand'],
+      joints: ['j1', 'j2'],
+      endEffector: 'hand',
+      poseOf: (l: string) => (l === 'hand' ? pose : null),
+      jointValue: (j: string) => (j === 'j1' ? 0.7 : null),
+    };
     expect(newBehavior('PositionMatch', names).goal).toEqual({ type: 'Translation', value: [0.3, -0.1, 0.6] });
     expect(newBehavior('OrientationMatch', names).goal).toEqual({ type: 'Rotation', value: [1, 0, 0, 0] });
     expect(newBehavior('PositionBounding', names).goal).toMatchObject({ type: 'Ellipse', translation: [0.3, -0.1, 0.6] });

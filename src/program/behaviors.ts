@@ -28,7 +28,15 @@ export type CurrentPose = { link?: Transform | null; joint?: number | null };
 type GoalOf<T extends GoalType> = Extract<Goal, { type: T }>;
 
 /** The simulator handles that edit a goal in 3D, by the goal types each can edit. */
-type GizmoFor = { Translation: 'point'; Rotation: 'rotation'; RotationRange: 'rotation'; Ellipse: 'ellipse'; Scalar: 'jointArc'; ScalarRange: 'jointArc'; Size: never };
+type GizmoFor = {
+  Translation: 'point';
+  Rotation: 'rotation';
+  RotationRange: 'rotation';
+  Ellipse: 'ellipse';
+  Scalar: 'jointArc';
+  ScalarRange: 'jointArc';
+  Size: never;
+};
 export type GizmoKind = GizmoFor[GoalType];
 
 /** The unit of a goal's Scalar, ScalarRange or Size numbers; `joint`: the unit of the property's joint. */
@@ -82,7 +90,11 @@ const linkPosition = (now: CurrentPose): Vec3 => (now.link ? [...now.link.transl
 const linkRotation = (now: CurrentPose): Quat => (now.link ? [...now.link.rotation] : identity());
 const jointValue = (now: CurrentPose): number => now.joint ?? 0;
 const scalar = (value: number, unit: GoalUnit): GoalInfo => ({ type: 'Scalar', start: () => ({ type: 'Scalar', value }), unit });
-const size = (amplitude: number, unit: GoalUnit): GoalInfo => ({ type: 'Size', start: () => ({ type: 'Size', value: [amplitude, amplitude, amplitude] }), unit });
+const size = (amplitude: number, unit: GoalUnit): GoalInfo => ({
+  type: 'Size',
+  start: () => ({ type: 'Size', value: [amplitude, amplitude, amplitude] }),
+  unit,
+});
 const pointAtLink: GoalInfo = { type: 'Translation', start: (now) => ({ type: 'Translation', value: linkPosition(now) }), gizmo: 'point' };
 
 /** A catalog entry as written below (no parameters and no goal when left out). */
@@ -97,46 +109,110 @@ const ENTRIES: Record<ObjectiveKindName, Entry> = {
   OriginVelocityMinimization: { category: 'Basic', label: 'Origin Velocity Minimization', description: 'Discourages fast motion of the robot base' },
   OriginAccelerationMinimization: { category: 'Basic', label: 'Origin Acceleration Minimization', description: 'Discourages sudden changes of base speed' },
   OriginJerkMinimization: { category: 'Basic', label: 'Origin Jerk Minimization', description: 'Discourages jerky base motion' },
-  SmoothnessMacro: { category: 'Basic', label: 'Smoothness Macro', description: 'Velocity, acceleration and jerk of joints, base and links together', params: parts },
+  SmoothnessMacro: {
+    category: 'Basic',
+    label: 'Smoothness Macro',
+    description: 'Velocity, acceleration and jerk of joints, base and links together',
+    params: parts,
+  },
   PositionBounding: {
-    category: 'Bounding', label: 'Position Bounding', description: 'Keeps a link inside an ellipsoid', params: [link],
-    goal: { type: 'Ellipse', start: (now) => ({ type: 'Ellipse', translation: linkPosition(now), rotation: identity(), size: [0.2, 0.2, 0.2] }), gizmo: 'ellipse' },
+    category: 'Bounding',
+    label: 'Position Bounding',
+    description: 'Keeps a link inside an ellipsoid',
+    params: [link],
+    goal: {
+      type: 'Ellipse',
+      start: (now) => ({ type: 'Ellipse', translation: linkPosition(now), rotation: identity(), size: [0.2, 0.2, 0.2] }),
+      gizmo: 'ellipse',
+    },
   },
   OrientationBounding: {
-    category: 'Bounding', label: 'Orientation Bounding', description: 'Keeps a link within an angle of an orientation', params: [link],
+    category: 'Bounding',
+    label: 'Orientation Bounding',
+    description: 'Keeps a link within an angle of an orientation',
+    params: [link],
     goal: { type: 'RotationRange', start: (now) => ({ type: 'RotationRange', rotation: linkRotation(now), delta: 0.5 }), gizmo: 'rotation' },
   },
   JointBounding: {
-    category: 'Bounding', label: 'Joint Bounding', description: 'Keeps a joint within a range around a value', params: [joint],
+    category: 'Bounding',
+    label: 'Joint Bounding',
+    description: 'Keeps a joint within a range around a value',
+    params: [joint],
     goal: { type: 'ScalarRange', start: (now) => ({ type: 'ScalarRange', value: jointValue(now), delta: 0.5 }), unit: 'joint', gizmo: 'jointArc' },
   },
   PositionMatch: { category: 'Matching', label: 'Position Match', description: 'Moves a link to a position', params: [link], goal: pointAtLink },
   OrientationMatch: {
-    category: 'Matching', label: 'Orientation Match', description: 'Turns a link to an orientation', params: [link],
+    category: 'Matching',
+    label: 'Orientation Match',
+    description: 'Turns a link to an orientation',
+    params: [link],
     goal: { type: 'Rotation', start: (now) => ({ type: 'Rotation', value: linkRotation(now) }), gizmo: 'rotation' },
   },
   JointMatch: {
-    category: 'Matching', label: 'Joint Match', description: 'Drives a joint to a value', params: [joint],
+    category: 'Matching',
+    label: 'Joint Match',
+    description: 'Drives a joint to a value',
+    params: [joint],
     goal: { type: 'Scalar', start: (now) => ({ type: 'Scalar', value: jointValue(now) }), unit: 'joint', gizmo: 'jointArc' },
   },
   DistanceMatch: { category: 'Matching', label: 'Distance Match', description: 'Holds two links at a distance', params: linkPair, goal: scalar(0.2, 'metres') },
   PositionMirroring: {
-    category: 'Mirroring', label: 'Position Mirroring', description: 'Makes one link follow another at an offset', params: linkPair,
+    category: 'Mirroring',
+    label: 'Position Mirroring',
+    description: 'Makes one link follow another at an offset',
+    params: linkPair,
     goal: { type: 'Translation', start: () => ({ type: 'Translation', value: [0, 0, 0] }) },
   },
   OrientationMirroring: {
-    category: 'Mirroring', label: 'Orientation Mirroring', description: 'Makes one link turn like another, with an offset', params: linkPair,
+    category: 'Mirroring',
+    label: 'Orientation Mirroring',
+    description: 'Makes one link turn like another, with an offset',
+    params: linkPair,
     goal: { type: 'Rotation', start: () => ({ type: 'Rotation', value: identity() }) },
   },
-  JointMirroring: { category: 'Mirroring', label: 'Joint Mirroring', description: 'Makes one joint follow another, with an offset', params: jointPair, goal: scalar(0, 'joint') },
-  PositionLiveliness: { category: 'Liveliness', label: 'Position Liveliness', description: 'Adds smooth wandering to a link position', params: [link, frequency], goal: size(0.03, 'metres') },
-  OrientationLiveliness: { category: 'Liveliness', label: 'Orientation Liveliness', description: 'Adds smooth wandering to a link orientation', params: [link, frequency], goal: size(0.1, 'degrees') },
-  JointLiveliness: { category: 'Liveliness', label: 'Joint Liveliness', description: 'Adds smooth wandering to one joint', params: [joint, frequency], goal: scalar(0.1, 'joint') },
+  JointMirroring: {
+    category: 'Mirroring',
+    label: 'Joint Mirroring',
+    description: 'Makes one joint follow another, with an offset',
+    params: jointPair,
+    goal: scalar(0, 'joint'),
+  },
+  PositionLiveliness: {
+    category: 'Liveliness',
+    label: 'Position Liveliness',
+    description: 'Adds smooth wandering to a link position',
+    params: [link, frequency],
+    goal: size(0.03, 'metres'),
+  },
+  OrientationLiveliness: {
+    category: 'Liveliness',
+    label: 'Orientation Liveliness',
+    description: 'Adds smooth wandering to a link orientation',
+    params: [link, frequency],
+    goal: size(0.1, 'degrees'),
+  },
+  JointLiveliness: {
+    category: 'Liveliness',
+    label: 'Joint Liveliness',
+    description: 'Adds smooth wandering to one joint',
+    params: [joint, frequency],
+    goal: scalar(0.1, 'joint'),
+  },
   RelativeMotionLiveliness: {
-    category: 'Liveliness', label: 'Relative Motion Liveliness', description: 'Varies the distance between two links smoothly', params: [...linkPair, frequency], goal: scalar(0.1, 'metres'),
+    category: 'Liveliness',
+    label: 'Relative Motion Liveliness',
+    description: 'Varies the distance between two links smoothly',
+    params: [...linkPair, frequency],
+    goal: scalar(0.1, 'metres'),
   },
   Gravity: { category: 'Force', label: 'Gravity', description: 'Pulls a link downwards as if it were heavy', params: [link] },
-  CenterOfMass: { category: 'Force', label: 'Center of Mass', description: 'Moves the robot’s centre of mass to a point (Extend-level example)', goal: pointAtLink, extension: true },
+  CenterOfMass: {
+    category: 'Force',
+    label: 'Center of Mass',
+    description: 'Moves the robot’s centre of mass to a point (Extend-level example)',
+    goal: pointAtLink,
+    extension: true,
+  },
 };
 
 /** The catalog: one record per objective kind the solver builds (`tests/catalog.test.ts` checks both ways against the real wasm). */
@@ -178,9 +254,16 @@ export function defaultBehavior(kind: ObjectiveKindName, names: RobotNames = { l
   const first = names.links[0] ?? '';
   const tip = names.endEffector && names.links.includes(names.endEffector) ? names.endEffector : (names.links[names.links.length - 1] ?? '');
   const pick: Record<BehaviorParam['key'], unknown> = {
-    link: tip, link1: first, link2: tip,
-    joint: names.joints[0] ?? '', joint1: names.joints[0] ?? '', joint2: names.joints[1] ?? names.joints[0] ?? '',
-    frequency: 0.5, joints: true, origin: true, links: true,
+    link: tip,
+    link1: first,
+    link2: tip,
+    joint: names.joints[0] ?? '',
+    joint1: names.joints[0] ?? '',
+    joint2: names.joints[1] ?? names.joints[0] ?? '',
+    frequency: 0.5,
+    joints: true,
+    origin: true,
+    links: true,
   };
   for (const p of BEHAVIORS[kind].params) out[p.key] = pick[p.key];
   return out as ObjectiveKind;

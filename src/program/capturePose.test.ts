@@ -13,11 +13,22 @@ const pose = { translation: [0.5, 0.1, 0.3] as [number, number, number], rotatio
 
 describe('Use current pose', () => {
   it('adds a Joint Match per joint in one high-priority group, updating a joint the state already matches', () => {
-    const p = ok(captureJointPose(twoStateProgram(), 'rest', [{ name: 'panda_joint1', value: 0.25 }, { name: 'panda_joint4', value: -1.5 }]));
+    const p = ok(
+      captureJointPose(twoStateProgram(), 'rest', [
+        { name: 'panda_joint1', value: 0.25 },
+        { name: 'panda_joint4', value: -1.5 },
+      ]),
+    );
     const [group, elbow] = items(p, 'rest') as [GroupItem, PropertyItem];
     expect(elbow).toMatchObject({ id: 'rest-elbow', goal: { type: 'Scalar', value: -1.5 } });
     expect(group).toMatchObject({ type: 'group', name: 'Captured joint pose', priority: 'high' });
-    expect(group.items).toEqual([expect.objectContaining({ name: 'Joint Match panda_joint1', behavior: { kind: 'JointMatch', joint: 'panda_joint1' }, goal: { type: 'Scalar', value: 0.25 } })]);
+    expect(group.items).toEqual([
+      expect.objectContaining({
+        name: 'Joint Match panda_joint1',
+        behavior: { kind: 'JointMatch', joint: 'panda_joint1' },
+        goal: { type: 'Scalar', value: 0.25 },
+      }),
+    ]);
   });
 
   it('sets the position and orientation of a link, finding existing matches inside groups too', () => {
@@ -28,8 +39,14 @@ describe('Use current pose', () => {
     expect(group.items[0].goal).toEqual({ type: 'Rotation', value: [1, 0, 0, 0] });
     const fresh = ok(captureLinkPose(twoStateProgram(), 'rest', 'panda_link5', pose));
     expect((items(fresh, 'rest')[0] as GroupItem).items.map((i) => [i.behavior, i.goal])).toEqual([
-      [{ kind: 'PositionMatch', link: 'panda_link5' }, { type: 'Translation', value: [0.5, 0.1, 0.3] }],
-      [{ kind: 'OrientationMatch', link: 'panda_link5' }, { type: 'Rotation', value: [1, 0, 0, 0] }],
+      [
+        { kind: 'PositionMatch', link: 'panda_link5' },
+        { type: 'Translation', value: [0.5, 0.1, 0.3] },
+      ],
+      [
+        { kind: 'OrientationMatch', link: 'panda_link5' },
+        { type: 'Rotation', value: [1, 0, 0, 0] },
+      ],
     ]);
   });
 

@@ -11,7 +11,8 @@ import type { GroupItem, Program, PropertyItem, StateItem } from './types';
 type Target = { behavior: ObjectiveKind; goal: Goal; name: string };
 
 const param = (b: ObjectiveKind, key: 'link' | 'joint') => (b as unknown as Record<string, unknown>)[key];
-const sameTarget = (a: ObjectiveKind, b: ObjectiveKind) => a.kind === b.kind && param(a, 'link') === param(b, 'link') && param(a, 'joint') === param(b, 'joint');
+const sameTarget = (a: ObjectiveKind, b: ObjectiveKind) =>
+  a.kind === b.kind && param(a, 'link') === param(b, 'link') && param(a, 'joint') === param(b, 'joint');
 
 function withGoals(items: StateItem[], targets: Target[], group: { name: string }): StateItem[] {
   const unmet = new Set(targets);

@@ -7,7 +7,13 @@ describe('compileProgram', () => {
   it('makes one objective per property named by its id, after the baselines', () => {
     const c = compileProgram(twoStateProgram());
     expect(c.objectives.map((o) => o.name)).toEqual([BASELINE.jointLimits.name, BASELINE.smoothness.name, 'reach-hand', 'reach-level', 'rest-elbow']);
-    expect(c.objectives[2]).toEqual({ kind: 'PositionMatch', link: 'panda_hand', name: 'reach-hand', weight: 0, goal: { type: 'Translation', value: [0.4, 0, 0.5] } });
+    expect(c.objectives[2]).toEqual({
+      kind: 'PositionMatch',
+      link: 'panda_hand',
+      name: 'reach-hand',
+      weight: 0,
+      goal: { type: 'Translation', value: [0.4, 0, 0.5] },
+    });
     expect(c.initialStateId).toBe('on');
     expect(c.seed).toBe(3);
   });
@@ -37,7 +43,10 @@ describe('compileProgram', () => {
 
   it('carries each state’s goals with quaternions normalised', () => {
     const c = compileProgram(twoStateProgram());
-    expect(c.states.reach.goals).toEqual({ 'reach-hand': { type: 'Translation', value: [0.4, 0, 0.5] }, 'reach-level': { type: 'Rotation', value: [0, 0, 0, 1] } });
+    expect(c.states.reach.goals).toEqual({
+      'reach-hand': { type: 'Translation', value: [0.4, 0, 0.5] },
+      'reach-level': { type: 'Rotation', value: [0, 0, 0, 1] },
+    });
     expect(c.states.rest.goals).toEqual({ 'rest-elbow': { type: 'Scalar', value: -2 } });
     expect(c.objectives.find((o) => o.name === 'reach-level')?.goal).toEqual({ type: 'Rotation', value: [0, 0, 0, 1] });
   });

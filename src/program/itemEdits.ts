@@ -45,7 +45,9 @@ function insertItem(program: Program, item: StateItem, place: Place): EditResult
   if (item.type === 'group') return { refused: 'Groups do not nest: drop the group beside the other one.' };
   const group = state.items.find((i) => i.id === place.groupId);
   if (!group || group.type !== 'group') return { refused: 'That group no longer exists.' };
-  return mapItems(program, state.id, (items) => items.map((i) => (i.id === group.id && i.type === 'group' ? { ...i, items: insertAt(i.items, item, place.index) } : i)));
+  return mapItems(program, state.id, (items) =>
+    items.map((i) => (i.id === group.id && i.type === 'group' ? { ...i, items: insertAt(i.items, item, place.index) } : i)),
+  );
 }
 
 function mapItems(program: Program, stateId: string, fn: (items: StateItem[]) => StateItem[]): Program {
@@ -96,6 +98,8 @@ export function updateItem(program: Program, itemId: string, patch: PropertyPatc
   const patched = { ...found.item, ...patch } as StateItem;
   if (patched.type === 'property' && patched.behavior.kind !== (found.item as PropertyItem).behavior.kind) return { refused: 'A property keeps its kind.' };
   return mapItems(program, found.state.id, (items) =>
-    items.map((i) => (i.id === itemId ? patched : i.type === 'group' ? { ...i, items: i.items.map((c) => (c.id === itemId ? (patched as PropertyItem) : c)) } : i)),
+    items.map((i) =>
+      i.id === itemId ? patched : i.type === 'group' ? { ...i, items: i.items.map((c) => (c.id === itemId ? (patched as PropertyItem) : c)) } : i,
+    ),
   );
 }

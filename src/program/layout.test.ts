@@ -45,7 +45,9 @@ describe('autoLayout', () => {
     expect(autoLayout(program, sizes, { width: 300, height: 1600 }).direction).toBe('TB');
     const tall = autoLayout(program, sizes, { width: 300, height: 1600 });
     const lr = layeredPositions(program, sizes, 'LR');
-    expect(fitZoom(extent(program, sizes, tall.positions), { width: 300, height: 1600 })).toBeGreaterThan(fitZoom(extent(program, sizes, lr), { width: 300, height: 1600 }));
+    expect(fitZoom(extent(program, sizes, tall.positions), { width: 300, height: 1600 })).toBeGreaterThan(
+      fitZoom(extent(program, sizes, lr), { width: 300, height: 1600 }),
+    );
   });
 
   it('placeStates moves every state in one new program and leaves the rest alone', () => {

@@ -36,7 +36,13 @@ export function layeredPositions(program: Program, sizes: Record<string, Size>, 
   const g = new dagre.graphlib.Graph({ multigraph: true });
   // room between ranks for the labels of the edges crossing them
   const widest = Math.max(0, ...program.transitions.map((t) => estimateLabelWidth(transitionLabel(t))));
-  g.setGraph({ rankdir: direction, nodesep: direction === 'LR' ? 50 : 60, ranksep: direction === 'LR' ? Math.max(90, widest * 0.6) : 90, marginx: 0, marginy: 0 });
+  g.setGraph({
+    rankdir: direction,
+    nodesep: direction === 'LR' ? 50 : 60,
+    ranksep: direction === 'LR' ? Math.max(90, widest * 0.6) : 90,
+    marginx: 0,
+    marginy: 0,
+  });
   g.setDefaultEdgeLabel(() => ({}));
   for (const s of program.states) g.setNode(s.id, { ...sizeOf(s, sizes) });
   const powerOn = program.states.find((s) => s.kind === 'powerOn');

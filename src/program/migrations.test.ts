@@ -10,7 +10,22 @@ const legacy = {
   robot: 'panda',
   states: [
     { id: 'on', name: 'Power On', kind: 'powerOn', x: 0, y: 10, properties: [] },
-    { id: 'wave', name: 'Wave', kind: 'state', x: 200, y: 10, properties: [{ type: 'property', id: 'w', name: 'Wave', behavior: { kind: 'JointLiveliness', joint: 'panda_joint1', frequency: 1 }, goal: { type: 'Scalar', value: 0.3 } }] },
+    {
+      id: 'wave',
+      name: 'Wave',
+      kind: 'state',
+      x: 200,
+      y: 10,
+      properties: [
+        {
+          type: 'property',
+          id: 'w',
+          name: 'Wave',
+          behavior: { kind: 'JointLiveliness', joint: 'panda_joint1', frequency: 1 },
+          goal: { type: 'Scalar', value: 0.3 },
+        },
+      ],
+    },
     { id: 'off', name: 'Power Off', kind: 'powerOff', x: 400, y: 10, properties: [] },
   ],
   transitions: [

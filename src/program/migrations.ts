@@ -14,9 +14,7 @@ export const legacyV0Schema = z.strictObject({
   version: z.literal(0),
   name: z.string(),
   robot: z.string().min(1),
-  states: z.array(
-    z.looseObject({ id: z.string(), name: z.string(), kind: z.string(), x: z.number(), y: z.number(), properties: z.array(z.unknown()) }),
-  ),
+  states: z.array(z.looseObject({ id: z.string(), name: z.string(), kind: z.string(), x: z.number(), y: z.number(), properties: z.array(z.unknown()) })),
   transitions: z.array(
     z
       .strictObject({ id: z.string(), from: z.string(), to: z.string(), event: z.string().optional(), after: z.number().optional() })

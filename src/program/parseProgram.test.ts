@@ -86,11 +86,13 @@ describe('parseProgram (import)', () => {
     const result = parseProgram(text(p));
     expect(result.ok).toBe(false);
     const found = !result.ok ? result.issues.map((i) => `${i.path}: ${i.message}`) : [];
-    expect(found).toEqual(expect.arrayContaining([
-      expect.stringMatching(/^\$\.states\[1\]\.items\[0\]\.goal\.value\[1\]: /),
-      '$.transitions[0].to: no state with id "nowhere"',
-      '$.states: a program needs exactly one Power On state (found 2)',
-    ]));
+    expect(found).toEqual(
+      expect.arrayContaining([
+        expect.stringMatching(/^\$\.states\[1\]\.items\[0\]\.goal\.value\[1\]: /),
+        '$.transitions[0].to: no state with id "nowhere"',
+        '$.states: a program needs exactly one Power On state (found 2)',
+      ]),
+    );
   });
 
   it('never throws and never echoes a large input; reserved ids are refused', () => {

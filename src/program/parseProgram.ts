@@ -16,7 +16,8 @@ function deeperThan(root: unknown, max: number): string | null {
     const { v, depth, path } = stack.pop()!;
     if (v === null || typeof v !== 'object') continue;
     if (depth >= max) return formatPath(path.slice(0, 8));
-    for (const [k, child] of Object.entries(v)) stack.push({ v: child, depth: depth + 1, path: depth < 8 ? [...path, Array.isArray(v) ? Number(k) : k] : path });
+    for (const [k, child] of Object.entries(v))
+      stack.push({ v: child, depth: depth + 1, path: depth < 8 ? [...path, Array.isArray(v) ? Number(k) : k] : path });
   }
   return null;
 }
@@ -30,12 +31,18 @@ function excerpt(v: unknown): string {
 /** Checks an already-parsed JSON value (format, version, migrations, then the schema). */
 export function parseProgramValue(raw: unknown): ParseResult {
   const result = checkValue(raw);
-  return result.ok ? result : { ok: false, issues: result.issues.map((i) => ({ path: i.path.slice(0, 200), message: i.message.length > 300 ? `${i.message.slice(0, 300)}…` : i.message })) };
+  return result.ok
+    ? result
+    : {
+        ok: false,
+        issues: result.issues.map((i) => ({ path: i.path.slice(0, 200), message: i.message.length > 300 ? `${i.message.slice(0, 300)}…` : i.message })),
+      };
 }
 
 function checkValue(raw: unknown): ParseResult {
   const tooDeep = deeperThan(raw, MAX_DEPTH);
-  if (tooDeep !== null) return { ok: false, issues: [{ path: tooDeep, message: `is nested more than ${MAX_DEPTH} levels deep; a program file needs about 8` }] };
+  if (tooDeep !== null)
+    return { ok: false, issues: [{ path: tooDeep, message: `is nested more than ${MAX_DEPTH} levels deep; a program file needs about 8` }] };
   if (typeof raw !== 'object' || raw === null || Array.isArray(raw))
     return { ok: false, issues: [{ path: '$', message: 'a program file holds one JSON object' }] };
   const doc = raw as Record<string, unknown>;

@@ -13,7 +13,11 @@ describe('Euler ↔ quaternion', () => {
   });
 
   it('round-trips angles away from gimbal lock, and normalises input', () => {
-    for (const e of [[10, 20, 30], [-45, 60, 170], [0, -80, -90]] as Vec3[]) {
+    for (const e of [
+      [10, 20, 30],
+      [-45, 60, 170],
+      [0, -80, -90],
+    ] as Vec3[]) {
       const back = quatToEuler(eulerToQuat(e.map((v) => v * DEG) as Vec3)).map((v) => v / DEG);
       back.forEach((v, i) => expect(v).toBeCloseTo(e[i], 9));
     }

@@ -18,9 +18,7 @@ const RESERVED_IDS = new Set(['__proto__', 'constructor', 'prototype', 'toString
 const id = name.max(200, 'must be at most 200 characters').refine((v) => !RESERVED_IDS.has(v), 'is a reserved word; choose another id');
 const vec3 = z.tuple([num, num, num]);
 const size3 = z.tuple([nonNeg, nonNeg, nonNeg]);
-const quat = z
-  .tuple([num, num, num, num])
-  .refine((q) => Math.hypot(...q) > 1e-9, 'a rotation quaternion must not be all zeros');
+const quat = z.tuple([num, num, num, num]).refine((q) => Math.hypot(...q) > 1e-9, 'a rotation quaternion must not be all zeros');
 
 export const goalSchema = z.discriminatedUnion('type', [
   z.strictObject({ type: z.literal('Translation'), value: vec3 }),
@@ -118,7 +116,8 @@ type Path = (string | number)[];
 export type StructureIssue = { path: Path; message: string };
 
 const list = (v: unknown): unknown[] => (Array.isArray(v) ? v : []);
-const field = (v: unknown, key: string): unknown => (v !== null && typeof v === 'object' && Object.hasOwn(v, key) ? (v as Record<string, unknown>)[key] : undefined);
+const field = (v: unknown, key: string): unknown =>
+  v !== null && typeof v === 'object' && Object.hasOwn(v, key) ? (v as Record<string, unknown>)[key] : undefined;
 
 function checkUnique(ids: { id: unknown; path: Path }[], what: string, out: StructureIssue[]) {
   const seen = new Set<string>();
@@ -138,17 +137,30 @@ export function structureIssues(p: unknown): StructureIssue[] {
   const out: StructureIssue[] = [];
   const states = list(field(p, 'states'));
   const transitions = list(field(p, 'transitions'));
-  checkUnique(states.map((s, i) => ({ id: field(s, 'id'), path: ['states', i, 'id'] })), 'state', out);
-  checkUnique(transitions.map((t, i) => ({ id: field(t, 'id'), path: ['transitions', i, 'id'] })), 'transition', out);
+  checkUnique(
+    states.map((s, i) => ({ id: field(s, 'id'), path: ['states', i, 'id'] })),
+    'state',
+    out,
+  );
+  checkUnique(
+    transitions.map((t, i) => ({ id: field(t, 'id'), path: ['transitions', i, 'id'] })),
+    'transition',
+    out,
+  );
   const itemIds: { id: unknown; path: Path }[] = [];
   states.forEach((s, si) =>
     list(field(s, 'items')).forEach((item, ii) => {
       itemIds.push({ id: field(item, 'id'), path: ['states', si, 'items', ii, 'id'] });
-      if (field(item, 'type') === 'group') list(field(item, 'items')).forEach((c, ci) => itemIds.push({ id: field(c, 'id'), path: ['states', si, 'items', ii, 'items', ci, 'id'] }));
+      if (field(item, 'type') === 'group')
+        list(field(item, 'items')).forEach((c, ci) => itemIds.push({ id: field(c, 'id'), path: ['states', si, 'items', ii, 'items', ci, 'id'] }));
     }),
   );
   checkUnique(itemIds, 'property or group', out);
-  checkUnique(list(field(p, 'environment')).map((s, i) => ({ id: field(s, 'name'), path: ['environment', i, 'name'] })), 'shape', out);
+  checkUnique(
+    list(field(p, 'environment')).map((s, i) => ({ id: field(s, 'name'), path: ['environment', i, 'name'] })),
+    'shape',
+    out,
+  );
 
   const powerOns = states.filter((s) => field(s, 'kind') === 'powerOn').length;
   if (powerOns !== 1) out.push({ path: ['states'], message: `a program needs exactly one Power On state (found ${powerOns})` });
@@ -158,7 +170,10 @@ export function structureIssues(p: unknown): StructureIssue[] {
     if ((kind === 'powerOn' || kind === 'powerOff') && items.length > 0)
       out.push({ path: ['states', si, 'items'], message: `${kind === 'powerOn' ? 'Power On' : 'Power Off'} holds no properties` });
     items.forEach((item, ii) => {
-      const props = field(item, 'type') === 'group' ? list(field(item, 'items')).map((c, ci) => ({ prop: c, path: ['states', si, 'items', ii, 'items', ci] })) : [{ prop: item, path: ['states', si, 'items', ii] }];
+      const props =
+        field(item, 'type') === 'group'
+          ? list(field(item, 'items')).map((c, ci) => ({ prop: c, path: ['states', si, 'items', ii, 'items', ci] }))
+          : [{ prop: item, path: ['states', si, 'items', ii] }];
       for (const { prop, path } of props) {
         const behaviorKind = field(field(prop, 'behavior'), 'kind');
         if (typeof behaviorKind !== 'string' || !Object.hasOwn(BEHAVIORS, behaviorKind)) continue;
@@ -167,7 +182,10 @@ export function structureIssues(p: unknown): StructureIssue[] {
         const goalType = field(goal, 'type');
         if (want && goal === undefined) out.push({ path: [...path, 'goal'], message: `${behaviorKind} needs a ${want} goal` });
         if (goal !== undefined && typeof goalType === 'string' && goalType !== want)
-          out.push({ path: [...path, 'goal', 'type'], message: want ? `${behaviorKind} takes a ${want} goal, not ${goalType.slice(0, 40)}` : `${behaviorKind} takes no goal` });
+          out.push({
+            path: [...path, 'goal', 'type'],
+            message: want ? `${behaviorKind} takes a ${want} goal, not ${goalType.slice(0, 40)}` : `${behaviorKind} takes no goal`,
+          });
       }
     });
   });

@@ -73,7 +73,12 @@ export function cloneItems(items: StateItem[]): StateItem[] {
  * transitions between the copied states are copied too. Power On/Off copies become plain states
  * when the program already has one. Returns the new state ids.
  */
-export function pasteStates(program: Program, states: ProgramState[], transitions: Program['transitions'], offset = { x: 40, y: 40 }): { program: Program; ids: string[] } {
+export function pasteStates(
+  program: Program,
+  states: ProgramState[],
+  transitions: Program['transitions'],
+  offset = { x: 40, y: 40 },
+): { program: Program; ids: string[] } {
   let next = program;
   const idMap = new Map<string, string>();
   for (const s of states) {
@@ -81,7 +86,14 @@ export function pasteStates(program: Program, states: ProgramState[], transition
     const id = newId('state');
     idMap.set(s.id, id);
     const name = uniqueName(next, kind === s.kind && kind !== 'state' ? s.name : `${s.name} copy`);
-    const copy: ProgramState = { ...s, id, kind, name, position: { x: s.position.x + offset.x, y: s.position.y + offset.y }, items: kind === 'state' ? cloneItems(s.items) : [] };
+    const copy: ProgramState = {
+      ...s,
+      id,
+      kind,
+      name,
+      position: { x: s.position.x + offset.x, y: s.position.y + offset.y },
+      items: kind === 'state' ? cloneItems(s.items) : [],
+    };
     next = { ...next, states: [...next.states, copy] };
   }
   const copied = transitions

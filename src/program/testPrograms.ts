@@ -13,17 +13,50 @@ export function twoStateProgram(): Program {
     states: [
       { id: 'on', name: 'Power On', kind: 'powerOn', position: { x: 0, y: 0 }, items: [] },
       {
-        id: 'reach', name: 'Reach', kind: 'state', position: { x: 200, y: 0 },
+        id: 'reach',
+        name: 'Reach',
+        kind: 'state',
+        position: { x: 200, y: 0 },
         items: [
-          { type: 'property', id: 'reach-hand', name: 'Hand', behavior: { kind: 'PositionMatch', link: 'panda_hand' }, goal: { type: 'Translation', value: [0.4, 0, 0.5] } },
-          { type: 'group', id: 'reach-group', name: 'Keep level', priority: 'high', items: [
-            { type: 'property', id: 'reach-level', name: 'Level', behavior: { kind: 'OrientationMatch', link: 'panda_hand' }, goal: { type: 'Rotation', value: [0, 0, 0, 2] } },
-          ] },
+          {
+            type: 'property',
+            id: 'reach-hand',
+            name: 'Hand',
+            behavior: { kind: 'PositionMatch', link: 'panda_hand' },
+            goal: { type: 'Translation', value: [0.4, 0, 0.5] },
+          },
+          {
+            type: 'group',
+            id: 'reach-group',
+            name: 'Keep level',
+            priority: 'high',
+            items: [
+              {
+                type: 'property',
+                id: 'reach-level',
+                name: 'Level',
+                behavior: { kind: 'OrientationMatch', link: 'panda_hand' },
+                goal: { type: 'Rotation', value: [0, 0, 0, 2] },
+              },
+            ],
+          },
         ],
       },
       {
-        id: 'rest', name: 'Rest', kind: 'state', position: { x: 400, y: 0 },
-        items: [{ type: 'property', id: 'rest-elbow', name: 'Elbow', behavior: { kind: 'JointMatch', joint: 'panda_joint4' }, goal: { type: 'Scalar', value: -2 }, muted: false }],
+        id: 'rest',
+        name: 'Rest',
+        kind: 'state',
+        position: { x: 400, y: 0 },
+        items: [
+          {
+            type: 'property',
+            id: 'rest-elbow',
+            name: 'Elbow',
+            behavior: { kind: 'JointMatch', joint: 'panda_joint4' },
+            goal: { type: 'Scalar', value: -2 },
+            muted: false,
+          },
+        ],
       },
       { id: 'off', name: 'Power Off', kind: 'powerOff', position: { x: 600, y: 0 }, items: [] },
     ],

@@ -9,7 +9,13 @@ import { sameTransition } from './validate';
 export const DEFAULT_TRIGGER: Trigger = { type: 'timer', seconds: 1 };
 export const DEFAULT_BLEND = 0.5;
 
-export function addTransition(program: Program, from: string, to: string, trigger: Trigger = DEFAULT_TRIGGER, blend = DEFAULT_BLEND): { program: Program; id: string } | Refusal {
+export function addTransition(
+  program: Program,
+  from: string,
+  to: string,
+  trigger: Trigger = DEFAULT_TRIGGER,
+  blend = DEFAULT_BLEND,
+): { program: Program; id: string } | Refusal {
   const a = findState(program, from);
   const b = findState(program, to);
   if (!a || !b) return { refused: 'Both ends of a transition must be states.' };

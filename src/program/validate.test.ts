@@ -27,7 +27,11 @@ describe('validateProgram', () => {
     p.states[2].items[0] = { ...p.states[2].items[0], behavior: { kind: 'JointMatch', joint: 'panda_hand_joint' } } as never;
     const issues = validateProgram(p, panda);
     expect(issues).toEqual([
-      expect.objectContaining({ code: 'unknownLink', target: { kind: 'item', stateId: 'reach', itemId: 'reach-hand' }, message: expect.stringContaining('no link “tool0”') }),
+      expect.objectContaining({
+        code: 'unknownLink',
+        target: { kind: 'item', stateId: 'reach', itemId: 'reach-hand' },
+        message: expect.stringContaining('no link “tool0”'),
+      }),
       expect.objectContaining({ code: 'unknownJoint', target: { kind: 'item', stateId: 'rest', itemId: 'rest-elbow' } }),
     ]);
     expect(validateProgram(p, null)).toEqual([]);

@@ -15,7 +15,18 @@ export type IssueTarget =
 
 export type ProgramIssue = {
   severity: 'error' | 'warning';
-  code: 'invalidValue' | 'unknownLink' | 'unknownJoint' | 'unreachable' | 'deadEnd' | 'emptyState' | 'duplicateTransition' | 'ambiguousEvent' | 'leavesPowerOff' | 'reservedName' | 'obstacleIntersects';
+  code:
+    | 'invalidValue'
+    | 'unknownLink'
+    | 'unknownJoint'
+    | 'unreachable'
+    | 'deadEnd'
+    | 'emptyState'
+    | 'duplicateTransition'
+    | 'ambiguousEvent'
+    | 'leavesPowerOff'
+    | 'reservedName'
+    | 'obstacleIntersects';
   message: string;
   target: IssueTarget;
 };
@@ -57,18 +68,38 @@ function robotIssues(program: Program, robot: RobotInfo, robotName: string): Pro
       for (const p of item.type === 'property' ? [item] : item.items) {
         const params = p.behavior as unknown as Record<string, unknown>;
         if (p.id.startsWith(RESERVED_PREFIX))
-          out.push({ severity: 'error', code: 'reservedName', message: `“${p.name}”: ids starting with ${RESERVED_PREFIX} are reserved`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+          out.push({
+            severity: 'error',
+            code: 'reservedName',
+            message: `“${p.name}”: ids starting with ${RESERVED_PREFIX} are reserved`,
+            target: { kind: 'item', stateId: state.id, itemId: p.id },
+          });
         for (const param of BEHAVIORS[p.behavior.kind].params) {
           const value = params[param.key];
           if (param.type === 'link' && !links.has(String(value)))
-            out.push({ severity: 'error', code: 'unknownLink', message: `“${p.name}” in ${state.name}: ${robotName} has no link “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+            out.push({
+              severity: 'error',
+              code: 'unknownLink',
+              message: `“${p.name}” in ${state.name}: ${robotName} has no link “${String(value)}”`,
+              target: { kind: 'item', stateId: state.id, itemId: p.id },
+            });
           if (param.type === 'joint' && !joints.has(String(value)))
-            out.push({ severity: 'error', code: 'unknownJoint', message: `“${p.name}” in ${state.name}: ${robotName} has no movable joint “${String(value)}”`, target: { kind: 'item', stateId: state.id, itemId: p.id } });
+            out.push({
+              severity: 'error',
+              code: 'unknownJoint',
+              message: `“${p.name}” in ${state.name}: ${robotName} has no movable joint “${String(value)}”`,
+              target: { kind: 'item', stateId: state.id, itemId: p.id },
+            });
         }
       }
   for (const shape of program.environment)
     if (shape.frame !== 'world' && !links.has(shape.frame))
-      out.push({ severity: 'error', code: 'unknownLink', message: `shape “${shape.name}” is attached to “${shape.frame}”, which ${robotName} lacks`, target: { kind: 'shape', name: shape.name } });
+      out.push({
+        severity: 'error',
+        code: 'unknownLink',
+        message: `shape “${shape.name}” is attached to “${shape.frame}”, which ${robotName} lacks`,
+        target: { kind: 'shape', name: shape.name },
+      });
   return out;
 }
 
@@ -97,16 +128,31 @@ function graphIssues(program: Program): ProgramIssue[] {
     const target = { kind: 'state', stateId: s.id } as const;
     // (an unreachable Power Off is also the "program never ends" warning)
     if (powerOn && !seen.has(s.id)) out.push({ severity: 'warning', code: 'unreachable', message: `${s.name} cannot be reached from Power On`, target });
-    if (s.kind === 'powerOff' && outgoing.length > 0) out.push({ severity: 'error', code: 'leavesPowerOff', message: `Power Off is final: remove the transitions leaving it`, target });
-    if (s.kind !== 'powerOff' && outgoing.length === 0) out.push({ severity: 'warning', code: 'deadEnd', message: `${s.name} has no way out (no outgoing transition)`, target });
+    if (s.kind === 'powerOff' && outgoing.length > 0)
+      out.push({ severity: 'error', code: 'leavesPowerOff', message: `Power Off is final: remove the transitions leaving it`, target });
+    if (s.kind !== 'powerOff' && outgoing.length === 0)
+      out.push({ severity: 'warning', code: 'deadEnd', message: `${s.name} has no way out (no outgoing transition)`, target });
     if (s.kind === 'state' && s.items.length === 0) out.push({ severity: 'warning', code: 'emptyState', message: `${s.name} has no properties`, target });
   }
   program.transitions.forEach((t, i) => {
     const earlier = program.transitions.slice(0, i);
     if (earlier.some((u) => sameTransition(u, t)))
-      out.push({ severity: 'error', code: 'duplicateTransition', message: `duplicate transition ${nameOf(program, t.from)} → ${nameOf(program, t.to)} (${triggerText(t)})`, target: { kind: 'transition', transitionId: t.id } });
-    else if (t.trigger.type === 'event' && earlier.some((u) => u.from === t.from && u.trigger.type === 'event' && u.trigger.label === (t.trigger as { label: string }).label))
-      out.push({ severity: 'warning', code: 'ambiguousEvent', message: `${nameOf(program, t.from)} has two transitions on ${triggerText(t)}; the first one wins`, target: { kind: 'transition', transitionId: t.id } });
+      out.push({
+        severity: 'error',
+        code: 'duplicateTransition',
+        message: `duplicate transition ${nameOf(program, t.from)} → ${nameOf(program, t.to)} (${triggerText(t)})`,
+        target: { kind: 'transition', transitionId: t.id },
+      });
+    else if (
+      t.trigger.type === 'event' &&
+      earlier.some((u) => u.from === t.from && u.trigger.type === 'event' && u.trigger.label === (t.trigger as { label: string }).label)
+    )
+      out.push({
+        severity: 'warning',
+        code: 'ambiguousEvent',
+        message: `${nameOf(program, t.from)} has two transitions on ${triggerText(t)}; the first one wins`,
+        target: { kind: 'transition', transitionId: t.id },
+      });
   });
   return out;
 }
@@ -116,7 +162,9 @@ const nameOf = (program: Program, id: string) => program.states.find((s) => s.id
 /** Same endpoints and the same trigger: the editor refuses these. */
 export function sameTransition(a: Pick<Transition, 'from' | 'to' | 'trigger'>, b: Pick<Transition, 'from' | 'to' | 'trigger'>): boolean {
   if (a.from !== b.from || a.to !== b.to || a.trigger.type !== b.trigger.type) return false;
-  return a.trigger.type === 'event' ? a.trigger.label === (b.trigger as { label: string }).label : a.trigger.seconds === (b.trigger as { seconds: number }).seconds;
+  return a.trigger.type === 'event'
+    ? a.trigger.label === (b.trigger as { label: string }).label
+    : a.trigger.seconds === (b.trigger as { seconds: number }).seconds;
 }
 
 /**

@@ -3,7 +3,14 @@ import type { GroupItem, PropertyItem } from './types';
 import { formatWeight, inferWeights, inferredWeightsIgnoringOverrides } from './weights';
 
 const p = (id: string, extra: Partial<PropertyItem> = {}): PropertyItem => ({ type: 'property', id, name: id, behavior: { kind: 'JointLimits' }, ...extra });
-const g = (id: string, priority: GroupItem['priority'], items: PropertyItem[], muted = false): GroupItem => ({ type: 'group', id, name: id, priority, items, muted });
+const g = (id: string, priority: GroupItem['priority'], items: PropertyItem[], muted = false): GroupItem => ({
+  type: 'group',
+  id,
+  name: id,
+  priority,
+  items,
+  muted,
+});
 
 describe('inferWeights', () => {
   it('gives the item at position i of N 50·e^(−i/N)', () => {

@@ -113,8 +113,16 @@ export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Prom
       }),
     ]);
     return {
-      source, name: preset.name, presetId: preset.id, urdf, info, endEffector: preset.endEffector, resolveMesh: withConverted(presetResolver(preset), converted),
-      visuals: preset.visuals ?? 'meshes', linkShapes: stored.shapes, notices: stored.warnings,
+      source,
+      name: preset.name,
+      presetId: preset.id,
+      urdf,
+      info,
+      endEffector: preset.endEffector,
+      resolveMesh: withConverted(presetResolver(preset), converted),
+      visuals: preset.visuals ?? 'meshes',
+      linkShapes: stored.shapes,
+      notices: stored.warnings,
     };
   }
   const repaired = stripUndeclaredPrefixedAttributes(source.urdf);
@@ -126,7 +134,15 @@ export async function loadRobot(source: ProgramRobot, deps: RobotLoadDeps): Prom
   const { linkCollisionShapes } = await import('./collision/linkShapes');
   const { shapes, warnings } = await linkCollisionShapes(urdf, { loadMesh: (uri) => deps.fetchBytes(resolveMesh(uri)) });
   return {
-    source: { urdf, name: source.name }, name: source.name || info.name, presetId: null, urdf, info, endEffector: deepestLink(info), resolveMesh,
-    visuals: 'meshes', linkShapes: shapes, notices: [...notices, ...warnings],
+    source: { urdf, name: source.name },
+    name: source.name || info.name,
+    presetId: null,
+    urdf,
+    info,
+    endEffector: deepestLink(info),
+    resolveMesh,
+    visuals: 'meshes',
+    linkShapes: shapes,
+    notices: [...notices, ...warnings],
   };
 }

@@ -18,7 +18,9 @@ export function relativeTo(basePath: string, path: string): string {
 
 /** A resolver for a served URDF: known `package://` prefixes map to folders, the rest is relative. */
 export function servedResolver(urdfPath: string, prefixes: Record<string, string>): MeshResolver {
-  const keys = Object.keys(prefixes).filter(Boolean).sort((a, b) => b.length - a.length);
+  const keys = Object.keys(prefixes)
+    .filter(Boolean)
+    .sort((a, b) => b.length - a.length);
   return (uri) => {
     const key = keys.find((k) => uri.startsWith(k));
     if (key) return prefixes[key] + uri.slice(key.length);
@@ -28,7 +30,10 @@ export function servedResolver(urdfPath: string, prefixes: Record<string, string
 }
 
 function segments(path: string): string[] {
-  return path.replace(/^[a-z]+:\/\//i, '').split(/[\\/]+/).filter((s) => s && s !== '.');
+  return path
+    .replace(/^[a-z]+:\/\//i, '')
+    .split(/[\\/]+/)
+    .filter((s) => s && s !== '.');
 }
 
 /**

@@ -16,7 +16,10 @@ describe('opening a robot the user brings', () => {
   });
 
   it('prefers the shallowest URDF and lists the others', () => {
-    const picked = pickUrdf([{ path: 'x/deep/b.urdf', bytes: enc(urdf) }, { path: 'x/a.urdf', bytes: enc(urdf) }]);
+    const picked = pickUrdf([
+      { path: 'x/deep/b.urdf', bytes: enc(urdf) },
+      { path: 'x/a.urdf', bytes: enc(urdf) },
+    ]);
     expect(picked.urdf.path).toBe('x/a.urdf');
     expect(picked.others).toEqual(['x/deep/b.urdf']);
   });

@@ -22,9 +22,20 @@ export function unzipEntries(bytes: Uint8Array, zipName = 'the zip file'): Entry
 
 /** Picks the URDF among the entries: the shallowest `.urdf`, in name order. */
 export function pickUrdf(entries: Entry[]): { urdf: Entry; others: string[] } {
-  const urdfs = entries.filter((e) => /\.urdf$/i.test(e.path)).sort((a, b) => a.path.split('/').length - b.path.split('/').length || a.path.localeCompare(b.path));
+  const urdfs = entries
+    .filter((e) => /\.urdf$/i.test(e.path))
+    .sort((a, b) => a.path.split('/').length - b.path.split('/').length || a.path.localeCompare(b.path));
   if (urdfs.length === 0) {
-    throw new UrdfTextError(`no .urdf file among the ${entries.length} file${entries.length === 1 ? '' : 's'} given${entries.length ? ` (${entries.slice(0, 3).map((e) => e.path).join(', ')}${entries.length > 3 ? ', …' : ''})` : ''}`);
+    throw new UrdfTextError(
+      `no .urdf file among the ${entries.length} file${entries.length === 1 ? '' : 's'} given${
+        entries.length
+          ? ` (${entries
+              .slice(0, 3)
+              .map((e) => e.path)
+              .join(', ')}${entries.length > 3 ? ', …' : ''})`
+          : ''
+      }`,
+    );
   }
   return { urdf: urdfs[0], others: urdfs.slice(1).map((u) => u.path) };
 }
@@ -42,6 +53,9 @@ export async function openRobotFiles(picked: File[], makeUrl: (bytes: Uint8Array
   const text = decodeUrdfBytes(urdf.bytes, urdf.path);
   const files = new Map<string, string>();
   for (const e of entries) if (e !== urdf) files.set(e.path, makeUrl(e.bytes, e.path));
-  const name = urdf.path.split('/').pop()!.replace(/\.urdf$/i, '');
+  const name = urdf.path
+    .split('/')
+    .pop()!
+    .replace(/\.urdf$/i, '');
   return { name, urdf: text, urdfPath: urdf.path, files, otherUrdfs: others };
 }

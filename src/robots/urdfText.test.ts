@@ -22,7 +22,8 @@ describe('URDF text helpers', () => {
   it('finds bad nesting and cycles itself', () => {
     expect(findUnbalancedTag('<a>\n<b>\n</a>')?.position.line).toBe(3);
     expect(findUnbalancedTag('<a>\n<b/>')?.detail).toBe('<a> is never closed');
-    const cyc = '<joint name="p" type="fixed"><parent link="x"/><child link="y"/></joint><joint name="q" type="fixed"><parent link="y"/><child link="x"/></joint>';
+    const cyc =
+      '<joint name="p" type="fixed"><parent link="x"/><child link="y"/></joint><joint name="q" type="fixed"><parent link="y"/><child link="x"/></joint>';
     expect(findJointCycle(cyc)?.detail).toMatch(/closes the loop/);
   });
 

@@ -14,7 +14,7 @@ export class UrdfTextError extends Error {
 
 /** Offset of the first byte that breaks UTF-8, or -1 when all of `bytes` is valid UTF-8. */
 export function firstInvalidUtf8(bytes: Uint8Array): number {
-  for (let i = 0; i < bytes.length; ) {
+  for (let i = 0; i < bytes.length;) {
     const b = bytes[i];
     const extra = b < 0x80 ? 0 : b >= 0xc2 && b < 0xe0 ? 1 : b >= 0xe0 && b < 0xf0 ? 2 : b >= 0xf0 && b < 0xf5 ? 3 : -1;
     if (extra < 0 || i + extra >= bytes.length + (extra ? 0 : 1)) return i;
@@ -89,7 +89,11 @@ export function locateUrdfError(text: string, message: string): TextPosition | n
 
 /** Writes absurdly long numbers (e.g. 1e300 printed in full) in exponent form. */
 export function shortenNumbers(message: string): string {
-  return message.replace(/-?\d{16,}(\.\d+)?/g, (n) => Number(n).toExponential(3).replace(/\.?0+e/, 'e'));
+  return message.replace(/-?\d{16,}(\.\d+)?/g, (n) =>
+    Number(n)
+      .toExponential(3)
+      .replace(/\.?0+e/, 'e'),
+  );
 }
 
 /**
@@ -103,7 +107,8 @@ export function withLine(text: string, raw: string): { message: string; position
   let finding: Finding | null = null;
   if (/nest|mismatch|unclosed|unexpected end|end of (file|stream)|closing tag/i.test(message)) finding = findUnbalancedTag(text);
   else if (/cycle/i.test(message)) finding = findJointCycle(text);
-  else if (/no links|empty/i.test(message) && /<robot\b/.test(text)) finding = { position: positionOf(text, text.search(/<robot\b/)), detail: 'add a <link> inside <robot>' };
+  else if (/no links|empty/i.test(message) && /<robot\b/.test(text))
+    finding = { position: positionOf(text, text.search(/<robot\b/)), detail: 'add a <link> inside <robot>' };
   if (finding) return { message: `line ${finding.position.line}: ${message} (${finding.detail})`, position: finding.position };
   const position = locateUrdfError(text, message);
   return { message: position ? `line ${position.line}: ${message}` : message, position };

@@ -13,7 +13,12 @@ export function CollisionModel({ robot }: { robot: URDFRobot }) {
   useEffect(() => {
     if (!urdf) return;
     const material = new THREE.MeshStandardMaterial({
-      color: 0x38bdf8, emissive: 0x0c4a6e, transparent: true, opacity: 0.38, depthWrite: false, roughness: 0.8,
+      color: 0x38bdf8,
+      emissive: 0x0c4a6e,
+      transparent: true,
+      opacity: 0.38,
+      depthWrite: false,
+      roughness: 0.8,
     });
     const edges = new THREE.LineBasicMaterial({ color: 0x7dd3fc, transparent: true, opacity: 0.55 });
     const added: THREE.Object3D[] = [];

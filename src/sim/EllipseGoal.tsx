@@ -16,7 +16,7 @@ export function EllipseGoal({ propertyId, goal }: { propertyId: string; goal: El
     if (!solid) return;
     solid.position.set(...goal.translation);
     solid.quaternion.set(...goal.rotation);
-    solid.scale.set(...goal.size.map((v) => Math.max(v, 1e-3)) as Vec3);
+    solid.scale.set(...(goal.size.map((v) => Math.max(v, 1e-3)) as Vec3));
   }, [solid, goal]);
   const write = () => {
     if (!solid) return;

@@ -52,7 +52,11 @@ function EnvironmentObject({ shape, selected }: { shape: ShapeSpec; selected: bo
     const frame = liveStore.getState().lastState?.frames.find((f) => f.link === shape.frame);
     if (!frame) return;
     local.current.compose(new THREE.Vector3(...shape.pose.translation), new THREE.Quaternion(...shape.pose.rotation), new THREE.Vector3(1, 1, 1));
-    const world = new THREE.Matrix4().compose(new THREE.Vector3(...frame.world.translation), new THREE.Quaternion(...frame.world.rotation), new THREE.Vector3(1, 1, 1));
+    const world = new THREE.Matrix4().compose(
+      new THREE.Vector3(...frame.world.translation),
+      new THREE.Quaternion(...frame.world.rotation),
+      new THREE.Vector3(1, 1, 1),
+    );
     world.multiply(local.current).decompose(mesh.position, mesh.quaternion, mesh.scale);
   });
 
@@ -76,7 +80,14 @@ function EnvironmentObject({ shape, selected }: { shape: ShapeSpec; selected: bo
 
   return (
     <>
-      <mesh ref={setMesh} name={`environment:${shape.name}`} geometry={geometry} material={selected ? selectedMaterial : material} onClick={onClick} userData={{ environment: shape.name }} />
+      <mesh
+        ref={setMesh}
+        name={`environment:${shape.name}`}
+        geometry={geometry}
+        material={selected ? selectedMaterial : material}
+        onClick={onClick}
+        userData={{ environment: shape.name }}
+      />
       {selected && mesh && !attached && (
         <TransformControls object={mesh} mode={mode} size={0.7} onObjectChange={onChange} onMouseDown={beginGesture} onMouseUp={onRelease} />
       )}

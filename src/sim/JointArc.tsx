@@ -61,7 +61,13 @@ export function JointArc({ propertyId, joint, axis, value, delta }: Props) {
 }
 
 /** Places the arc at the joint in its zero-angle frame every frame (child link pose × rotation(axis, −q)), the tick at q. */
-function useFollowJoint(frame: RefObject<THREE.Group | null>, tick: RefObject<THREE.Mesh | null>, joint: JointInfo, axis: Props['axis'], toAxis: THREE.Quaternion) {
+function useFollowJoint(
+  frame: RefObject<THREE.Group | null>,
+  tick: RefObject<THREE.Mesh | null>,
+  joint: JointInfo,
+  axis: Props['axis'],
+  toAxis: THREE.Quaternion,
+) {
   useFrame(() => {
     const world = linkWorld(joint.child);
     const live = liveStore.getState();
@@ -69,7 +75,10 @@ function useFollowJoint(frame: RefObject<THREE.Group | null>, tick: RefObject<TH
     if (!frame.current || !world) return;
     frame.current.position.set(...world.translation);
     const undo = new THREE.Quaternion().setFromAxisAngle(new THREE.Vector3(...axis), -q);
-    frame.current.quaternion.set(...world.rotation).multiply(undo).multiply(toAxis);
+    frame.current.quaternion
+      .set(...world.rotation)
+      .multiply(undo)
+      .multiply(toAxis);
     tick.current?.position.set(Math.cos(q) * RADIUS, Math.sin(q) * RADIUS, 0);
   });
 }

@@ -17,8 +17,14 @@ export function PointGoal({ propertyId, value }: { propertyId: string; value: Ve
         <meshStandardMaterial color="#f59e0b" emissive="#b45309" />
       </mesh>
       {marker && (
-        <TransformControls onMouseDown={beginGesture} onMouseUp={commitGesture} object={marker} mode="translate" size={0.75}
-          onObjectChange={() => setGoal(propertyId, { type: 'Translation', value: marker.position.toArray() as Vec3 })} />
+        <TransformControls
+          onMouseDown={beginGesture}
+          onMouseUp={commitGesture}
+          object={marker}
+          mode="translate"
+          size={0.75}
+          onObjectChange={() => setGoal(propertyId, { type: 'Translation', value: marker.position.toArray() as Vec3 })}
+        />
       )}
     </>
   );

@@ -30,7 +30,10 @@ export function ProximityLines() {
   }, []);
   useFrame(() => {
     const proximity = liveStore.getState().lastState?.proximity ?? [];
-    const near = proximity.filter((p) => p.distance < SHOWN_WITHIN).sort((a, b) => a.distance - b.distance).slice(0, MAX_LINES);
+    const near = proximity
+      .filter((p) => p.distance < SHOWN_WITHIN)
+      .sort((a, b) => a.distance - b.distance)
+      .slice(0, MAX_LINES);
     const pos = lines.geometry.getAttribute('position') as THREE.BufferAttribute;
     const col = lines.geometry.getAttribute('color') as THREE.BufferAttribute;
     near.forEach((p, i) => {

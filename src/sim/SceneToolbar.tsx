@@ -10,7 +10,11 @@ import { useSceneStore, type GizmoMode } from './sceneStore';
 import '../playback/ui/playback.css';
 import './scene.css';
 
-const MODES: [GizmoMode, string][] = [['translate', 'Move'], ['rotate', 'Rotate'], ['scale', 'Resize']];
+const MODES: [GizmoMode, string][] = [
+  ['translate', 'Move'],
+  ['rotate', 'Rotate'],
+  ['scale', 'Resize'],
+];
 
 export function SceneToolbar() {
   const { showProximity, setShowProximity, selectedShape, selectShape, gizmoMode, setGizmoMode } = useSceneStore();
@@ -36,24 +40,36 @@ export function SceneToolbar() {
         <select aria-label="Add object" value="" onChange={(e) => e.target.value && add(e.target.value as EnvironmentKind)}>
           <option value="">+ Add object…</option>
           {ENVIRONMENT_KINDS.map((k) => (
-            <option key={k} value={k}>{k}</option>
+            <option key={k} value={k}>
+              {k}
+            </option>
           ))}
         </select>
       </div>
-      {(selectedShape || boundingSelected) && <div className="row">
-        <span role="radiogroup" aria-label="Gizmo mode" className="modes" title="What the gizmo of an object or a bounding region does">
-          {MODES.map(([mode, label]) => (
-            <button key={mode} type="button" role="radio" aria-checked={gizmoMode === mode} onClick={() => setGizmoMode(mode)}>{label}</button>
-          ))}
-        </span>
-        {selectedShape && (
-          <>
-            <span className="selected-shape" data-testid="selected-shape">{selectedShape}</span>
-            <button type="button" onClick={remove} aria-label={`Delete ${selectedShape}`}>Delete</button>
-            <button type="button" onClick={() => selectShape(null)} aria-label="Deselect object">✕</button>
-          </>
-        )}
-      </div>}
+      {(selectedShape || boundingSelected) && (
+        <div className="row">
+          <span role="radiogroup" aria-label="Gizmo mode" className="modes" title="What the gizmo of an object or a bounding region does">
+            {MODES.map(([mode, label]) => (
+              <button key={mode} type="button" role="radio" aria-checked={gizmoMode === mode} onClick={() => setGizmoMode(mode)}>
+                {label}
+              </button>
+            ))}
+          </span>
+          {selectedShape && (
+            <>
+              <span className="selected-shape" data-testid="selected-shape">
+                {selectedShape}
+              </span>
+              <button type="button" onClick={remove} aria-label={`Delete ${selectedShape}`}>
+                Delete
+              </button>
+              <button type="button" onClick={() => selectShape(null)} aria-label="Deselect object">
+                ✕
+              </button>
+            </>
+          )}
+        </div>
+      )}
     </div>
   );
 }

@@ -33,12 +33,7 @@ function addPrimitiveVisuals(robot: URDFRobot, shapes: ShapeSpec[]) {
  * Parses `urdf` and starts loading its meshes. `resolveUri` maps each mesh URI to a URL;
  * `onMeshes` is called as meshes load or fail, ending with `done: true`.
  */
-export function buildRobot(
-  urdf: string,
-  resolveUri: (uri: string) => string,
-  onMeshes: (r: MeshReport) => void,
-  options: BuildOptions = {},
-): BuiltRobot {
+export function buildRobot(urdf: string, resolveUri: (uri: string) => string, onMeshes: (r: MeshReport) => void, options: BuildOptions = {}): BuiltRobot {
   const report: MeshReport = { total: 0, loaded: 0, failed: [], done: false };
   const publish = () => {
     report.done = report.loaded + report.failed.length === report.total;
@@ -52,14 +47,20 @@ export function buildRobot(
     if (primitives) return done(new THREE.Object3D()); // meshes not installed: fitted shapes below
     report.total += 1;
     const resolved = resolveUri(url);
-    loadMeshCached(resolved, mgr, material, (mesh, err) => {
-      if (err) {
-        report.failed.push(`${resolved.replace(/^missing:/, '')}: ${err.message}`);
-        console.warn(`mesh failed: ${resolved}: ${err.message}`);
-      } else report.loaded += 1;
-      done(mesh);
-      publish();
-    }, /^(blob|data):/i.test(resolved) ? meshExtension(url) : undefined); // object URLs show no extension: the URDF's says
+    loadMeshCached(
+      resolved,
+      mgr,
+      material,
+      (mesh, err) => {
+        if (err) {
+          report.failed.push(`${resolved.replace(/^missing:/, '')}: ${err.message}`);
+          console.warn(`mesh failed: ${resolved}: ${err.message}`);
+        } else report.loaded += 1;
+        done(mesh);
+        publish();
+      },
+      /^(blob|data):/i.test(resolved) ? meshExtension(url) : undefined,
+    ); // object URLs show no extension: the URDF's says
   };
   const robot = loader.parse(urdf);
   if (primitives) addPrimitiveVisuals(robot, primitives);

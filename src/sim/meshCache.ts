@@ -35,7 +35,13 @@ function cached(url: string, manager: THREE.LoadingManager, extension?: string):
 setMeshPrefetcher((urls) => urls.filter(cacheable).forEach((url) => void cached(url, new THREE.LoadingManager())));
 
 /** `loadMesh`, through the session cache for the presets' converted meshes. */
-export function loadMeshCached(url: string, manager: THREE.LoadingManager, material: THREE.Material | null, done: (mesh: THREE.Object3D, err?: Error) => void, extension?: string) {
+export function loadMeshCached(
+  url: string,
+  manager: THREE.LoadingManager,
+  material: THREE.Material | null,
+  done: (mesh: THREE.Object3D, err?: Error) => void,
+  extension?: string,
+) {
   if (!cacheable(url)) return loadMesh(url, manager, material, done, extension);
   void cached(url, manager, extension).then(({ scene, err }) => {
     if (err) {

@@ -14,10 +14,7 @@ type Done = (mesh: THREE.Object3D, err?: Error) => void;
 
 /** A wireframe box standing in for a mesh that failed to load. */
 export function placeholderMesh(): THREE.Object3D {
-  const mesh = new THREE.Mesh(
-    new THREE.BoxGeometry(0.05, 0.05, 0.05),
-    new THREE.MeshBasicMaterial({ color: 0xff4d6d, wireframe: true }),
-  );
+  const mesh = new THREE.Mesh(new THREE.BoxGeometry(0.05, 0.05, 0.05), new THREE.MeshBasicMaterial({ color: 0xff4d6d, wireframe: true }));
   mesh.name = 'mesh-placeholder';
   return mesh;
 }
@@ -86,11 +83,16 @@ export function loadMesh(url: string, manager: THREE.LoadingManager, material: T
     case 'gltf':
       // Meshopt-compressed files (the presets' meshes converted at set-up time) carry their three.js
       // materials in extras; other files draw with their own glTF materials.
-      new GLTFLoader(manager).setMeshoptDecoder(MeshoptDecoder).load(url, (gltf) => {
-        cleanLoadedScene(gltf.scene);
-        restoreDescribedMaterials(gltf.scene, material);
-        done(gltf.scene);
-      }, undefined, fail);
+      new GLTFLoader(manager).setMeshoptDecoder(MeshoptDecoder).load(
+        url,
+        (gltf) => {
+          cleanLoadedScene(gltf.scene);
+          restoreDescribedMaterials(gltf.scene, material);
+          done(gltf.scene);
+        },
+        undefined,
+        fail,
+      );
       return;
     default:
       fail(new Error(url.startsWith('missing:') ? `no such file among the loaded files` : `no loader for .${ext ?? '?'} files`));

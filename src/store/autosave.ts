@@ -11,7 +11,9 @@ export function restoreAutosave(storage: KeyValueStorage): boolean {
   const { save, issues } = readAutosave(storage);
   if (save) useProgramStore.getState().restore(save.program, save.docName);
   if (issues.length > 0)
-    useUiStore.getState().notify(`The autosaved program could not be read (${issues[0].path}: ${issues[0].message}); it is kept aside and a new program was started.`, 'error');
+    useUiStore
+      .getState()
+      .notify(`The autosaved program could not be read (${issues[0].path}: ${issues[0].message}); it is kept aside and a new program was started.`, 'error');
   return save !== null || issues.length > 0;
 }
 

@@ -2,9 +2,22 @@ import { beforeEach, describe, expect, it } from 'vitest';
 import type { SessionStatus } from '../worker/protocol';
 import { usePlaybackStore } from './playbackStore';
 
-const status = (patch: Partial<SessionStatus>): SessionStatus => ({ mode: 'playing', previewStateId: null, speed: 1, rate: 60, playback: null, log: [], ...patch });
+const status = (patch: Partial<SessionStatus>): SessionStatus => ({
+  mode: 'playing',
+  previewStateId: null,
+  speed: 1,
+  rate: 60,
+  playback: null,
+  log: [],
+  ...patch,
+});
 const playback = (activeStateId: string, timers: { transitionId: string; firesAt: number }[] = []) => ({
-  time: 1, activeStateId, enteredAt: 0.5, ended: false, blend: null, timers,
+  time: 1,
+  activeStateId,
+  enteredAt: 0.5,
+  ended: false,
+  blend: null,
+  timers,
 });
 
 describe('playback store', () => {

@@ -47,7 +47,11 @@ describe('program actions', () => {
   it('move several dragged states in one step, leaving out a position a state refuses', () => {
     moveStatesTo({ reach: { x: 250.4, y: 10 }, rest: { x: Number.NaN, y: 0 }, off: { x: 700, y: 20 } });
     const at = (id: string) => program().states.find((s) => s.id === id)!.position;
-    expect([at('reach'), at('rest'), at('off')]).toEqual([{ x: 250, y: 10 }, { x: 400, y: 0 }, { x: 700, y: 20 }]);
+    expect([at('reach'), at('rest'), at('off')]).toEqual([
+      { x: 250, y: 10 },
+      { x: 400, y: 0 },
+      { x: 700, y: 20 },
+    ]);
     expect(store().past).toHaveLength(1);
   });
 

@@ -105,7 +105,7 @@ export function resizeObstacle(name: string, factor: Vec3): void {
 
 export function addStateAt(kind: StateKind, position: { x: number; y: number }): string | null {
   const r = addState(program(), kind, position);
-  if (isRefusal(r)) return apply(r), null;
+  if (isRefusal(r)) return (apply(r), null);
   apply(r.program);
   select({ kind: 'state', stateId: r.id });
   return r.id;
@@ -113,7 +113,7 @@ export function addStateAt(kind: StateKind, position: { x: number; y: number }):
 
 export function addBehaviorAt(kind: ObjectiveKindName, place: Place): string | null {
   const r = addProperty(program(), kind, place, robotNames());
-  if (isRefusal(r)) return apply(r), null;
+  if (isRefusal(r)) return (apply(r), null);
   apply(r.program);
   select({ kind: 'item', stateId: place.stateId, itemId: r.id });
   return r.id;
@@ -163,7 +163,7 @@ export function nudgeSelectedItem(itemId: string, delta: -1 | 1): void {
 
 export function connect(from: string, to: string): string | null {
   const r = addTransition(program(), from, to);
-  if (isRefusal(r)) return apply(r), null;
+  if (isRefusal(r)) return (apply(r), null);
   apply(r.program);
   select({ kind: 'transition', transitionId: r.id });
   return r.id;

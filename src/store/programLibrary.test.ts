@@ -1,6 +1,15 @@
 import { describe, expect, it } from 'vitest';
 import { newProgram } from '../program/newProgram';
-import { AUTOSAVE_KEY, BROKEN_AUTOSAVE_KEY, deleteFromLibrary, listLibrary, readAutosave, saveToLibrary, writeAutosave, type KeyValueStorage } from './programLibrary';
+import {
+  AUTOSAVE_KEY,
+  BROKEN_AUTOSAVE_KEY,
+  deleteFromLibrary,
+  listLibrary,
+  readAutosave,
+  saveToLibrary,
+  writeAutosave,
+  type KeyValueStorage,
+} from './programLibrary';
 
 /** A real key-value store with localStorage's contract (Node has no localStorage). */
 class MemoryStorage implements KeyValueStorage {

@@ -72,11 +72,21 @@ export const useRobotStore = create<RobotStoreState>()((set) => ({
   setLoading: (loading) => set({ loading }),
   setLoaded: (r) =>
     set({
-      presetId: r.presetId ?? '', source: r.source, name: r.name, urdf: r.urdf, info: r.info, endEffector: r.endEffector, resolveMesh: r.resolveMesh,
-      visuals: r.visuals, linkShapes: r.linkShapes, notices: r.notices, loading: false, error: null, errorPosition: null,
+      presetId: r.presetId ?? '',
+      source: r.source,
+      name: r.name,
+      urdf: r.urdf,
+      info: r.info,
+      endEffector: r.endEffector,
+      resolveMesh: r.resolveMesh,
+      visuals: r.visuals,
+      linkShapes: r.linkShapes,
+      notices: r.notices,
+      loading: false,
+      error: null,
+      errorPosition: null,
       meshes: NO_MESHES,
     }),
   setUserFiles: (userFiles) => set({ userFiles }),
   setShowCollision: (showCollision) => set({ showCollision }),
 }));
-

@@ -2,10 +2,7 @@
 import { create } from 'zustand';
 
 export type Selection =
-  | null
-  | { kind: 'state'; stateId: string }
-  | { kind: 'item'; stateId: string; itemId: string }
-  | { kind: 'transition'; transitionId: string };
+  null | { kind: 'state'; stateId: string } | { kind: 'item'; stateId: string; itemId: string } | { kind: 'transition'; transitionId: string };
 
 type SelectionStore = {
   selection: Selection;

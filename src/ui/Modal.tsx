@@ -13,7 +13,9 @@ export function Modal({ title, onClose, children, wide }: Props) {
       <div ref={ref} className={`modal${wide ? ' wide' : ''}`} role="dialog" tabIndex={-1} aria-modal="true" aria-labelledby={id} onKeyDown={onKeyDown}>
         <header className="modal-header">
           <h2 id={id}>{title}</h2>
-          <button type="button" className="modal-close icon-button" aria-label="Close" onClick={onClose}>✕</button>
+          <button type="button" className="modal-close icon-button" aria-label="Close" onClick={onClose}>
+            ✕
+          </button>
         </header>
         <div className="modal-body">{children}</div>
       </div>

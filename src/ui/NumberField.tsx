@@ -21,7 +21,8 @@ export function checkNumber(text: string, rule: NumberRule = {}): { value: numbe
   if (text.trim() === '') return { error: 'enter a number' };
   const value = Number(text);
   if (!Number.isFinite(value)) return { error: 'not a number' };
-  if (rule.min !== undefined && (rule.minExclusive ? value <= rule.min : value < rule.min)) return { error: rule.minExclusive ? `must be more than ${rule.min}` : `must be at least ${rule.min}` };
+  if (rule.min !== undefined && (rule.minExclusive ? value <= rule.min : value < rule.min))
+    return { error: rule.minExclusive ? `must be more than ${rule.min}` : `must be at least ${rule.min}` };
   if (rule.max !== undefined && value > rule.max) return { error: `must be at most ${rule.max}` };
   return { value };
 }
@@ -63,10 +64,29 @@ export function NumberField({ label, shortLabel, value, unit, scale = 1, step = 
     <label className={`field number-field${error ? ' invalid' : ''}`} htmlFor={id}>
       <span className="field-label">{shortLabel ?? label}</span>
       <span className="field-input">
-        <input id={id} type="number" aria-label={shortLabel ? label : undefined} inputMode="decimal" step={step} value={text} title={error ? text : fullNumber(value * scale, unit)} aria-invalid={error ? true : undefined} aria-describedby={error ? `${id}-error` : undefined} onChange={(e) => change(e.target.value)} />
-        {unit && <span className="unit" aria-hidden="true">{unit}</span>}
+        <input
+          id={id}
+          type="number"
+          aria-label={shortLabel ? label : undefined}
+          inputMode="decimal"
+          step={step}
+          value={text}
+          title={error ? text : fullNumber(value * scale, unit)}
+          aria-invalid={error ? true : undefined}
+          aria-describedby={error ? `${id}-error` : undefined}
+          onChange={(e) => change(e.target.value)}
+        />
+        {unit && (
+          <span className="unit" aria-hidden="true">
+            {unit}
+          </span>
+        )}
       </span>
-      {error && <span id={`${id}-error`} className="field-error" role="alert">{label}: {error}</span>}
+      {error && (
+        <span id={`${id}-error`} className="field-error" role="alert">
+          {label}: {error}
+        </span>
+      )}
     </label>
   );
 }

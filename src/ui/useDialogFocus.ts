@@ -3,7 +3,8 @@
 // Escape closes. Returns the dialog element's onKeyDown.
 import { useEffect, useEffectEvent, type KeyboardEvent, type RefObject } from 'react';
 
-const FOCUSABLE = 'button:not(:disabled), input:not(:disabled):not([hidden]), select:not(:disabled), textarea:not(:disabled), a[href], [tabindex]:not([tabindex="-1"])';
+const FOCUSABLE =
+  'button:not(:disabled), input:not(:disabled):not([hidden]), select:not(:disabled), textarea:not(:disabled), a[href], [tabindex]:not([tabindex="-1"])';
 
 export function useDialogFocus(ref: RefObject<HTMLElement | null>, onClose: () => void, initial = ['input, select, button:not(.modal-close)']) {
   // a dialog with nothing to fill in (Help) takes the focus on its first control, at worst itself

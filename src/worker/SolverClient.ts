@@ -4,15 +4,7 @@
 // error, respawning it (and reloading the program) on the next request.
 import type { CompiledProgram } from '../program/types';
 import { LatestOnly } from './latestOnly';
-import {
-  SolverRequestError,
-  type FromSolver,
-  type LoopFrame,
-  type PlaybackCommand,
-  type SessionStatus,
-  type SolverErrorData,
-  type ToSolver,
-} from './protocol';
+import { SolverRequestError, type FromSolver, type LoopFrame, type PlaybackCommand, type SessionStatus, type SolverErrorData, type ToSolver } from './protocol';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
 import type { FireResult } from '../playback/runtime';
 import { takeSolverWorker } from './workerPool';
@@ -21,7 +13,6 @@ type Pending = { resolve: (m: FromSolver) => void; reject: (e: SolverRequestErro
 type DistributiveOmit<T, K extends keyof T> = T extends unknown ? Omit<T, K> : never;
 export type ProgramLoaded = { robot: RobotInfo; objectiveNames: string[]; status: SessionStatus };
 export type Controlled = { status: SessionStatus; fired?: FireResult };
-
 
 export class SolverClient {
   private worker: Worker | null = null;

@@ -22,7 +22,11 @@ export class FixedRateLoop {
   private done = 0;
   private hz: number;
 
-  constructor(private readonly tick: Tick, hz: number, private readonly clock: LoopClock = realClock) {
+  constructor(
+    private readonly tick: Tick,
+    hz: number,
+    private readonly clock: LoopClock = realClock,
+  ) {
     this.hz = FixedRateLoop.checkRate(hz);
   }
 

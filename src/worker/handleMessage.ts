@@ -45,5 +45,9 @@ export function createHandler(api: WasmApi, clock?: LoopClock, options: SessionH
     }
   };
 
-  return { handle, dispose: host.dispose, ready: (): FromSolver => ({ type: 'ready', protocolVersion: SOLVER_PROTOCOL_VERSION, solverVersion: api.version() }) };
+  return {
+    handle,
+    dispose: host.dispose,
+    ready: (): FromSolver => ({ type: 'ready', protocolVersion: SOLVER_PROTOCOL_VERSION, solverVersion: api.version() }),
+  };
 }

@@ -67,12 +67,18 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
 
   function command(s: PlaybackSession, c: PlaybackCommand) {
     switch (c.type) {
-      case 'preview': return s.preview(c.stateId);
-      case 'play': return s.play();
-      case 'pause': return s.pause();
-      case 'stop': return s.stop();
-      case 'speed': return s.setSpeed(c.speed);
-      case 'rate': return loop.setRate(c.hz);
+      case 'preview':
+        return s.preview(c.stateId);
+      case 'play':
+        return s.play();
+      case 'pause':
+        return s.pause();
+      case 'stop':
+        return s.stop();
+      case 'speed':
+        return s.setSpeed(c.speed);
+      case 'rate':
+        return loop.setRate(c.hz);
       case 'proximity':
         s.proximity = c.on;
         return;
@@ -80,7 +86,8 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
         if (s.mode === 'preview') s.play(); // Step from a stop starts a run at Power On, paused
         s.pause();
         return tick(1 / loop.rate, 0, true);
-      case 'fire': return s.fire(c.label, undefined, c.source);
+      case 'fire':
+        return s.fire(c.label, undefined, c.source);
     }
   }
 

@@ -29,7 +29,15 @@ export class StandInRobot {
   /** Starts the server and resolves once it serves (its `{"ready": port}` line). */
   async start(): Promise<this> {
     const o = this.options;
-    const args = [join(root, 'scripts/robot/stand_in_robot.py'), '--urdf', join(root, o.urdf ?? 'robots/pepper/pepper.urdf'), '--port', String(o.port), '--record', this.record];
+    const args = [
+      join(root, 'scripts/robot/stand_in_robot.py'),
+      '--urdf',
+      join(root, o.urdf ?? 'robots/pepper/pepper.urdf'),
+      '--port',
+      String(o.port),
+      '--record',
+      this.record,
+    ];
     if (o.script) args.push('--script', o.script);
     if (o.lag) args.push('--lag', String(o.lag));
     const child = spawn(python, args, { stdio: ['pipe', 'pipe', 'pipe'] });
@@ -62,7 +70,10 @@ export class StandInRobot {
   /** Every command received so far (since the robot was created, across restarts). */
   commands(): ReceivedCommand[] {
     if (!existsSync(this.record)) return [];
-    return readFileSync(this.record, 'utf8').split('\n').filter(Boolean).map((l) => JSON.parse(l) as ReceivedCommand);
+    return readFileSync(this.record, 'utf8')
+      .split('\n')
+      .filter(Boolean)
+      .map((l) => JSON.parse(l) as ReceivedCommand);
   }
 
   /** Commands that arrived after `wallMs` (Date.now() of the action). */

@@ -10,7 +10,10 @@ export function bigProgram(root, states = 200, perState = 10) {
   const on = cobot.states.find((s) => s.kind === 'powerOn');
   const off = cobot.states.find((s) => s.kind === 'powerOff');
   const middle = Array.from({ length: states - 2 }, (_, n) => ({
-    id: `bench-state-${n}`, name: `State ${n + 1}`, kind: 'state', position: { x: 260 * (n % 20), y: 160 * Math.floor(n / 20) + 200 },
+    id: `bench-state-${n}`,
+    name: `State ${n + 1}`,
+    kind: 'state',
+    position: { x: 260 * (n % 20), y: 160 * Math.floor(n / 20) + 200 },
     items: Array.from({ length: perState }, (_, k) => ({ ...props[(n + k) % props.length], id: `bench-${n}-${k}`, name: `Property ${k + 1}` })),
   }));
   const chain = [on, ...middle, off];

@@ -8,7 +8,9 @@ export function installProbe() {
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) w.__bench.longTasks.push({ start: e.startTime, ms: e.duration });
     }).observe({ type: 'longtask', buffered: true });
-  } catch { /* no long-task timing in this browser */ }
+  } catch {
+    /* no long-task timing in this browser */
+  }
   const tick = (t) => {
     w.__bench.rafs.push(t);
     requestAnimationFrame(tick);
@@ -16,19 +18,20 @@ export function installProbe() {
   requestAnimationFrame(tick);
   const frames = () => w.__brio?.live.getState().frame ?? -1;
   /** Resolves with performance.now() when robot `id` is drawn with a frame solved after `since`. */
-  w.__benchRobotDrawn = (id) => new Promise((resolve) => {
-    let seen = null; // the solver frame counter when the meshes settled
-    const poll = () => {
-      const o = document.querySelector('[data-testid="robot-overlay"]');
-      const d = o?.dataset;
-      const settled = d && d.robot === id && d.loading === 'false' && d.meshesDone === 'true';
-      if (!settled) seen = null;
-      else if (seen === null) seen = frames();
-      else if (frames() > seen) return resolve(performance.now());
-      requestAnimationFrame(poll);
-    };
-    poll();
-  });
+  w.__benchRobotDrawn = (id) =>
+    new Promise((resolve) => {
+      let seen = null; // the solver frame counter when the meshes settled
+      const poll = () => {
+        const o = document.querySelector('[data-testid="robot-overlay"]');
+        const d = o?.dataset;
+        const settled = d && d.robot === id && d.loading === 'false' && d.meshesDone === 'true';
+        if (!settled) seen = null;
+        else if (seen === null) seen = frames();
+        else if (frames() > seen) return resolve(performance.now());
+        requestAnimationFrame(poll);
+      };
+      poll();
+    });
   w.__benchFirstDrawn = w.__benchRobotDrawn('panda');
 }
 

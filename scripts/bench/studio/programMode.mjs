@@ -18,17 +18,18 @@ export async function compileMs(root, program, runs = 7) {
 }
 
 /** Clicks the button labelled `label` inside the page; ms of the click itself and until the next paint. */
-const clickCost = (page, label) => page.evaluate(async (name) => {
-  const el = document.querySelector(`button[aria-label="${name}"]`);
-  const t0 = performance.now();
-  el.click();
-  const t1 = performance.now();
-  await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-  const t2 = performance.now();
-  await new Promise((r) => setTimeout(r, 1000));
-  const long = window.__bench.longTasks.filter((l) => l.start >= t0 - 1 && l.start <= t2 + 1000);
-  return { sync_ms: Number((t1 - t0).toFixed(1)), to_paint_ms: Number((t2 - t0).toFixed(1)), long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)) };
-}, label);
+const clickCost = (page, label) =>
+  page.evaluate(async (name) => {
+    const el = document.querySelector(`button[aria-label="${name}"]`);
+    const t0 = performance.now();
+    el.click();
+    const t1 = performance.now();
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    const t2 = performance.now();
+    await new Promise((r) => setTimeout(r, 1000));
+    const long = window.__bench.longTasks.filter((l) => l.start >= t0 - 1 && l.start <= t2 + 1000);
+    return { sync_ms: Number((t1 - t0).toFixed(1)), to_paint_ms: Number((t2 - t0).toFixed(1)), long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)) };
+  }, label);
 
 export function programFixture(root) {
   return bigProgram(root);
@@ -36,10 +37,13 @@ export function programFixture(root) {
 
 /** One fresh page with the large program autosaved. */
 export async function runProgramMode(page, url, program) {
-  await page.addInitScript((text) => {
-    if (!sessionStorage.getItem('bench-seeded')) localStorage.setItem('brio.autosave', text);
-    sessionStorage.setItem('bench-seeded', '1');
-  }, JSON.stringify({ program, docName: null }));
+  await page.addInitScript(
+    (text) => {
+      if (!sessionStorage.getItem('bench-seeded')) localStorage.setItem('brio.autosave', text);
+      sessionStorage.setItem('bench-seeded', '1');
+    },
+    JSON.stringify({ program, docName: null }),
+  );
   await page.goto(url);
   const load_ms = Math.round(await page.evaluate(() => window.__benchFirstDrawn));
   const idle = await observe(page, 3);

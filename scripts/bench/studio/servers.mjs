@@ -39,13 +39,16 @@ export function baseBuild(root, ref) {
 /** Starts `vite preview` of a build on `port`; resolves with { url, stop } once it answers. */
 export async function preview(build, port) {
   const child = spawn('node', ['node_modules/vite/bin/vite.js', 'preview', '--host', '127.0.0.1', '--port', String(port), '--strictPort', '--bypass-lock'], {
-    cwd: build.root, stdio: ['ignore', 'ignore', 'inherit'],
+    cwd: build.root,
+    stdio: ['ignore', 'ignore', 'inherit'],
   });
   const url = `http://127.0.0.1:${port}`;
   for (let i = 0; i < 100; i++) {
     try {
       if ((await fetch(url)).ok) return { url, stop: () => child.kill() };
-    } catch { /* not up yet */ }
+    } catch {
+      /* not up yet */
+    }
     await new Promise((r) => setTimeout(r, 200));
   }
   child.kill();

@@ -11,8 +11,8 @@
 /// Every inexact libm function of doubles (the exact ones, sqrt, fma, floor, …, agree anyway).
 /// Keep in step with `src/math.rs`.
 const WRAPPED: [&str; 21] = [
-    "sin", "cos", "tan", "sincos", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "exp2", "expm1", "log", "log2", "log10",
-    "log1p", "pow", "cbrt", "hypot",
+    "sin", "cos", "tan", "sincos", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "exp2", "expm1", "log", "log2", "log10", "log1p", "pow",
+    "cbrt", "hypot",
 ];
 
 fn main() {

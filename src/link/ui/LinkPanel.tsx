@@ -39,19 +39,41 @@ export function LinkPanel() {
     <section className="link-panel" aria-label="Robot link">
       <form className="link-row" onSubmit={submit}>
         <label htmlFor={`${id}-url`}>Server</label>
-        <input id={`${id}-url`} value={url} onChange={(e) => setUrl(e.target.value)} disabled={open} spellCheck={false}
-          aria-invalid={!!badUrl} aria-describedby={`${id}-status`} />
-        <button type="submit" disabled={!open && !!badUrl}>{open ? 'Disconnect' : 'Connect'}</button>
-        <button type="button" className="link-arm" onClick={armLink} disabled={!connected || armed} aria-describedby={`${id}-message`}
-          title={speed !== 1 ? 'a robot is only commanded at speed ×1' : 'Check the joint names, then publish every solved frame while playing'}>
+        <input
+          id={`${id}-url`}
+          value={url}
+          onChange={(e) => setUrl(e.target.value)}
+          disabled={open}
+          spellCheck={false}
+          aria-invalid={!!badUrl}
+          aria-describedby={`${id}-status`}
+        />
+        <button type="submit" disabled={!open && !!badUrl}>
+          {open ? 'Disconnect' : 'Connect'}
+        </button>
+        <button
+          type="button"
+          className="link-arm"
+          onClick={armLink}
+          disabled={!connected || armed}
+          aria-describedby={`${id}-message`}
+          title={speed !== 1 ? 'a robot is only commanded at speed ×1' : 'Check the joint names, then publish every solved frame while playing'}
+        >
           {armed ? 'Armed' : 'Arm'}
         </button>
       </form>
       <p id={`${id}-status`} className="link-status" role="status" data-phase={status.phase}>
         <span className="link-dot" aria-hidden="true" /> {!open && badUrl ? badUrl : describeLinkStatus(status)}
-        {connected && <> · <strong data-armed={armed}>{describePublishing(armed, perSecond, status.canPublish)}</strong></>}
+        {connected && (
+          <>
+            {' '}
+            · <strong data-armed={armed}>{describePublishing(armed, perSecond, status.canPublish)}</strong>
+          </>
+        )}
       </p>
-      <p id={`${id}-message`} className="link-message" role="alert">{message}</p>
+      <p id={`${id}-message`} className="link-message" role="alert">
+        {message}
+      </p>
       {connected && lastEvent && (
         <p className="muted" data-testid="link-last-event">
           Last robot event: “{lastEvent.label.slice(0, 60)}”{lastEvent.playbackTime !== null && ` at ${lastEvent.playbackTime.toFixed(2)} s`}
@@ -61,7 +83,13 @@ export function LinkPanel() {
       {connected && status.topics.length > 0 && (
         <details className="link-topics">
           <summary>Server topics ({status.topics.length})</summary>
-          <ul>{status.topics.map((t) => <li key={t.topic}><code>{t.topic}</code> {t.schemaName} ({t.encoding})</li>)}</ul>
+          <ul>
+            {status.topics.map((t) => (
+              <li key={t.topic}>
+                <code>{t.topic}</code> {t.schemaName} ({t.encoding})
+              </li>
+            ))}
+          </ul>
         </details>
       )}
     </section>
@@ -86,7 +114,9 @@ function TopicFields({ disabled }: { disabled: boolean }) {
   };
   return (
     <details className="link-settings">
-      <summary>Topics and rate <span className="muted">(saved in this browser)</span></summary>
+      <summary>
+        Topics and rate <span className="muted">(saved in this browser)</span>
+      </summary>
       <fieldset className="link-row" disabled={disabled}>
         <legend className="visually-hidden">Topics and rate</legend>
         {TOPIC_FIELDS.map(([key, label]) => {
@@ -99,9 +129,17 @@ function TopicFields({ disabled }: { disabled: boolean }) {
           );
         })}
         <label htmlFor={`${id}-rate`}>Rate</label>
-        <select id={`${id}-rate`} value={settings.rateHz ?? 'every'} onChange={(e) => updateLinkSettings({ rateHz: e.target.value === 'every' ? null : Number(e.target.value) })}>
+        <select
+          id={`${id}-rate`}
+          value={settings.rateHz ?? 'every'}
+          onChange={(e) => updateLinkSettings({ rateHz: e.target.value === 'every' ? null : Number(e.target.value) })}
+        >
           <option value="every">every solved frame (60 Hz)</option>
-          {LINK_RATES.map((r) => <option key={r} value={r}>{r} Hz</option>)}
+          {LINK_RATES.map((r) => (
+            <option key={r} value={r}>
+              {r} Hz
+            </option>
+          ))}
         </select>
       </fieldset>
     </details>

@@ -19,8 +19,14 @@ export function LinkStopButton() {
   }, [armed]);
   if (phase === 'idle') return null;
   return (
-    <button type="button" className="link-stop" data-armed={armed} onClick={stopLink} aria-keyshortcuts="Escape"
-      title={armed ? 'Stop publishing to the robot now (Escape)' : 'Nothing is being published to the robot'}>
+    <button
+      type="button"
+      className="link-stop"
+      data-armed={armed}
+      onClick={stopLink}
+      aria-keyshortcuts="Escape"
+      title={armed ? 'Stop publishing to the robot now (Escape)' : 'Nothing is being published to the robot'}
+    >
       <span aria-hidden="true">■</span> Stop robot
     </button>
   );

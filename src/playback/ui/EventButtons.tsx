@@ -33,13 +33,17 @@ export function EventButtons() {
   const name = (id: string) => states.find((s) => s.id === id)?.name ?? id;
   return (
     <div className="event-buttons" role="group" aria-label="Simulated events">
-      <span className="active-state">in <strong data-testid="active-state">{activeStateId ? name(activeStateId) : '—'}</strong></span>
+      <span className="active-state">
+        in <strong data-testid="active-state">{activeStateId ? name(activeStateId) : '—'}</strong>
+      </span>
       {events.map((label, i) => (
         <button type="button" key={label} onClick={() => send({ type: 'fire', label })} title={`Fire "${label}" (key ${i + 1})`}>
           <kbd>{i + 1}</kbd> {label}
         </button>
       ))}
-      {timers.map((t) => <Countdown key={t.id} transitionId={t.id} to={name(t.to)} />)}
+      {timers.map((t) => (
+        <Countdown key={t.id} transitionId={t.id} to={name(t.to)} />
+      ))}
       {events.length === 0 && timers.length === 0 && <span className="muted">no way out of this state</span>}
     </div>
   );
@@ -48,5 +52,9 @@ export function EventButtons() {
 function Countdown({ transitionId, to }: { transitionId: string; to: string }) {
   const remaining = useTimerRemaining(transitionId);
   if (remaining === null) return null;
-  return <span className="countdown" data-transition={transitionId}>→ {to} in {remaining.toFixed(1)} s</span>;
+  return (
+    <span className="countdown" data-transition={transitionId}>
+      → {to} in {remaining.toFixed(1)} s
+    </span>
+  );
 }

@@ -29,21 +29,45 @@ export function PlaybackControls() {
   return (
     <div className="playback-controls" role="toolbar" aria-label="Playback controls" data-mode={mode}>
       {mode === 'playing' ? (
-        <button type="button" onClick={() => send({ type: 'pause' })} aria-label="Pause" title="Pause (Space)"><PauseIcon /></button>
+        <button type="button" onClick={() => send({ type: 'pause' })} aria-label="Pause" title="Pause (Space)">
+          <PauseIcon />
+        </button>
       ) : (
-        <button type="button" onClick={() => send({ type: 'play' })} disabled={!ready} aria-label={mode === 'paused' ? 'Resume' : 'Play'} title="Play from Power On (Space)"><PlayIcon /></button>
+        <button
+          type="button"
+          onClick={() => send({ type: 'play' })}
+          disabled={!ready}
+          aria-label={mode === 'paused' ? 'Resume' : 'Play'}
+          title="Play from Power On (Space)"
+        >
+          <PlayIcon />
+        </button>
       )}
-      <button type="button" onClick={() => send({ type: 'stop' })} disabled={!running && mode !== 'ended'} aria-label="Stop" title="Stop and go back to previewing the selection"><StopIcon /></button>
-      <button type="button" onClick={() => send({ type: 'step' })} disabled={!ready || mode === 'playing'} aria-label="Step" title="One solver step"><StepIcon /></button>
+      <button
+        type="button"
+        onClick={() => send({ type: 'stop' })}
+        disabled={!running && mode !== 'ended'}
+        aria-label="Stop"
+        title="Stop and go back to previewing the selection"
+      >
+        <StopIcon />
+      </button>
+      <button type="button" onClick={() => send({ type: 'step' })} disabled={!ready || mode === 'playing'} aria-label="Step" title="One solver step">
+        <StepIcon />
+      </button>
       <label className="speed">
         <span>speed</span>
         <select aria-label="Playback speed" value={speed} onChange={(e) => send({ type: 'speed', speed: Number(e.target.value) })}>
           {SPEEDS.map((s) => (
-            <option key={s} value={s}>{s}×</option>
+            <option key={s} value={s}>
+              {s}×
+            </option>
           ))}
         </select>
       </label>
-      <span className="playback-mode" data-testid="playback-mode">{MODE_TEXT[mode]}</span>
+      <span className="playback-mode" data-testid="playback-mode">
+        {MODE_TEXT[mode]}
+      </span>
     </div>
   );
 }

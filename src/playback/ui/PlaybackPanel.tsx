@@ -26,7 +26,8 @@ export function PlaybackPanel() {
         <div role="tablist" aria-label="Playback views">
           {TABS.map(([id, label]) => (
             <button key={id} type="button" role="tab" id={`tab-${id}`} aria-selected={tab === id} aria-controls={`view-${id}`} onClick={() => setTab(id)}>
-              {label}{id === 'log' && entries ? ` (${entries})` : ''}
+              {label}
+              {id === 'log' && entries ? ` (${entries})` : ''}
             </button>
           ))}
         </div>

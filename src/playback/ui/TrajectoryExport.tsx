@@ -18,8 +18,12 @@ export function TrajectoryExport() {
   return (
     <div className="trajectory-export" role="group" aria-label="Trajectory export">
       <span className="muted">{frames ? `${frames} frames recorded` : 'no run recorded yet'}</span>
-      <button type="button" disabled={!frames} onClick={() => save('csv')}>Export CSV</button>
-      <button type="button" disabled={!frames} onClick={() => save('json')}>Export JSON</button>
+      <button type="button" disabled={!frames} onClick={() => save('csv')}>
+        Export CSV
+      </button>
+      <button type="button" disabled={!frames} onClick={() => save('json')}>
+        Export JSON
+      </button>
     </div>
   );
 }

@@ -15,7 +15,12 @@ function thickness(vs: THREE.Vector3[]): number {
   const n = ab.clone().cross(c.clone().sub(a));
   if (n.lengthSq() === 0) return 0;
   n.normalize();
-  return Math.abs(far((v) => Math.abs(v.clone().sub(a).dot(n))).clone().sub(a).dot(n));
+  return Math.abs(
+    far((v) => Math.abs(v.clone().sub(a).dot(n)))
+      .clone()
+      .sub(a)
+      .dot(n),
+  );
 }
 
 /**

@@ -33,7 +33,13 @@ export async function linkCollisionShapes(urdf: string, { loadMesh, fitted = fal
       if (c.geometry.type !== 'mesh') continue;
       const { filename, scale } = c.geometry;
       const key = `${filename}|${scale.join(',')}`;
-      if (!hulls.has(key)) hulls.set(key, loadMesh(filename).then((bytes) => meshPoints(bytes, filename)).then((p) => convexHullVertices(p, scale)));
+      if (!hulls.has(key))
+        hulls.set(
+          key,
+          loadMesh(filename)
+            .then((bytes) => meshPoints(bytes, filename))
+            .then((p) => convexHullVertices(p, scale)),
+        );
       try {
         const points = await hulls.get(key)!;
         shapes.push({ name: `${link.name}:collision${i}`, frame: link.name, pose: c.origin, type: 'ConvexHull', points });

@@ -38,10 +38,12 @@ function positionsOf(root: THREE.Object3D): Float32Array {
 /** Runs `fn` without three's informational loader chatter (version and up-axis notes). */
 function quietly<T>(fn: () => T): T {
   const { warn, log, debug } = console;
-  const filter = (out: typeof console.warn) => (...args: unknown[]) => {
-    if (typeof args[0] === 'string' && args[0].startsWith('THREE.ColladaLoader: ') && !/error|fail/i.test(args[0])) return;
-    out(...args);
-  };
+  const filter =
+    (out: typeof console.warn) =>
+    (...args: unknown[]) => {
+      if (typeof args[0] === 'string' && args[0].startsWith('THREE.ColladaLoader: ') && !/error|fail/i.test(args[0])) return;
+      out(...args);
+    };
   console.warn = filter(warn);
   console.log = filter(log);
   console.debug = filter(debug);

@@ -3,7 +3,14 @@ import type { ShapeSpec } from '../../solver/types';
 import { solverLinkShapes } from './solverShapes';
 
 const pose = (x: number) => ({ translation: [x, 0, 0] as [number, number, number], rotation: [0, 0, 0, 1] as [number, number, number, number] });
-const capsule = (name: string, frame: string, x: number, length = 0.08, radius = 0.02): ShapeSpec => ({ name, frame, pose: pose(x), type: 'Capsule', radius, length });
+const capsule = (name: string, frame: string, x: number, length = 0.08, radius = 0.02): ShapeSpec => ({
+  name,
+  frame,
+  pose: pose(x),
+  type: 'Capsule',
+  radius,
+  length,
+});
 
 describe('solverLinkShapes', () => {
   it('drops finger-sized fitted shapes and keeps body-sized ones', () => {
@@ -22,7 +29,18 @@ describe('solverLinkShapes', () => {
   });
 
   it('passes convex hulls through untouched', () => {
-    const hull: ShapeSpec = { name: 'link1:collision0', frame: 'link1', pose: pose(0), type: 'ConvexHull', points: [[0, 0, 0], [0.01, 0, 0], [0, 0.01, 0], [0, 0, 0.01]] };
+    const hull: ShapeSpec = {
+      name: 'link1:collision0',
+      frame: 'link1',
+      pose: pose(0),
+      type: 'ConvexHull',
+      points: [
+        [0, 0, 0],
+        [0.01, 0, 0],
+        [0, 0.01, 0],
+        [0, 0, 0.01],
+      ],
+    };
     expect(solverLinkShapes([hull])).toEqual([hull]);
   });
 });

@@ -29,9 +29,7 @@ function extent(s: ShapeSpec): number {
 /** A sphere around capsules of one link (their centres averaged; radius reaching every capsule's ends). */
 function enclosingSphere(capsules: Extract<ShapeSpec, { type: 'Capsule' }>[], name: string): ShapeSpec {
   const centre = [0, 1, 2].map((k) => capsules.reduce((s, c) => s + c.pose.translation[k], 0) / capsules.length) as Vec3;
-  const radius = Math.max(
-    ...capsules.map((c) => Math.hypot(...c.pose.translation.map((v, k) => v - centre[k])) + c.length / 2 + c.radius),
-  );
+  const radius = Math.max(...capsules.map((c) => Math.hypot(...c.pose.translation.map((v, k) => v - centre[k])) + c.length / 2 + c.radius));
   return { name, frame: capsules[0].frame, pose: { translation: centre, rotation: [0, 0, 0, 1] }, type: 'Sphere', radius };
 }
 

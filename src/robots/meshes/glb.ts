@@ -14,7 +14,8 @@ export async function partsToGlb(parts: MeshPart[]): Promise<Uint8Array> {
   const root = doc.createNode('root');
   scene.addChild(root);
   const materials = new Map<string, Material>();
-  const accessor = (type: 'VEC2' | 'VEC3' | 'SCALAR', array: Float32Array | Uint32Array | Uint16Array) => doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
+  const accessor = (type: 'VEC2' | 'VEC3' | 'SCALAR', array: Float32Array | Uint32Array | Uint16Array) =>
+    doc.createAccessor().setType(type).setArray(array).setBuffer(buffer);
   for (const p of parts) {
     const key = JSON.stringify(p.material);
     let material = materials.get(key);
@@ -24,7 +25,10 @@ export async function partsToGlb(parts: MeshPart[]): Promise<Uint8Array> {
       materials.set(key, material);
     }
     const vertices = p.positions.length / 3;
-    const prim = doc.createPrimitive().setMaterial(material).setMode(p.mode === 'lines' ? Primitive.Mode.LINES : Primitive.Mode.TRIANGLES)
+    const prim = doc
+      .createPrimitive()
+      .setMaterial(material)
+      .setMode(p.mode === 'lines' ? Primitive.Mode.LINES : Primitive.Mode.TRIANGLES)
       .setAttribute('POSITION', accessor('VEC3', p.positions))
       .setIndices(accessor('SCALAR', vertices < 65536 ? Uint16Array.from(p.indices) : p.indices));
     if (p.normals) prim.setAttribute('NORMAL', accessor('VEC3', p.normals));

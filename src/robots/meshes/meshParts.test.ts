@@ -82,7 +82,14 @@ describe('textured materials', () => {
     const map = Object.assign(new THREE.Texture(), { userData: { url: '/robots/x/visual/colour.png' }, colorSpace: THREE.SRGBColorSpace });
     map.repeat.set(2, 1);
     const desc = describeMaterial(new THREE.MeshPhongMaterial({ map, name: 'cable' }));
-    expect(desc && 'maps' in desc && desc.maps?.map).toEqual({ url: '/robots/x/visual/colour.png', colorSpace: 'srgb', repeat: [2, 1], offset: [0, 0], wrapS: THREE.ClampToEdgeWrapping, wrapT: THREE.ClampToEdgeWrapping });
+    expect(desc && 'maps' in desc && desc.maps?.map).toEqual({
+      url: '/robots/x/visual/colour.png',
+      colorSpace: 'srgb',
+      repeat: [2, 1],
+      offset: [0, 0],
+      wrapS: THREE.ClampToEdgeWrapping,
+      wrapT: THREE.ClampToEdgeWrapping,
+    });
     const [part] = meshParts(scene(new THREE.MeshPhongMaterial({ map })), { ownMaterials: true });
     expect(part.uvs?.length).toBe((part.positions.length / 3) * 2);
     expect(meshParts(scene(), { ownMaterials: true })[0].uvs).toBeNull();
@@ -103,7 +110,12 @@ describe('mesh prefetch', () => {
 
 describe('converted manifest', () => {
   it('maps listed originals to their converted files and leaves the rest', () => {
-    const manifest = readConvertedManifest({ format: 'brio.converted-meshes', generator: 4, files: { '/robots/x/a.dae': '/robots/x/converted/a.dae.glb' }, skipped: {} });
+    const manifest = readConvertedManifest({
+      format: 'brio.converted-meshes',
+      generator: 4,
+      files: { '/robots/x/a.dae': '/robots/x/converted/a.dae.glb' },
+      skipped: {},
+    });
     const resolve = withConverted((uri) => uri.replace('package://x/', '/robots/x/'), manifest);
     expect(resolve('package://x/a.dae')).toBe('/robots/x/converted/a.dae.glb');
     expect(resolve('package://x/b.obj')).toBe('/robots/x/b.obj');

@@ -18,9 +18,21 @@ export type TextureDescription = { url: string; colorSpace: string; repeat: [num
 export type MaterialDescription =
   | { urdf: true }
   | {
-      type: MaterialType; name: string; color: Rgb; emissive?: Rgb; specular?: Rgb; shininess?: number;
-      roughness?: number; metalness?: number; opacity: number; transparent: boolean; side: THREE.Side; flatShading: boolean; vertexColors: boolean;
-      maps?: Partial<Record<MapSlot, TextureDescription>>; bumpScale?: number;
+      type: MaterialType;
+      name: string;
+      color: Rgb;
+      emissive?: Rgb;
+      specular?: Rgb;
+      shininess?: number;
+      roughness?: number;
+      metalness?: number;
+      opacity: number;
+      transparent: boolean;
+      side: THREE.Side;
+      flatShading: boolean;
+      vertexColors: boolean;
+      maps?: Partial<Record<MapSlot, TextureDescription>>;
+      bumpScale?: number;
     };
 
 export type MeshPart = {
@@ -57,8 +69,14 @@ export function describeMaterial(m: THREE.Material): MaterialDescription | null 
     maps[slot] = d;
   }
   return {
-    type, name: m.name, color: rgb(any.color!), opacity: m.opacity, transparent: m.transparent, side: m.side,
-    flatShading: Boolean(any.flatShading), vertexColors: m.vertexColors,
+    type,
+    name: m.name,
+    color: rgb(any.color!),
+    opacity: m.opacity,
+    transparent: m.transparent,
+    side: m.side,
+    flatShading: Boolean(any.flatShading),
+    vertexColors: m.vertexColors,
     ...(any.emissive ? { emissive: rgb(any.emissive) } : {}),
     ...(type === 'MeshPhongMaterial' ? { specular: rgb(any.specular!), shininess: any.shininess } : {}),
     ...(type === 'MeshStandardMaterial' ? { roughness: any.roughness, metalness: any.metalness } : {}),
@@ -115,7 +133,16 @@ function part(name: string, mode: MeshPart['mode'], geometry: THREE.BufferGeomet
   if (flip && mode === 'triangles') for (let i = 0; i < index.length; i += 3) [index[i + 1], index[i + 2]] = [index[i + 2], index[i + 1]];
   const attr = (n: string) => (merged.getAttribute(n) ? Float32Array.from(merged.getAttribute(n).array) : null);
   const own = 'urdf' in material ? null : material;
-  return { name, positions: attr('position')!, normals: attr('normal'), colors: own?.vertexColors ? attr('color') : null, uvs: own?.maps ? attr('uv') : null, indices: index, material, mode };
+  return {
+    name,
+    positions: attr('position')!,
+    normals: attr('normal'),
+    colors: own?.vertexColors ? attr('color') : null,
+    uvs: own?.maps ? attr('uv') : null,
+    indices: index,
+    material,
+    mode,
+  };
 }
 
 /**

@@ -68,7 +68,9 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
         <header>
           <h2 id="robot-dialog-title">Robot</h2>
           <span className="spacer" />
-          <button type="button" className="secondary" onClick={onClose}>Close</button>
+          <button type="button" className="secondary" onClick={onClose}>
+            Close
+          </button>
         </header>
         <div className="robot-dialog-body">
           <div className="robot-dialog-side">
@@ -79,12 +81,28 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
             <div>
               <p className="robot-section-title">Your own robot</p>
               <div className="robot-actions">
-                <button type="button" onClick={() => fileInput.current?.click()}>Open URDF or zip…</button>
-                <button type="button" onClick={() => folderInput.current?.click()}>Open folder…</button>
+                <button type="button" onClick={() => fileInput.current?.click()}>
+                  Open URDF or zip…
+                </button>
+                <button type="button" onClick={() => folderInput.current?.click()}>
+                  Open folder…
+                </button>
               </div>
-              <input ref={fileInput} type="file" accept=".urdf,.xml,.zip" multiple hidden aria-label="URDF or zip file" onChange={(e) => void openFiles(e.target.files)} />
+              <input
+                ref={fileInput}
+                type="file"
+                accept=".urdf,.xml,.zip"
+                multiple
+                hidden
+                aria-label="URDF or zip file"
+                onChange={(e) => void openFiles(e.target.files)}
+              />
               <input ref={folderInput} type="file" hidden aria-label="Robot folder" onChange={(e) => void openFiles(e.target.files)} />
-              {openError && <div className="root-bounds-error" role="alert">{openError}</div>}
+              {openError && (
+                <div className="root-bounds-error" role="alert">
+                  {openError}
+                </div>
+              )}
             </div>
             <RootBoundsEditor bounds={program.rootBounds} onChange={setRootBounds} />
           </div>
@@ -104,7 +122,9 @@ export function RobotDialog({ onClose }: { onClose: () => void }) {
                 }}
               />
               <span className="spacer" />
-              <button type="button" className="primary" disabled={verdict.state !== 'valid'} onClick={useText}>Use this URDF</button>
+              <button type="button" className="primary" disabled={verdict.state !== 'valid'} onClick={useText}>
+                Use this URDF
+              </button>
             </div>
           </div>
         </div>

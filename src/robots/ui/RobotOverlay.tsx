@@ -18,13 +18,19 @@ export function RobotOverlay() {
       <button type="button" className="collision-toggle" aria-pressed={showCollision} onClick={() => setShowCollision(!showCollision)}>
         Collision view
       </button>
-      <div className="robot-overlay" data-testid="robot-overlay" data-robot={presetId || 'custom'}
-        data-loading={loading} data-meshes-total={meshes.total} data-meshes-failed={meshes.failed.length} data-meshes-done={meshes.done}>
+      <div
+        className="robot-overlay"
+        data-testid="robot-overlay"
+        data-robot={presetId || 'custom'}
+        data-loading={loading}
+        data-meshes-total={meshes.total}
+        data-meshes-failed={meshes.failed.length}
+        data-meshes-done={meshes.done}
+      >
         {busy && (
           <div className="robot-progress">
             <span>{loading ? 'Loading robot…' : `Loading ${name} meshes ${meshes.loaded + meshes.failed.length}/${meshes.total}`}</span>
-            <div className="bar" role="progressbar" aria-label="Loading robot" aria-valuemin={0} aria-valuemax={100}
-              aria-valuenow={Math.round(fraction * 100)}>
+            <div className="bar" role="progressbar" aria-label="Loading robot" aria-valuemin={0} aria-valuemax={100} aria-valuenow={Math.round(fraction * 100)}>
               <div style={{ width: `${Math.round((loading ? 0.05 : fraction) * 100)}%` }} />
             </div>
           </div>
@@ -32,13 +38,21 @@ export function RobotOverlay() {
         {meshes.failed.length > 0 && (
           <div className="robot-warnings" role="status" aria-label="Mesh warnings">
             {meshes.failed.length} mesh{meshes.failed.length === 1 ? '' : 'es'} could not be loaded (shown as red boxes):
-            <ul>{countedLines(meshes.failed).map(([f, n]) => <li key={f}>{n > 1 ? `${f} (×${n})` : f}</li>)}</ul>
+            <ul>
+              {countedLines(meshes.failed).map(([f, n]) => (
+                <li key={f}>{n > 1 ? `${f} (×${n})` : f}</li>
+              ))}
+            </ul>
           </div>
         )}
         {notices.length > 0 && (
           <div className="robot-warnings notice" role="status" aria-label="Robot notices">
             Loaded with changes:
-            <ul>{countedLines(notices).map(([text, n]) => <li key={text}>{n > 1 ? `${text} (×${n})` : text}</li>)}</ul>
+            <ul>
+              {countedLines(notices).map(([text, n]) => (
+                <li key={text}>{n > 1 ? `${text} (×${n})` : text}</li>
+              ))}
+            </ul>
           </div>
         )}
       </div>

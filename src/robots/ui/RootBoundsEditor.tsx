@@ -39,13 +39,21 @@ export function RootBoundsEditor({ bounds, onChange }: { bounds: Bounds; onChang
           <RootBoundRow key={axis} axis={axis} unit={isAngle(i) ? '°' : 'm'} drafts={drafts} index={i} bound={bounds[i]} onEdit={edit} />
         ))}
       </div>
-      {error && <div className="root-bounds-error" role="alert">{error}</div>}
+      {error && (
+        <div className="root-bounds-error" role="alert">
+          {error}
+        </div>
+      )}
     </div>
   );
 }
 
 function RootBoundRow(props: {
-  axis: string; unit: string; index: number; bound: RootBound; drafts: Record<string, string>;
+  axis: string;
+  unit: string;
+  index: number;
+  bound: RootBound;
+  drafts: Record<string, string>;
   onEdit: (i: number, field: 'value' | 'delta', text: string) => void;
 }) {
   const { axis, unit, index, bound, drafts, onEdit } = props;
@@ -53,11 +61,22 @@ function RootBoundRow(props: {
   return (
     <>
       <label htmlFor={`rb-${axis}`}>{axis}</label>
-      <input id={`rb-${axis}`} aria-label={`${axis} value`} inputMode="decimal" value={shown('value')}
-        aria-invalid={drafts[`${index}.value`] !== undefined} onChange={(e) => onEdit(index, 'value', e.target.value)} />
+      <input
+        id={`rb-${axis}`}
+        aria-label={`${axis} value`}
+        inputMode="decimal"
+        value={shown('value')}
+        aria-invalid={drafts[`${index}.value`] !== undefined}
+        onChange={(e) => onEdit(index, 'value', e.target.value)}
+      />
       <span className="unit">±</span>
-      <input aria-label={`${axis} delta`} inputMode="decimal" value={shown('delta')}
-        aria-invalid={drafts[`${index}.delta`] !== undefined} onChange={(e) => onEdit(index, 'delta', e.target.value)} />
+      <input
+        aria-label={`${axis} delta`}
+        inputMode="decimal"
+        value={shown('delta')}
+        aria-invalid={drafts[`${index}.delta`] !== undefined}
+        onChange={(e) => onEdit(index, 'delta', e.target.value)}
+      />
       <span className="unit">{unit}</span>
     </>
   );

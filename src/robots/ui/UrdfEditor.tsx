@@ -7,12 +7,15 @@ export function UrdfEditor({ text, onChange, verdict }: { text: string; onChange
   const area = useRef<HTMLTextAreaElement>(null);
   const gutter = useRef<HTMLDivElement>(null);
   const lines = useMemo(() => text.split('\n').length, [text]);
-  const badLine = verdict.state === 'invalid' ? verdict.position?.line ?? null : null;
+  const badLine = verdict.state === 'invalid' ? (verdict.position?.line ?? null) : null;
 
   const goToLine = (line: number) => {
     const el = area.current;
     if (!el) return;
-    const starts = text.split('\n').slice(0, line - 1).reduce((n, l) => n + l.length + 1, 0);
+    const starts = text
+      .split('\n')
+      .slice(0, line - 1)
+      .reduce((n, l) => n + l.length + 1, 0);
     el.focus();
     el.setSelectionRange(starts, starts + (text.split('\n')[line - 1]?.length ?? 0));
     el.scrollTop = Math.max(0, (line - 5) * 18);
@@ -23,7 +26,9 @@ export function UrdfEditor({ text, onChange, verdict }: { text: string; onChange
       <div className="urdf-editor">
         <div className="urdf-gutter" ref={gutter} aria-hidden="true">
           {Array.from({ length: lines }, (_, i) => (
-            <div key={i} className={i + 1 === badLine ? 'bad' : undefined}>{i + 1}</div>
+            <div key={i} className={i + 1 === badLine ? 'bad' : undefined}>
+              {i + 1}
+            </div>
           ))}
         </div>
         <textarea
@@ -42,7 +47,12 @@ export function UrdfEditor({ text, onChange, verdict }: { text: string; onChange
 }
 
 function Verdict({ verdict, onGoTo }: { verdict: UrdfVerdict; onGoTo: (line: number) => void }) {
-  if (verdict.state === 'checking') return <div className="urdf-verdict" role="status" aria-label="URDF check">Checking…</div>;
+  if (verdict.state === 'checking')
+    return (
+      <div className="urdf-verdict" role="status" aria-label="URDF check">
+        Checking…
+      </div>
+    );
   if (verdict.state === 'valid') {
     const { info, removed } = verdict;
     return (
@@ -56,7 +66,11 @@ function Verdict({ verdict, onGoTo }: { verdict: UrdfVerdict; onGoTo: (line: num
   return (
     <div className="urdf-verdict bad" role="status" aria-label="URDF check" data-valid="false" data-line={position?.line ?? ''}>
       {message}
-      {position && <button type="button" className="secondary" onClick={() => onGoTo(position.line)}>Go to line {position.line}</button>}
+      {position && (
+        <button type="button" className="secondary" onClick={() => onGoTo(position.line)}>
+          Go to line {position.line}
+        </button>
+      )}
     </div>
   );
 }

@@ -8,9 +8,7 @@ import type { TextPosition } from '../textPosition';
 import { stripUndeclaredPrefixedAttributes } from '../urdfText';
 
 export type UrdfVerdict =
-  | { state: 'checking' }
-  | { state: 'valid'; info: RobotInfo; removed: string[] }
-  | { state: 'invalid'; message: string; position: TextPosition | null };
+  { state: 'checking' } | { state: 'valid'; info: RobotInfo; removed: string[] } | { state: 'invalid'; message: string; position: TextPosition | null };
 
 const CHECKING: UrdfVerdict = { state: 'checking' };
 

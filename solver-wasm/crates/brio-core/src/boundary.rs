@@ -4,7 +4,9 @@
 
 use crate::collision::{ShapeGeometry, ShapeSpec, ShapeUpdate};
 use crate::error::Num;
-use crate::limits::{at_most, MAX_JOINTS, MAX_COORDINATE, MAX_HULL_POINTS, MAX_NAME_CHARS, MAX_OBJECTIVES, MAX_SHAPES, MAX_SHAPE_UPDATES, MAX_TIME, MAX_WEIGHT};
+use crate::limits::{
+    at_most, MAX_COORDINATE, MAX_HULL_POINTS, MAX_JOINTS, MAX_NAME_CHARS, MAX_OBJECTIVES, MAX_SHAPES, MAX_SHAPE_UPDATES, MAX_TIME, MAX_WEIGHT,
+};
 use crate::solver::{SolveInput, SolverConfig};
 use crate::SolverError;
 

@@ -1,7 +1,7 @@
 //! Turning the solved pose into the [`State`] callers receive.
 
-use crate::objectives::center_of_mass::{center_of_mass, mass_parts};
 use crate::eval::EvalContext;
+use crate::objectives::center_of_mass::{center_of_mass, mass_parts};
 use crate::objectives::WeightedObjective;
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::state::{LinkFrame, NamedValue, ObjectiveCost, State, Transform};
@@ -28,10 +28,8 @@ pub(crate) fn link_frames(model: &RobotModel, kin: &Kinematics) -> Vec<LinkFrame
 pub(crate) fn capture_state(ctx: &EvalContext<'_>, objectives: &[WeightedObjective], iterations: usize, converged: bool, proximity: bool) -> State {
     let (model, kin) = (ctx.model, ctx.kin);
     let mut scratch = vec![0.0; ctx.x.len()];
-    let costs: Vec<ObjectiveCost> = objectives
-        .iter()
-        .map(|o| ObjectiveCost { name: o.name.clone(), cost: o.objective.evaluate(ctx, 0.0, &mut scratch), weight: o.weight })
-        .collect();
+    let costs: Vec<ObjectiveCost> =
+        objectives.iter().map(|o| ObjectiveCost { name: o.name.clone(), cost: o.objective.evaluate(ctx, 0.0, &mut scratch), weight: o.weight }).collect();
     let frames = link_frames(model, kin);
     let joints = model
         .joints

@@ -100,7 +100,6 @@ fn magnitude(field: &str, v: f64) -> Result<f64, SolverError> {
     within(field, v, MAX_COORDINATE)
 }
 
-
 impl Goal {
     pub fn goal_type(&self) -> GoalType {
         match self {
@@ -131,19 +130,12 @@ impl Goal {
                 for v in size {
                     magnitude(field, v)?;
                 }
-                Goal::Ellipse {
-                    translation: finite3(field, translation)?.into(),
-                    rotation: quaternion_xyzw(&unit_quaternion(field, rotation)?),
-                    size,
-                }
+                Goal::Ellipse { translation: finite3(field, translation)?.into(), rotation: quaternion_xyzw(&unit_quaternion(field, rotation)?), size }
             }
-            Goal::RotationRange { rotation, delta } => Goal::RotationRange {
-                rotation: quaternion_xyzw(&unit_quaternion(field, rotation)?),
-                delta: magnitude(field, delta)?,
-            },
-            Goal::ScalarRange { value, delta } => {
-                Goal::ScalarRange { value: bounded(field, value)?, delta: magnitude(field, delta)? }
+            Goal::RotationRange { rotation, delta } => {
+                Goal::RotationRange { rotation: quaternion_xyzw(&unit_quaternion(field, rotation)?), delta: magnitude(field, delta)? }
             }
+            Goal::ScalarRange { value, delta } => Goal::ScalarRange { value: bounded(field, value)?, delta: magnitude(field, delta)? },
         })
     }
 }

@@ -36,7 +36,11 @@ fn fade(u: f64) -> f64 {
 #[inline]
 fn peak(seed: u64, i: i64) -> f64 {
     let m = MIN_PEAK + (1.0 - MIN_PEAK) * unit(seed, i);
-    if i.rem_euclid(2) == 0 { m } else { -m }
+    if i.rem_euclid(2) == 0 {
+        m
+    } else {
+        -m
+    }
 }
 
 /// 1-D gradient ("Perlin") noise at `s`, in `[−1, 1]`: 0 at every integer, a seeded slope there.

@@ -7,11 +7,11 @@ use serde::Deserialize;
 use crate::capture::capture_state;
 use crate::collision::{CollisionWorld, ShapeSpec, ShapeUpdate};
 use crate::error::{finite, non_negative, Num};
-use crate::goals::Goal;
 use crate::eval::EvalContext;
+use crate::goals::Goal;
 use crate::objectives::{ObjectiveSpec, WeightedObjective};
-use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::random::{mix, SplitMix64};
+use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
 use crate::solve::{at_joint_limit, frame_bounds, validate_root_bounds, Escape, FrameCost, Lbfgsb, MinimizeReport, RootBounds, SolveOptions, SolveOutcome};
 use crate::state::{History, State, NOMINAL_STEP};
 use crate::SolverError;
@@ -117,9 +117,11 @@ impl Solver {
         for (name, &value) in initial {
             let j = model.movable_joint_index(name)?;
             let value = finite(&format!("initial value of joint '{name}'"), value)?;
-            let pos = model.actuated.iter().position(|&a| a == j).ok_or_else(|| {
-                SolverError::invalid_input(format!("joint '{name}' is a mimic joint; set its master instead"))
-            })?;
+            let pos = model
+                .actuated
+                .iter()
+                .position(|&a| a == j)
+                .ok_or_else(|| SolverError::invalid_input(format!("joint '{name}' is a mimic joint; set its master instead")))?;
             x[ROOT_VARS + pos] = value;
         }
         for (v, xv) in x.iter_mut().enumerate().skip(ROOT_VARS) {

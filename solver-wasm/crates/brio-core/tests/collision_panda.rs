@@ -17,7 +17,8 @@ fn avoiding_config(shapes: Vec<ShapeSpec>) -> brio_core::SolverConfig {
 
 fn wall() -> ShapeSpec {
     // A 10 cm plate standing across the path of a target that sweeps through y = 0.
-    serde_json::from_str(r#"{"name":"wall","frame":"world","pose":{"translation":[0.5,0,0.45],"rotation":[0,0,0,1]},"type":"Box","size":[0.1,0.02,0.1]}"#).unwrap()
+    serde_json::from_str(r#"{"name":"wall","frame":"world","pose":{"translation":[0.5,0,0.45],"rotation":[0,0,0,1]},"type":"Box","size":[0.1,0.02,0.1]}"#)
+        .unwrap()
 }
 
 /// The target sweeps from y = −0.3 to y = 0.3 (over 2.5 s) through the plate at x 0.5, z 0.45.
@@ -68,10 +69,9 @@ fn a_shape_added_at_run_time_equals_the_same_shape_at_construction() {
         assert_eq!(a.proximity.len(), b.proximity.len());
     }
     // A link-attached shape too (it changes the self-collision pairs).
-    let pad: ShapeSpec = serde_json::from_str(
-        r#"{"name":"pad","frame":"panda_hand","pose":{"translation":[0,0,0.1],"rotation":[0,0,0,1]},"type":"Sphere","radius":0.04}"#,
-    )
-    .unwrap();
+    let pad: ShapeSpec =
+        serde_json::from_str(r#"{"name":"pad","frame":"panda_hand","pose":{"translation":[0,0,0.1],"rotation":[0,0,0,1]},"type":"Sphere","radius":0.04}"#)
+            .unwrap();
     let mut c1 = avoiding_config(vec![wall()]);
     c1.shapes.push(pad.clone());
     let mut with_pad = solver(&c1);

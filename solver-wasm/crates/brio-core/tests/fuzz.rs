@@ -12,8 +12,18 @@ use proptest::prelude::*;
 use test_arm_urdf::TEST_ARM_URDF;
 
 const KINDS: [&str; 12] = [
-    "invalidUrdf", "unsupportedJoint", "emptyRobot", "unknownLink", "unknownJoint", "unknownObjective", "duplicateObjective",
-    "wrongGoalType", "invalidNumber", "invalidInput", "tooLarge", "",
+    "invalidUrdf",
+    "unsupportedJoint",
+    "emptyRobot",
+    "unknownLink",
+    "unknownJoint",
+    "unknownObjective",
+    "duplicateObjective",
+    "wrongGoalType",
+    "invalidNumber",
+    "invalidInput",
+    "tooLarge",
+    "",
 ];
 
 fn config() -> ProptestConfig {
@@ -95,8 +105,28 @@ fn valid_config() -> SolverConfig {
 /// A few edits of the test arm's text: values replaced by bad numbers, pieces cut, copied or inserted.
 fn mutated_urdf() -> impl Strategy<Value = String> {
     let piece = prop::sample::select(vec![
-        "1e308", "-1e309", "nan", "inf", "", "1 2", "abc", "0", "-0", "1e-320", "5e9", "<", ">", "\"", "<joint>", "</link>",
-        "<limit/>", "type=\"spinny\"", "<mimic joint=\"elbow\" multiplier=\"1e200\"/>", "<!--", "&amp;", "<link name=\"hand\"/>",
+        "1e308",
+        "-1e309",
+        "nan",
+        "inf",
+        "",
+        "1 2",
+        "abc",
+        "0",
+        "-0",
+        "1e-320",
+        "5e9",
+        "<",
+        ">",
+        "\"",
+        "<joint>",
+        "</link>",
+        "<limit/>",
+        "type=\"spinny\"",
+        "<mimic joint=\"elbow\" multiplier=\"1e200\"/>",
+        "<!--",
+        "&amp;",
+        "<link name=\"hand\"/>",
     ]);
     prop::collection::vec((0u8..4, any::<prop::sample::Index>(), 0usize..40, piece), 1..4).prop_map(|edits| {
         let mut text = TEST_ARM_URDF.to_string();

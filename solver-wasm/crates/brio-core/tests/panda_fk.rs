@@ -82,7 +82,13 @@ fn panda_fk_matches_hand_composed_transforms() {
             let got = kin.link_world[link].to_homogeneous();
             for i in 0..3 {
                 for j in 0..4 {
-                    assert!((got[(i, j)] - expected[i][j]).abs() < 1e-12, "{} at q={q:?}: ({i},{j}) {} vs {}", model.links[link].name, got[(i, j)], expected[i][j]);
+                    assert!(
+                        (got[(i, j)] - expected[i][j]).abs() < 1e-12,
+                        "{} at q={q:?}: ({i},{j}) {} vs {}",
+                        model.links[link].name,
+                        got[(i, j)],
+                        expected[i][j]
+                    );
                 }
             }
         }

@@ -8,8 +8,11 @@ use common::*;
 
 fn lively_config(seed: u64) -> SolverConfig {
     let mut objectives = core_objectives("panda_hand");
-    objectives.push(objective(r#"{"name":"wander","weight":15,"kind":"PositionLiveliness","link":"panda_hand","frequency":0.5,"goal":{"type":"Size","value":[0.05,0.05,0.05]}}"#));
-    objectives.push(objective(r#"{"name":"nod","weight":10,"kind":"JointLiveliness","joint":"panda_joint7","frequency":1,"goal":{"type":"Scalar","value":0.3}}"#));
+    objectives.push(objective(
+        r#"{"name":"wander","weight":15,"kind":"PositionLiveliness","link":"panda_hand","frequency":0.5,"goal":{"type":"Size","value":[0.05,0.05,0.05]}}"#,
+    ));
+    objectives
+        .push(objective(r#"{"name":"nod","weight":10,"kind":"JointLiveliness","joint":"panda_joint7","frequency":1,"goal":{"type":"Scalar","value":0.3}}"#));
     let mut config = panda_config(panda_urdf(), objectives);
     config.options.seed = seed;
     config

@@ -80,7 +80,13 @@ impl<'a> Walk<'a> {
 
     fn number(&mut self, v: f64, path: &str) -> Result<(), BindingError> {
         if !v.is_finite() {
-            let shown = if v.is_nan() { "NaN" } else if v > 0.0 { "Infinity" } else { "-Infinity" };
+            let shown = if v.is_nan() {
+                "NaN"
+            } else if v > 0.0 {
+                "Infinity"
+            } else {
+                "-Infinity"
+            };
             return Err(self.fail("invalidNumber", path, &format!("is {shown}, not a finite number")));
         }
         if v == 0.0 && v.is_sign_negative() {

@@ -182,7 +182,13 @@ pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u6
                 *no += 1;
             }
             // At least half touching excludes; more than half not touching keeps.
-            let verdict = if *yes * 2 >= SAMPLES { Some(true) } else if *no * 2 > SAMPLES { Some(false) } else { None };
+            let verdict = if *yes * 2 >= SAMPLES {
+                Some(true)
+            } else if *no * 2 > SAMPLES {
+                Some(false)
+            } else {
+                None
+            };
             match verdict {
                 Some(always) => {
                     decided.push((open.swap_remove(c), always));

@@ -21,14 +21,26 @@ pub const WORLD_FRAME: &str = "world";
 #[serde(tag = "type")]
 pub enum ShapeGeometry {
     /// Full edge lengths.
-    Box { size: [f64; 3] },
-    Sphere { radius: f64 },
+    Box {
+        size: [f64; 3],
+    },
+    Sphere {
+        radius: f64,
+    },
     /// `length`: full height along Z.
-    Cylinder { radius: f64, length: f64 },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
     /// `length`: the straight part along Z between the two hemispheres.
-    Capsule { radius: f64, length: f64 },
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
     /// The convex hull of these points (shape frame); at least 4, not all in one plane.
-    ConvexHull { points: Vec<[f64; 3]> },
+    ConvexHull {
+        points: Vec<[f64; 3]>,
+    },
 }
 
 /// A named shape attached to the world (`frame: "world"`) or to a link (`frame: <link>`), placed by
@@ -87,12 +99,8 @@ pub(crate) fn parry_shape(name: &str, g: &ShapeGeometry) -> Result<(SharedShape,
             (SharedShape::cuboid(x / 2.0, y / 2.0, z / 2.0), id)
         }
         ShapeGeometry::Sphere { radius } => (SharedShape::ball(size(name, "radius", *radius)?), id),
-        ShapeGeometry::Cylinder { radius, length } => {
-            (SharedShape::cylinder(size(name, "length", *length)? / 2.0, size(name, "radius", *radius)?), y_to_z())
-        }
-        ShapeGeometry::Capsule { radius, length } => {
-            (SharedShape::capsule_z(size(name, "length", *length)? / 2.0, size(name, "radius", *radius)?), id)
-        }
+        ShapeGeometry::Cylinder { radius, length } => (SharedShape::cylinder(size(name, "length", *length)? / 2.0, size(name, "radius", *radius)?), y_to_z()),
+        ShapeGeometry::Capsule { radius, length } => (SharedShape::capsule_z(size(name, "length", *length)? / 2.0, size(name, "radius", *radius)?), id),
         ShapeGeometry::ConvexHull { points } => {
             let field = format!("points of shape '{name}'");
             let mut pts = Vec::with_capacity(points.len());

@@ -119,11 +119,9 @@ impl GoalValue for Ellipse {
     const TYPE: Option<GoalType> = Some(GoalType::Ellipse);
     fn from_goal(goal: &Goal) -> Option<Self> {
         match goal {
-            Goal::Ellipse { translation, rotation, size } => Some(Ellipse {
-                center: Vector3::from(*translation),
-                rotation: unit_quaternion_unchecked(*rotation),
-                size: Vector3::from(*size),
-            }),
+            Goal::Ellipse { translation, rotation, size } => {
+                Some(Ellipse { center: Vector3::from(*translation), rotation: unit_quaternion_unchecked(*rotation), size: Vector3::from(*size) })
+            }
             _ => None,
         }
     }

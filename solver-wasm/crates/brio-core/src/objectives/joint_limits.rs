@@ -28,8 +28,7 @@ impl JointLimits {
             .filter_map(|(i, &j)| {
                 let joint = &model.joints[j];
                 let finite = joint.lower.is_finite() && joint.upper.is_finite() && joint.upper > joint.lower;
-                (joint.kind != JointKind::Continuous && finite)
-                    .then(|| (ROOT_VARS + i, 0.5 * (joint.lower + joint.upper), 0.5 * (joint.upper - joint.lower)))
+                (joint.kind != JointKind::Continuous && finite).then(|| (ROOT_VARS + i, 0.5 * (joint.lower + joint.upper), 0.5 * (joint.upper - joint.lower)))
             })
             .collect();
         JointLimits { limited }

@@ -3,8 +3,8 @@
 
 use std::ops::Range;
 
-use super::stencil::Stencil;
 use super::goal::NoGoal;
+use super::stencil::Stencil;
 use super::Objective;
 use crate::eval::EvalContext;
 use crate::loss::joint_groove;
@@ -40,13 +40,7 @@ impl MotionMinimization {
 
 /// `Σ D_i²` over `vars` and its gradient factor, shared with the Smoothness Macro.
 /// Adds `scale · slope(s) · ∂s/∂x` when `slope_of` maps `s` to `(cost, dcost/ds)`.
-pub(crate) fn variable_motion_cost(
-    ctx: &EvalContext<'_>,
-    vars: Range<usize>,
-    stencil: &Stencil,
-    scale: f64,
-    grad: &mut [f64],
-) -> f64 {
+pub(crate) fn variable_motion_cost(ctx: &EvalContext<'_>, vars: Range<usize>, stencil: &Stencil, scale: f64, grad: &mut [f64]) -> f64 {
     let h = ctx.history;
     let d = |v: usize| stencil.apply(ctx.x[v], |k| h.previous(k).map_or(0.0, |p| p[v]));
     let s: f64 = vars.clone().map(|v| d(v).powi(2)).sum();

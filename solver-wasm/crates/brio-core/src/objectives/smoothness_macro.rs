@@ -5,9 +5,9 @@ use std::cell::RefCell;
 
 use nalgebra::Vector3;
 
+use super::goal::NoGoal;
 use super::motion_minimization::variable_motion_cost;
 use super::stencil::Stencil;
-use super::goal::NoGoal;
 use super::Objective;
 use crate::eval::EvalContext;
 use crate::loss::spatial_groove;

@@ -113,10 +113,7 @@ fn frequency(name: &str, f: f64) -> Result<f64, SolverError> {
     let field = format!("frequency of '{name}'");
     let f = finite(&field, f)?;
     if f <= 0.0 || f > MAX_FREQUENCY {
-        return Err(SolverError::InvalidNumber {
-            field,
-            reason: format!("{} must be > 0 and at most {} (cycles per second)", Num(f), Num(MAX_FREQUENCY)),
-        });
+        return Err(SolverError::InvalidNumber { field, reason: format!("{} must be > 0 and at most {} (cycles per second)", Num(f), Num(MAX_FREQUENCY)) });
     }
     Ok(f)
 }
@@ -155,9 +152,7 @@ impl ObjectiveKind {
             K::OrientationMirroring { link1, link2 } => Box::new(OrientationMirroring::new(link(link1)?, link(link2)?)),
             K::JointMirroring { joint1, joint2 } => Box::new(JointMirroring::new(joint(joint1)?, joint(joint2)?)),
             K::PositionLiveliness { link: l, frequency: f } => Box::new(PositionLiveliness::new(link(l)?, frequency(name, *f)?, seed)),
-            K::OrientationLiveliness { link: l, frequency: f } => {
-                Box::new(OrientationLiveliness::new(link(l)?, frequency(name, *f)?, seed))
-            }
+            K::OrientationLiveliness { link: l, frequency: f } => Box::new(OrientationLiveliness::new(link(l)?, frequency(name, *f)?, seed)),
             K::JointLiveliness { joint: j, frequency: f } => Box::new(JointLiveliness::new(joint(j)?, frequency(name, *f)?, seed)),
             K::RelativeMotionLiveliness { link1, link2, frequency: f } => {
                 Box::new(RelativeMotionLiveliness::new(link(link1)?, link(link2)?, frequency(name, *f)?, seed))

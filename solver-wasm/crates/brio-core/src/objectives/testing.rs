@@ -46,9 +46,7 @@ pub(crate) fn history_of(model: &RobotModel, frames: &[Vec<f64>], dt: f64) -> Hi
 
 /// Three previous frames trailing `x`, as a smooth-ish past motion.
 pub(crate) fn trailing_history(model: &RobotModel, x: &[f64]) -> History {
-    let frames: Vec<Vec<f64>> = (1..=3)
-        .map(|k| x.iter().enumerate().map(|(i, v)| v - 0.01 * (k * k) as f64 * (1.0 + (i % 3) as f64)).collect())
-        .collect();
+    let frames: Vec<Vec<f64>> = (1..=3).map(|k| x.iter().enumerate().map(|(i, v)| v - 0.01 * (k * k) as f64 * (1.0 + (i % 3) as f64)).collect()).collect();
     history_of(model, &frames, 1.0 / 60.0)
 }
 
@@ -80,8 +78,7 @@ pub(crate) fn check_in(model: &RobotModel, world: &CollisionWorld, obj: &dyn Any
         hi[i] += FD_STEP;
         lo[i] -= FD_STEP;
         let mut scratch = vec![0.0; x.len()];
-        let fd = (eval_in(model, world, obj, &hi, history, 0.7, &mut scratch) - eval_in(model, world, obj, &lo, history, 0.7, &mut scratch))
-            / (2.0 * FD_STEP);
+        let fd = (eval_in(model, world, obj, &hi, history, 0.7, &mut scratch) - eval_in(model, world, obj, &lo, history, 0.7, &mut scratch)) / (2.0 * FD_STEP);
         let tol = 1e-5 * (1.0 + fd.abs().max(analytic[i].abs()));
         assert!((fd - analytic[i]).abs() < tol, "variable {i}: analytic {} vs finite difference {fd}", analytic[i]);
     }

@@ -42,10 +42,7 @@ impl Kinematics {
         let (roll, pitch, yaw) = (x[3], x[4], x[5]);
         let rz = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), yaw);
         let ry = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), pitch);
-        self.root = Isometry3::from_parts(
-            Translation3::new(x[0], x[1], x[2]),
-            UnitQuaternion::from_euler_angles(roll, pitch, yaw),
-        );
+        self.root = Isometry3::from_parts(Translation3::new(x[0], x[1], x[2]), UnitQuaternion::from_euler_angles(roll, pitch, yaw));
         self.root_rotation_axes = [(rz * ry) * Vector3::x(), rz * Vector3::y(), Vector3::z()];
         self.link_world[model.root_link] = self.root;
         for (i, j) in model.joints.iter().enumerate() {

@@ -71,13 +71,7 @@ impl From<&RobotModel> for RobotInfo {
                 },
             })
             .collect();
-        RobotInfo {
-            name: m.name.clone(),
-            root_link: m.links[m.root_link].name.clone(),
-            links: m.link_names(),
-            joints,
-            joint_names: m.joint_names(),
-        }
+        RobotInfo { name: m.name.clone(), root_link: m.links[m.root_link].name.clone(), links: m.link_names(), joints, joint_names: m.joint_names() }
     }
 }
 

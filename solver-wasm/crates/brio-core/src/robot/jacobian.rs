@@ -28,15 +28,7 @@ pub fn add_joint_gradient(model: &RobotModel, joint: usize, d: f64, scale: f64, 
 }
 
 /// Adds `scale · fᵀ ∂p/∂x` for a world point `p` attached to `link`.
-pub fn add_point_gradient(
-    model: &RobotModel,
-    kin: &Kinematics,
-    link: usize,
-    p: &Point3<f64>,
-    f: &Vector3<f64>,
-    scale: f64,
-    grad: &mut [f64],
-) {
+pub fn add_point_gradient(model: &RobotModel, kin: &Kinematics, link: usize, p: &Point3<f64>, f: &Vector3<f64>, scale: f64, grad: &mut [f64]) {
     grad[0] += scale * f.x;
     grad[1] += scale * f.y;
     grad[2] += scale * f.z;
@@ -59,14 +51,7 @@ pub fn add_point_gradient(
 }
 
 /// Adds `scale · τᵀ ∂ω/∂x` for the orientation of `link`, `τ` in world coordinates.
-pub fn add_rotation_gradient(
-    model: &RobotModel,
-    kin: &Kinematics,
-    link: usize,
-    tau: &Vector3<f64>,
-    scale: f64,
-    grad: &mut [f64],
-) {
+pub fn add_rotation_gradient(model: &RobotModel, kin: &Kinematics, link: usize, tau: &Vector3<f64>, scale: f64, grad: &mut [f64]) {
     for k in 0..3 {
         grad[3 + k] += scale * tau.dot(&kin.root_rotation_axes[k]);
     }

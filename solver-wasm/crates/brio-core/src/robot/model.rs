@@ -58,14 +58,26 @@ pub struct Joint {
 #[derive(Debug, Clone, PartialEq)]
 pub enum CollisionGeometry {
     /// Full edge lengths.
-    Box { size: [f64; 3] },
-    Sphere { radius: f64 },
+    Box {
+        size: [f64; 3],
+    },
+    Sphere {
+        radius: f64,
+    },
     /// `length` is the full height along Z.
-    Cylinder { radius: f64, length: f64 },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
     /// `length` is the height of the straight part along Z (URDF convention).
-    Capsule { radius: f64, length: f64 },
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
     /// A mesh reference we cannot load in the solver; kept so callers can report it.
-    Mesh { filename: String },
+    Mesh {
+        filename: String,
+    },
 }
 
 /// One collision element of a link.
@@ -133,15 +145,9 @@ impl RobotModel {
 
     /// Index (into `joints`) of the movable joint called `name`, or an error listing the closest.
     pub fn movable_joint_index(&self, name: &str) -> Result<usize, crate::SolverError> {
-        self.joints.iter().position(|j| j.name == name && j.kind.is_movable()).ok_or_else(|| {
-            crate::SolverError::UnknownJoint {
-                name: name.to_string(),
-                closest: crate::error::closest_names(
-                    name,
-                    self.joints.iter().filter(|j| j.kind.is_movable()).map(|j| j.name.as_str()),
-                    3,
-                ),
-            }
+        self.joints.iter().position(|j| j.name == name && j.kind.is_movable()).ok_or_else(|| crate::SolverError::UnknownJoint {
+            name: name.to_string(),
+            closest: crate::error::closest_names(name, self.joints.iter().filter(|j| j.kind.is_movable()).map(|j| j.name.as_str()), 3),
         })
     }
 

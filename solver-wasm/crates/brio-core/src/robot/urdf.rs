@@ -41,12 +41,8 @@ fn geometry(link: &str, g: &urdf_rs::Geometry) -> Result<CollisionGeometry, Solv
             CollisionGeometry::Box { size: [positive(&what, x)?, positive(&what, y)?, positive(&what, z)?] }
         }
         urdf_rs::Geometry::Sphere { radius } => CollisionGeometry::Sphere { radius: positive(&what, *radius)? },
-        urdf_rs::Geometry::Cylinder { radius, length } => {
-            CollisionGeometry::Cylinder { radius: positive(&what, *radius)?, length: positive(&what, *length)? }
-        }
-        urdf_rs::Geometry::Capsule { radius, length } => {
-            CollisionGeometry::Capsule { radius: positive(&what, *radius)?, length: positive(&what, *length)? }
-        }
+        urdf_rs::Geometry::Cylinder { radius, length } => CollisionGeometry::Cylinder { radius: positive(&what, *radius)?, length: positive(&what, *length)? },
+        urdf_rs::Geometry::Capsule { radius, length } => CollisionGeometry::Capsule { radius: positive(&what, *radius)?, length: positive(&what, *length)? },
         urdf_rs::Geometry::Mesh { filename, .. } => CollisionGeometry::Mesh { filename: filename.clone() },
     })
 }
@@ -57,12 +53,7 @@ fn kind(j: &urdf_rs::Joint) -> Result<JointKind, SolverError> {
         urdf_rs::JointType::Continuous => JointKind::Continuous,
         urdf_rs::JointType::Prismatic => JointKind::Prismatic,
         urdf_rs::JointType::Fixed => JointKind::Fixed,
-        ref other => {
-            return Err(SolverError::UnsupportedJoint {
-                joint: j.name.clone(),
-                joint_type: format!("{other:?}").to_lowercase(),
-            })
-        }
+        ref other => return Err(SolverError::UnsupportedJoint { joint: j.name.clone(), joint_type: format!("{other:?}").to_lowercase() }),
     })
 }
 
@@ -91,9 +82,8 @@ impl RobotModel {
                 return Err(bad(format!("link '{}' is defined twice", l.name)));
             }
         }
-        let find_link = |name: &str, joint: &str| {
-            link_index.get(name).copied().ok_or_else(|| bad(format!("joint '{joint}' names link '{name}', which does not exist")))
-        };
+        let find_link =
+            |name: &str, joint: &str| link_index.get(name).copied().ok_or_else(|| bad(format!("joint '{joint}' names link '{name}', which does not exist")));
 
         // Parent joint of every link; a link with two parents means the URDF is not a tree.
         let mut parent_of: Vec<Option<usize>> = vec![None; urdf.links.len()];
@@ -102,10 +92,7 @@ impl RobotModel {
             let p = find_link(&j.parent.link, &j.name)?;
             let c = find_link(&j.child.link, &j.name)?;
             if let Some(prev) = parent_of[c] {
-                return Err(bad(format!(
-                    "link '{}' is the child of two joints ('{}' and '{}')",
-                    j.child.link, urdf.joints[prev].name, j.name
-                )));
+                return Err(bad(format!("link '{}' is the child of two joints ('{}' and '{}')", j.child.link, urdf.joints[prev].name, j.name)));
             }
             parent_of[c] = Some(ji);
             children[p].push(ji);
@@ -198,10 +185,8 @@ impl RobotModel {
             let com = pose(&format!("inertial of link '{}'", l.name), &l.inertial.origin)?.translation.vector;
             let mut collisions = Vec::new();
             for c in &l.collision {
-                collisions.push(LinkCollision {
-                    origin: pose(&format!("collision of link '{}'", l.name), &c.origin)?,
-                    geometry: geometry(&l.name, &c.geometry)?,
-                });
+                collisions
+                    .push(LinkCollision { origin: pose(&format!("collision of link '{}'", l.name), &c.origin)?, geometry: geometry(&l.name, &c.geometry)? });
             }
             links.push(Link {
                 name: l.name.clone(),
@@ -258,12 +243,7 @@ fn check_joint_tags(scan: &Scan) -> Result<(), SolverError> {
 
 /// Gives every mimic joint its master variable, composing chains of mimics
 /// (`a` mimics `b` mimics `c`: `q_a = m_a (m_b q_c + o_b) + o_a`).
-fn resolve_mimics(
-    urdf: &urdf_rs::Robot,
-    order: &[usize],
-    new_index_of: &[usize],
-    joints: &mut [Joint],
-) -> Result<(), SolverError> {
+fn resolve_mimics(urdf: &urdf_rs::Robot, order: &[usize], new_index_of: &[usize], joints: &mut [Joint]) -> Result<(), SolverError> {
     let by_name: HashMap<&str, usize> = order.iter().map(|&ji| (urdf.joints[ji].name.as_str(), new_index_of[ji])).collect();
     let mimic_of = |i: usize| -> Option<&urdf_rs::Mimic> { urdf.joints[order[i]].mimic.as_ref() };
     for i in 0..joints.len() {

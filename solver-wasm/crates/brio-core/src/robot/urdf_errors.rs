@@ -6,15 +6,40 @@ use crate::error::Short;
 
 /// Attributes that hold numbers, with how many (0: one or more).
 const NUMERIC: [(&str, usize); 20] = [
-    ("xyz", 3), ("rpy", 3), ("size", 3), ("scale", 3), ("rgba", 4), ("lower", 1), ("upper", 1), ("effort", 1),
-    ("velocity", 1), ("value", 1), ("radius", 1), ("length", 1), ("multiplier", 1), ("offset", 1),
-    ("ixx", 1), ("ixy", 1), ("ixz", 1), ("iyy", 1), ("iyz", 1), ("izz", 1),
+    ("xyz", 3),
+    ("rpy", 3),
+    ("size", 3),
+    ("scale", 3),
+    ("rgba", 4),
+    ("lower", 1),
+    ("upper", 1),
+    ("effort", 1),
+    ("velocity", 1),
+    ("value", 1),
+    ("radius", 1),
+    ("length", 1),
+    ("multiplier", 1),
+    ("offset", 1),
+    ("ixx", 1),
+    ("ixy", 1),
+    ("ixz", 1),
+    ("iyy", 1),
+    ("iyz", 1),
+    ("izz", 1),
 ];
 
 /// Required attributes of each element.
 const REQUIRED: [(&str, &[&str]); 10] = [
-    ("robot", &["name"]), ("link", &["name"]), ("joint", &["name", "type"]), ("parent", &["link"]), ("child", &["link"]),
-    ("mesh", &["filename"]), ("box", &["size"]), ("sphere", &["radius"]), ("cylinder", &["radius", "length"]), ("mass", &["value"]),
+    ("robot", &["name"]),
+    ("link", &["name"]),
+    ("joint", &["name", "type"]),
+    ("parent", &["link"]),
+    ("child", &["link"]),
+    ("mesh", &["filename"]),
+    ("box", &["size"]),
+    ("sphere", &["radius"]),
+    ("cylinder", &["radius", "length"]),
+    ("mass", &["value"]),
 ];
 
 fn between<'a>(s: &'a str, open: &str, close: &str) -> Option<&'a str> {
@@ -120,8 +145,16 @@ mod tests {
         let arm = |body: &str| format!("<robot name='r'>\n<link name='a'/>\n<link name='b'/>\n{body}\n</robot>");
         let cases = [
             (arm("<joint name='j' type='fixed'><parent/><child link='b'/></joint>"), "missing field `link`", "line 4: <parent> needs a link=\"…\" attribute"),
-            (arm("<joint name='j' type='fixed'>\n<parent link='a'/></joint>"), "missing field `child`", "line 4: joint 'j' needs a <child link=\"…\"/> element"),
-            (arm("<joint name='j' type='fixed'><origin xyz='1 2'/></joint>"), "custom: Wrong vector element count", "line 4: <origin> xyz=\"1 2\" needs 3 numbers, it has 2"),
+            (
+                arm("<joint name='j' type='fixed'>\n<parent link='a'/></joint>"),
+                "missing field `child`",
+                "line 4: joint 'j' needs a <child link=\"…\"/> element",
+            ),
+            (
+                arm("<joint name='j' type='fixed'><origin xyz='1 2'/></joint>"),
+                "custom: Wrong vector element count",
+                "line 4: <origin> xyz=\"1 2\" needs 3 numbers, it has 2",
+            ),
             (arm("<joint name='j' type='fixed'><origin xyz='1 2 x'/></joint>"), "invalid float literal", "line 4: <origin> xyz=\"1 2 x\" is not a number"),
             (arm("</robt>"), "Elements not properly nested", "line 4: </robt> found where <robot> (opened on line 1) should close"),
         ];

@@ -6,14 +6,7 @@ use crate::robot::{RobotModel, ROOT_VARS};
 /// Fills `lo` / `hi` for the frame about to be solved. With a previous frame `prev` and time step
 /// `dt`, each joint may move at most `max_velocity · dt` from where it was, so the robot never
 /// exceeds its URDF velocity limits between frames.
-pub(crate) fn frame_bounds(
-    model: &RobotModel,
-    root: &RootBounds,
-    prev: Option<&[f64]>,
-    dt: f64,
-    lo: &mut [f64],
-    hi: &mut [f64],
-) {
+pub(crate) fn frame_bounds(model: &RobotModel, root: &RootBounds, prev: Option<&[f64]>, dt: f64, lo: &mut [f64], hi: &mut [f64]) {
     for (v, b) in root.iter().enumerate() {
         lo[v] = b.value - b.delta;
         hi[v] = b.value + b.delta;

@@ -113,11 +113,8 @@ impl Escape {
         for _ in 0..options.max_retries {
             for (v, trial) in self.trial.iter_mut().enumerate() {
                 let (lo, hi) = (self.lo[v], self.hi[v]);
-                *trial = if lo.is_finite() && hi.is_finite() {
-                    self.rng.range(lo, hi)
-                } else {
-                    x[v] + self.rng.range(-std::f64::consts::PI, std::f64::consts::PI)
-                };
+                *trial =
+                    if lo.is_finite() && hi.is_finite() { self.rng.range(lo, hi) } else { x[v] + self.rng.range(-std::f64::consts::PI, std::f64::consts::PI) };
             }
             self.lbfgs.forget();
             let report = self.lbfgs.minimize(&mut self.trial, &self.lo, &self.hi, options.max_iterations, options.tolerance, &mut f);

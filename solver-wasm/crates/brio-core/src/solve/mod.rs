@@ -10,5 +10,5 @@ pub(crate) use bounds::frame_bounds;
 pub(crate) use escape::{Escape, SolveOutcome};
 pub use lbfgsb::{Lbfgsb, MinimizeReport};
 pub(crate) use options::validate_root_bounds;
-pub(crate) use total::{at_joint_limit, FrameCost};
 pub use options::{RootBound, RootBounds, SolveOptions};
+pub(crate) use total::{at_joint_limit, FrameCost};

@@ -43,12 +43,7 @@ pub fn core_objectives(link: &str) -> Vec<ObjectiveSpec> {
 }
 
 pub fn panda_config(urdf: String, objectives: Vec<ObjectiveSpec>) -> SolverConfig {
-    SolverConfig {
-        urdf,
-        objectives,
-        initial_joints: PANDA_READY.iter().map(|(n, v)| (n.to_string(), *v)).collect(),
-        ..SolverConfig::default()
-    }
+    SolverConfig { urdf, objectives, initial_joints: PANDA_READY.iter().map(|(n, v)| (n.to_string(), *v)).collect(), ..SolverConfig::default() }
 }
 
 pub fn solver(config: &SolverConfig) -> Solver {
