@@ -17,10 +17,10 @@ rmSync(reports, { recursive: true, force: true });
 mkdirSync(reports, { recursive: true });
 const env = { ...process.env, NO_COLOR: '1', FORCE_COLOR: '0', PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD: '1' };
 
-function suite(name, cmd, args, count, cwd = root) {
+function suite(name, cmd, args, count, cwd = root, extraEnv = {}) {
   console.log(`\n▶ ${name}: ${cmd} ${args.join(' ')}`);
   const t0 = Date.now();
-  const r = spawnSync(cmd, args, { cwd, env, stdio: ['ignore', 'pipe', 'pipe'], encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
+  const r = spawnSync(cmd, args, { cwd, env: { ...env, ...extraEnv }, stdio: ['ignore', 'pipe', 'pipe'], encoding: 'utf8', maxBuffer: 256 * 1024 * 1024 });
   process.stdout.write(r.stdout ?? '');
   process.stderr.write(r.stderr ?? '');
   let { passed, failed } = count(r);
@@ -65,6 +65,17 @@ suite(
   bin('vitest'),
   ['run', '--reporter=default', '--reporter=json', `--outputFile.json=${vitestJson}`],
   jsonCount(vitestJson, (j) => ({ passed: j.numPassedTests, failed: j.numFailedTests })),
+);
+// The robot link's 30 s real-time run (publish interval p99 jitter ≤ 5 ms) alone, so that no other
+// suite shares the two cores with it.
+const soakJson = join(reports, 'link-soak.json');
+suite(
+  'robot link soak (30 s real time)',
+  bin('vitest'),
+  ['run', 'tests/robotLink.test.ts', '-t', 'soak', '--reporter=default', '--reporter=json', `--outputFile.json=${soakJson}`],
+  jsonCount(soakJson, (j) => ({ passed: j.numPassedTests, failed: j.numFailedTests })),
+  root,
+  { BRIO_LINK_SOAK: '1' },
 );
 suite('vite build', bin('vite'), ['build'], single);
 const pwJson = join(reports, 'playwright.json');

@@ -3,7 +3,8 @@
 // round-trip probe, arming rules), then `npm run play -- --realtime --link` through the real CLI:
 // the robot receives ≥ 55 commands a second with the program's joint names and velocities within
 // the URDF limits, a robot event switches the state, Ctrl-C stops publishing first and exits 0.
-// The 30 s jitter figure (p99 ≤ 5 ms) is opt-in: BRIO_LINK_SOAK=1 (it adds half a minute).
+// The 30 s jitter figure (p99 ≤ 5 ms) runs with BRIO_LINK_SOAK=1: `npm test` runs it as a suite of its
+// own after vitest, with nothing else on the cores.
 import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
