@@ -10,7 +10,7 @@ import tseslint from 'typescript-eslint';
 
 export default defineConfig(
   // build outputs and installed data (ESLint does not read .gitignore)
-  { ignores: ['dist/', 'solver-wasm/', 'robots/', 'test-results/', 'playwright-report/'] },
+  { ignores: ['dist/', 'solver-wasm/', 'robots/', 'test-results/', 'playwright-report/', '.venv/', '.venv-robot/'] },
   js.configs.recommended,
   tseslint.configs.recommended,
   reactHooks.configs.flat['recommended-latest'],
