@@ -143,7 +143,7 @@ class _CollisionPair(TypedDict):
     link1: str
     link2: str
     checked: bool
-    excluded: Optional[Literal["sameRigidBody", "adjacent", "touchingAtHome", "alwaysTouching"]]
+    excluded: Optional[Literal["sameRigidBody", "adjacent", "closeAtHome", "alwaysTouching"]]
 
 _ObjectiveInput = Union[Objective, Mapping[str, Any]]
 _ShapeInput = Union[Shape, Mapping[str, Any]]

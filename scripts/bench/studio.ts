@@ -28,8 +28,12 @@ const READY: Record<string, Record<string, number>> = {
   ur3e: UR_READY,
   ur5e: UR_READY,
   romeo: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 },
-  pepper: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 },
-  nao: { RShoulderPitch: 0.6, RElbowRoll: 1.2, RElbowYaw: 0.8 },
+  // Pepper's and NAO's right hand out in front, clear of their fitted torso shapes along the whole
+  // circle (with Romeo's pose their wrist starts inside the torso, and the rows measured the
+  // robot's own body in the path, not the solver): with and without the link shapes they track the
+  // same, and no self pair comes within the self margin.
+  pepper: { RShoulderPitch: 0.2, RShoulderRoll: -0.3, RElbowRoll: 0.6, RElbowYaw: 1.4 },
+  nao: { RShoulderPitch: 0.2, RShoulderRoll: -0.3, RElbowRoll: 0.9, RElbowYaw: 1.4 },
 };
 
 export type StudioRobot = { id: string; urdf: string; endEffector: string; ready: Record<string, number>; solverShapes: ShapeSpec[] };

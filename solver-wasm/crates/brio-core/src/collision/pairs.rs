@@ -1,9 +1,12 @@
 //! Which link–link pairs are checked for self-collision, and why the others are not.
 //!
 //! A pair is excluded when its links are rigidly joined (fixed joints merge links into one rigid
-//! group), adjacent (their groups are joined by one movable joint), touching at the home pose
-//! (every joint at 0, clamped into its limits: coarse collision models such as the Panda's spheres
-//! or fitted capsules overlap there by design, and the robot would otherwise start "in collision"),
+//! group), adjacent (their groups are joined by one movable joint), closer than the self margin at
+//! the home pose (every joint at 0, clamped into its limits: coarse collision models such as the
+//! Panda's spheres or fitted capsules overlap there by design, and hulls fitted to a hand's meshes
+//! sit millimetres apart; checked, such a pair would start inside its barrier and be pushed apart
+//! on every frame, fighting every other objective: on Romeo's 44 fitted hulls that was 60 finger
+//! pairs, 25 ms and 64 iterations a frame instead of 2 ms and 38),
 //! or found touching in at least half of [`SAMPLES`] seeded random configurations within the joint
 //! limits (such pairs always touch, e.g. overlapping primitives around a joint). Everything else is checked.
 //!
@@ -29,8 +32,8 @@ pub enum PairExclusion {
     SameRigidBody,
     /// Joined by one movable joint.
     Adjacent,
-    /// Their shapes overlap at the home pose.
-    TouchingAtHome,
+    /// Their shapes are closer than the self margin (`options.collision.selfMargin`) at the home pose.
+    CloseAtHome,
     /// Their shapes overlap in at least half of the sampled configurations.
     AlwaysTouching,
 }
@@ -90,6 +93,11 @@ fn touch(bodies: &[Body], placed: &[Placed], (i, k): (usize, usize)) -> bool {
     closest(&bodies[i], &placed[i], &bodies[k], &placed[k], 1e-9).is_some_and(|p| p.distance <= 0.0)
 }
 
+/// Whether two bodies' placed shapes are closer than `within`.
+fn closer_than(bodies: &[Body], placed: &[Placed], (i, k): (usize, usize), within: f64) -> bool {
+    closest(&bodies[i], &placed[i], &bodies[k], &placed[k], within).is_some()
+}
+
 /// One candidate link pair: its links and its range in the body-pair list.
 struct Candidate {
     links: (usize, usize),
@@ -98,7 +106,7 @@ struct Candidate {
 
 // Long on purpose: the candidate pairs and their sampled verdicts share the body-pair ranges and the
 // placed shapes; a split would pass all of them between the two halves.
-pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u64) -> SelfPairs {
+pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], self_margin: f64, seed: u64) -> SelfPairs {
     let group = rigid_groups(model);
     // The group each group hangs from through its one movable parent joint.
     let mut parent_group: Vec<Option<usize>> = vec![None; model.links.len()];
@@ -153,8 +161,8 @@ pub(crate) fn self_collision_pairs(model: &RobotModel, bodies: &[Body], seed: u6
     kin.update(model, &x);
     let mut placed: Vec<Placed> = bodies.iter().map(|b| b.place(&kin)).collect();
     let (at_home, mut open): (Vec<Candidate>, Vec<Candidate>) =
-        candidates.into_iter().partition(|c| body_pairs[c.range.clone()].iter().any(|&p| touch(bodies, &placed, p)));
-    out.verdicts.extend(at_home.iter().map(|c| LinkPairVerdict { links: c.links, excluded: Some(PairExclusion::TouchingAtHome) }));
+        candidates.into_iter().partition(|c| body_pairs[c.range.clone()].iter().any(|&p| closer_than(bodies, &placed, p, self_margin)));
+    out.verdicts.extend(at_home.iter().map(|c| LinkPairVerdict { links: c.links, excluded: Some(PairExclusion::CloseAtHome) }));
     // Per open candidate: samples in which it touched, and in which it did not.
     let mut counts = vec![(0usize, 0usize); open.len()];
     let mut decided: Vec<(Candidate, bool)> = Vec::with_capacity(open.len());

@@ -172,7 +172,7 @@ fn shape_errors_are_specific_and_change_nothing() {
 }
 
 #[test]
-fn pairs_overlapping_at_the_home_pose_are_not_checked() {
+fn pairs_overlapping_or_within_the_self_margin_at_the_home_pose_are_not_checked() {
     let model = test_arm();
     let on = |link: &str, name: &str, radius: f64| ShapeSpec {
         name: name.into(),
@@ -195,6 +195,18 @@ fn pairs_overlapping_at_the_home_pose_are_not_checked() {
     let u = world.link_bodies.len() - 2;
     assert!(world.self_pairs.checked.contains(&(u, u + 1)));
     assert!(world.self_pairs.checked.len() > base_pairs);
+    // 5 mm apart at home (hulls fitted to neighbouring fingers): inside the default 1 cm self margin,
+    // so excluded as close at home; with a 1 mm self margin the same pair is checked.
+    let gap = 0.005;
+    let near = [on("upper", "u", reach * 0.5 - gap / 2.0), on("hand", "h", reach * 0.5 - gap / 2.0)];
+    let verdict = |self_margin: f64| {
+        let settings = CollisionSettings { self_margin, ..CollisionSettings::default() };
+        let world = CollisionWorld::new(&model, &near, settings, 0).unwrap();
+        let pair = world.pairs(&model).into_iter().find(|p| (p.link1.as_str(), p.link2.as_str()) == ("upper", "hand"));
+        pair.map(|p| p.excluded)
+    };
+    assert_eq!(verdict(0.01), Some(Some(PairExclusion::CloseAtHome)));
+    assert_eq!(verdict(0.001), Some(None));
 }
 
 /// Pair set-up scales with the robot: a chain at the link limit (1000 links, 999 with a sphere)

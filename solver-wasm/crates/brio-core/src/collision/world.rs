@@ -175,7 +175,7 @@ impl CollisionWorld {
             }
         }
         if links_changed {
-            self.self_pairs = self_collision_pairs(model, &self.link_bodies, self.seed);
+            self.self_pairs = self_collision_pairs(model, &self.link_bodies, self.settings.self_margin, self.seed);
         }
         let kin = Kinematics::new(model);
         self.world_placed = self.world_bodies.iter().map(|b| b.place(&kin)).collect();
