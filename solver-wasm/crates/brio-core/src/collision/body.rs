@@ -95,23 +95,58 @@ pub(crate) struct Closest {
     pub normal: nalgebra::Vector3<f64>,
 }
 
+/// How close two bodies came, as far as it was worth finding out.
+pub(crate) enum Approach {
+    /// Closer than the distance asked about.
+    Close(Closest),
+    /// At least this far apart (never less than the distance asked about).
+    Apart(f64),
+}
+
 #[inline]
 pub(crate) fn closest(a: &Body, pa: &Placed, b: &Body, pb: &Placed, within: f64) -> Option<Closest> {
+    if !spheres_within(a, pa, b, pb, within) {
+        return None;
+    }
+    match approach(a, pa, b, pb, within, 0.0) {
+        Approach::Close(c) => Some(c),
+        Approach::Apart(_) => None,
+    }
+}
+
+/// Whether the bounding spheres are closer than `within` (the cheapest test, first on every pair).
+#[inline]
+pub(crate) fn spheres_within(a: &Body, pa: &Placed, b: &Body, pb: &Placed, within: f64) -> bool {
     let reach = within + a.radius + b.radius;
-    if (pa.center - pb.center).norm_squared() >= reach * reach {
-        return None;
-    }
+    (pa.center - pb.center).norm_squared() < reach * reach
+}
+
+/// The bounding capsules, then the exact query, for bodies whose spheres are within reach. Up to
+/// `within + lookahead` apart the exact query runs to the end and tells how far apart the bodies
+/// are (the same answer, to the bit, for those closer than `within`: GJK only stops early beyond
+/// its prediction distance); beyond, `Apart` carries the bound that decided it.
+pub(crate) fn approach(a: &Body, pa: &Placed, b: &Body, pb: &Placed, within: f64, lookahead: f64) -> Approach {
     let reach = within + a.capsule.radius + b.capsule.radius;
-    if segment_distance_squared(&pa.segment[0], &pa.segment[1], &pb.segment[0], &pb.segment[1]) >= reach * reach {
-        return None;
+    let axes = segment_distance_squared(&pa.segment[0], &pa.segment[1], &pb.segment[0], &pb.segment[1]);
+    if axes >= reach * reach {
+        return Approach::Apart(axes.sqrt() - a.capsule.radius - b.capsule.radius);
     }
-    let c = if a.hull.is_none() && b.hull.is_none() {
-        parry3d_f64::query::contact(&pa.pose, a.shape.as_ref(), &pb.pose, b.shape.as_ref(), within).ok()??
+    let prediction = within + lookahead;
+    let contact = if a.hull.is_none() && b.hull.is_none() {
+        parry3d_f64::query::contact(&pa.pose, a.shape.as_ref(), &pb.pose, b.shape.as_ref(), prediction).ok().flatten()
     } else {
         // A hull on either side: GJK/EPA with the hill-climbing support map.
-        let mut c = contact_support_map_support_map(&pa.pose.inv_mul(&pb.pose), a.support_map()?, b.support_map()?, within)?;
-        c.transform_by_mut(&pa.pose, &pb.pose);
-        c
+        match (a.support_map(), b.support_map()) {
+            (Some(sa), Some(sb)) => contact_support_map_support_map(&pa.pose.inv_mul(&pb.pose), sa, sb, prediction).map(|mut c| {
+                c.transform_by_mut(&pa.pose, &pb.pose);
+                c
+            }),
+            _ => None,
+        }
     };
-    (c.dist < within).then(|| Closest { distance: c.dist, point_a: c.point1, point_b: c.point2, normal: c.normal1.into_inner() })
+    match contact {
+        Some(c) if c.dist < within => Approach::Close(Closest { distance: c.dist, point_a: c.point1, point_b: c.point2, normal: c.normal1.into_inner() }),
+        Some(c) => Approach::Apart(c.dist),
+        None => Approach::Apart(prediction),
+    }
 }

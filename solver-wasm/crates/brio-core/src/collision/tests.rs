@@ -233,3 +233,54 @@ fn a_thousand_link_chain_builds_its_pairs() {
     assert_eq!(verdicts.iter().filter(|p| p.excluded == Some(PairExclusion::Adjacent)).count(), 998);
     assert!(world.self_pair_count() > 400_000);
 }
+
+/// The self pairs' memos (`memo.rs`) skip exact queries but change nothing: along a path of small
+/// steps with jumps, cost and gradient are the same to the bit as a world that forgets its memos
+/// before every evaluation, and the memos did skip queries.
+#[test]
+fn memos_skip_queries_and_change_nothing() {
+    let model = test_arm();
+    let cube = |s: f64| -> Vec<[f64; 3]> {
+        let mut p = Vec::new();
+        for x in [-s, s] {
+            for y in [-s, s] {
+                for z in [-s * 1.5, s * 1.5] {
+                    p.push([x, y, z]);
+                }
+            }
+        }
+        p
+    };
+    let hull = |link: &str, name: &str, pose: Transform| ShapeSpec {
+        name: name.into(),
+        frame: link.into(),
+        pose,
+        geometry: ShapeGeometry::ConvexHull { points: cube(0.03) },
+    };
+    // Hulls on two links that are not adjacent, a few centimetres apart around the zero pose.
+    let reach = (hand_position(&model) - Kinematics::new(&model).link_position(model.link_index("upper").unwrap())).norm();
+    let shapes = [hull("upper", "u", at(0.0, 0.0, 0.0)), hull("hand", "h", at(-reach + 0.09, 0.0, 0.0)), hull("hand", "h2", at(-reach + 0.11, 0.03, 0.0))];
+    let settings = CollisionSettings { self_margin: 0.01, ..CollisionSettings::default() };
+    let world = CollisionWorld::new(&model, &shapes, settings, 0).unwrap();
+    let fresh = world.clone();
+    let obj = avoidance();
+    let mut rng = SplitMix64::new(11);
+    let mut x = vec![0.0; model.variable_count()];
+    let mut active = 0;
+    for step in 0..400 {
+        let size = if step % 50 == 49 { 0.5 } else { 0.004 };
+        for v in x.iter_mut().skip(crate::robot::ROOT_VARS) {
+            *v = (*v + rng.range(-size, size)).clamp(-1.0, 1.0);
+        }
+        let (mut g1, mut g2) = (vec![0.0; x.len()], vec![0.0; x.len()]);
+        let c1 = eval_in(&model, &world, obj.as_ref(), &x, &History::default(), 0.0, &mut g1);
+        fresh.forget_memos();
+        let c2 = eval_in(&model, &fresh, obj.as_ref(), &x, &History::default(), 0.0, &mut g2);
+        assert_eq!(c1.to_bits(), c2.to_bits(), "step {step}");
+        assert!(g1.iter().zip(&g2).all(|(a, b)| a.to_bits() == b.to_bits()), "step {step}");
+        active += usize::from(c1 > 0.0);
+    }
+    assert!(world.self_pair_count() > 0);
+    assert!(world.memo_skips.get() > 0, "no query skipped");
+    assert!(active > 0, "no step came within the self margin");
+}

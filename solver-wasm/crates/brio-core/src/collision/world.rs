@@ -9,14 +9,14 @@ use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry3d_f64::shape::SharedShape;
 
 use super::barrier::barrier;
-use super::body::{closest, Body, Closest, Owner, Placed};
+use super::body::{approach, closest, spheres_within, Approach, Body, Closest, Owner, Placed};
+use super::memo::{PairMemo, Relative, LOOKAHEAD};
 use super::pairs::{self_collision_pairs, SelfPairs};
 use super::settings::CollisionSettings;
 use super::shape::{parry_shape, pose_of, urdf_shape, ShapeSpec, ShapeUpdate, WORLD_FRAME};
 use crate::error::closest_names;
 use crate::eval::EvalContext;
 use crate::robot::{add_point_gradient, Kinematics, RobotModel};
-use crate::state::Proximity;
 use crate::SolverError;
 
 /// A user shape as validated: its spec, owner, pose and parry shape (with axis offset).
@@ -45,12 +45,17 @@ pub struct CollisionWorld {
     user: Vec<UserShape>,
     pub(super) link_bodies: Vec<Body>,
     world_bodies: Vec<Body>,
-    world_names: Vec<String>,
+    pub(super) world_names: Vec<String>,
     world_placed: Vec<Placed>,
     world_tree: Bvh,
     pub(super) self_pairs: SelfPairs,
     /// Scratch: the link bodies' placements of the evaluation under way.
     placed: RefCell<Vec<Placed>>,
+    /// Per checked self pair, what its last exact query found (see `memo.rs`).
+    self_memos: RefCell<Vec<PairMemo>>,
+    /// Exact queries the memos saved (counted in tests only).
+    #[cfg(test)]
+    pub(super) memo_skips: std::cell::Cell<usize>,
 }
 
 impl std::fmt::Debug for CollisionWorld {
@@ -182,18 +187,32 @@ impl CollisionWorld {
         let boxes: Vec<Aabb> = self.world_bodies.iter().map(|b| b.shape.compute_aabb(&b.local)).collect();
         self.world_tree = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
         self.placed = RefCell::new(Vec::with_capacity(self.link_bodies.len()));
+        self.self_memos = RefCell::new(vec![PairMemo::default(); self.self_pairs.checked.len()]);
     }
 
     /// Calls `visit(a, b, closest)` for every checked self pair closer than `self_within` and every
     /// link–world pair closer than `world_within`, at kinematics `kin`.
-    fn for_each_close(&self, kin: &Kinematics, self_within: f64, world_within: f64, mut visit: impl FnMut(&Body, &Body, Closest)) {
+    pub(super) fn for_each_close(&self, kin: &Kinematics, self_within: f64, world_within: f64, mut visit: impl FnMut(&Body, &Body, Closest)) {
         let mut placed = self.placed.borrow_mut();
         placed.clear();
         placed.extend(self.link_bodies.iter().map(|b| b.place(kin)));
-        for &(i, k) in &self.self_pairs.checked {
-            let (a, b) = (&self.link_bodies[i], &self.link_bodies[k]);
-            if let Some(c) = closest(a, &placed[i], b, &placed[k], self_within) {
-                visit(a, b, c);
+        let mut memos = self.self_memos.borrow_mut();
+        for (&(i, k), memo) in self.self_pairs.checked.iter().zip(memos.iter_mut()) {
+            let (a, b, pa, pb) = (&self.link_bodies[i], &self.link_bodies[k], &placed[i], &placed[k]);
+            if !spheres_within(a, pa, b, pb, self_within) {
+                continue;
+            }
+            if memo.may_rule_out(self_within) && memo.rules_out(&Relative::of(pa, pb), b.radius, self_within) {
+                #[cfg(test)]
+                self.memo_skips.set(self.memo_skips.get() + 1);
+                continue;
+            }
+            match approach(a, pa, b, pb, self_within, LOOKAHEAD) {
+                Approach::Close(c) => {
+                    *memo = PairMemo::default();
+                    visit(a, b, c);
+                }
+                Approach::Apart(gap) => *memo = PairMemo::new(gap, Relative::of(pa, pb)),
             }
         }
         if self.world_bodies.is_empty() {
@@ -214,6 +233,12 @@ impl CollisionWorld {
 
     pub fn settings(&self) -> &CollisionSettings {
         &self.settings
+    }
+
+    /// Forgets what the self pairs' last queries found (tests compare with and without the memos).
+    #[cfg(test)]
+    pub(super) fn forget_memos(&self) {
+        self.self_memos.borrow_mut().iter_mut().for_each(|m| *m = PairMemo::default());
     }
 
     /// Number of link–link body pairs checked for self-collision.
@@ -241,33 +266,6 @@ impl CollisionWorld {
             }
         });
         cost
-    }
-
-    /// Closest approach of every checked pair within the report distance, one entry per pair of
-    /// names (a link with all its shapes, or a world shape), the closest of their bodies.
-    pub fn proximity(&self, model: &RobotModel, kin: &Kinematics) -> Vec<Proximity> {
-        let within = self.settings.report_distance;
-        let mut out: Vec<((Owner, Owner), Proximity)> = Vec::new();
-        let name = |o: Owner| match o {
-            Owner::Link(l) => model.links[l].name.clone(),
-            Owner::World(w) => self.world_names[w].clone(),
-        };
-        self.for_each_close(kin, within, within, |a, b, c| {
-            let key = (a.owner, b.owner);
-            let entry = Proximity { shape1: String::new(), shape2: String::new(), distance: c.distance, points: [c.point_a.into(), c.point_b.into()] };
-            match out.iter_mut().find(|(k, _)| *k == key) {
-                Some((_, p)) if p.distance <= c.distance => {}
-                Some((_, p)) => *p = entry,
-                None => out.push((key, entry)),
-            }
-        });
-        out.into_iter()
-            .map(|((a, b), mut p)| {
-                p.shape1 = name(a);
-                p.shape2 = name(b);
-                p
-            })
-            .collect()
     }
 }
 
