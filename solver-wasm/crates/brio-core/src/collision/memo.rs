@@ -1,5 +1,6 @@
 //! What the last exact query of a self pair found, so that the next evaluations can skip it while
-//! it cannot have come within the self margin. Body `b` seen from body `a`: its bounding-sphere
+//! it cannot have come within the self margin; likewise, per link body, its gap to the nearest
+//! world body (they never move, so the body's own motion bounds the change). Body `b` seen from body `a`: its bounding-sphere
 //! centre and rotation in `a`'s frame. Since that query, no point of `b` has moved, relative to
 //! `a`, by more than `|Δcentre| + 2·r_b·sin(θ/2)` (θ the relative rotation's angle; `sin(θ/2)` is
 //! the length of its quaternion's vector part), so the pair is still at least `gap − that` apart.
@@ -27,6 +28,12 @@ impl Relative {
     #[inline]
     pub fn of(pa: &Placed, pb: &Placed) -> Relative {
         Relative { centre: pa.pose.inverse_transform_point(&pb.center), rotation: pa.pose.rotation.inverse() * pb.pose.rotation }
+    }
+
+    /// The body seen from the world (for its gap to the world bodies, which never move).
+    #[inline]
+    pub fn absolute(p: &Placed) -> Relative {
+        Relative { centre: p.center, rotation: p.pose.rotation }
     }
 }
 

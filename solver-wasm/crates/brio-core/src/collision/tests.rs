@@ -234,9 +234,9 @@ fn a_thousand_link_chain_builds_its_pairs() {
     assert!(world.self_pair_count() > 400_000);
 }
 
-/// The self pairs' memos (`memo.rs`) skip exact queries but change nothing: along a path of small
-/// steps with jumps, cost and gradient are the same to the bit as a world that forgets its memos
-/// before every evaluation, and the memos did skip queries.
+/// The memos (`memo.rs`: self pairs, and each link body's gap to the world bodies) skip exact
+/// queries but change nothing: along a path of small steps with jumps, cost and gradient are the
+/// same to the bit as a world that forgets its memos before every evaluation, and queries were skipped.
 #[test]
 fn memos_skip_queries_and_change_nothing() {
     let model = test_arm();
@@ -259,7 +259,14 @@ fn memos_skip_queries_and_change_nothing() {
     };
     // Hulls on two links that are not adjacent, a few centimetres apart around the zero pose.
     let reach = (hand_position(&model) - Kinematics::new(&model).link_position(model.link_index("upper").unwrap())).norm();
-    let shapes = [hull("upper", "u", at(0.0, 0.0, 0.0)), hull("hand", "h", at(-reach + 0.09, 0.0, 0.0)), hull("hand", "h2", at(-reach + 0.11, 0.03, 0.0))];
+    let p = hand_position(&model);
+    let shapes = [
+        hull("upper", "u", at(0.0, 0.0, 0.0)),
+        hull("hand", "h", at(-reach + 0.09, 0.0, 0.0)),
+        hull("hand", "h2", at(-reach + 0.11, 0.03, 0.0)),
+        world_shape("crate", at(p.x + 0.08, p.y, p.z), ShapeGeometry::Box { size: [0.04, 0.2, 0.2] }),
+        world_shape("post", at(p.x - 0.05, p.y + 0.12, p.z), ShapeGeometry::Capsule { radius: 0.04, length: 0.3 }),
+    ];
     let settings = CollisionSettings { self_margin: 0.01, ..CollisionSettings::default() };
     let world = CollisionWorld::new(&model, &shapes, settings, 0).unwrap();
     let fresh = world.clone();

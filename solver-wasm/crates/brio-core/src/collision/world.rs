@@ -9,7 +9,7 @@ use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use parry3d_f64::shape::SharedShape;
 
 use super::barrier::barrier;
-use super::body::{approach, closest, spheres_within, Approach, Body, Closest, Owner, Placed};
+use super::body::{approach, spheres_within, Approach, Body, Closest, Owner, Placed};
 use super::memo::{PairMemo, Relative, LOOKAHEAD};
 use super::pairs::{self_collision_pairs, SelfPairs};
 use super::settings::CollisionSettings;
@@ -53,6 +53,8 @@ pub struct CollisionWorld {
     placed: RefCell<Vec<Placed>>,
     /// Per checked self pair, what its last exact query found (see `memo.rs`).
     self_memos: RefCell<Vec<PairMemo>>,
+    /// Per link body, its gap to the nearest world body when last queried.
+    world_memos: RefCell<Vec<PairMemo>>,
     /// Exact queries the memos saved (counted in tests only).
     #[cfg(test)]
     pub(super) memo_skips: std::cell::Cell<usize>,
@@ -188,6 +190,7 @@ impl CollisionWorld {
         self.world_tree = Bvh::from_leaves(BvhBuildStrategy::Binned, &boxes);
         self.placed = RefCell::new(Vec::with_capacity(self.link_bodies.len()));
         self.self_memos = RefCell::new(vec![PairMemo::default(); self.self_pairs.checked.len()]);
+        self.world_memos = RefCell::new(vec![PairMemo::default(); self.link_bodies.len()]);
     }
 
     /// Calls `visit(a, b, closest)` for every checked self pair closer than `self_within` and every
@@ -218,16 +221,32 @@ impl CollisionWorld {
         if self.world_bodies.is_empty() {
             return;
         }
-        for (a, pa) in self.link_bodies.iter().zip(placed.iter()) {
-            let r = Vector3::repeat(a.radius + world_within);
-            let reach = Aabb::new(pa.center - r, pa.center + r);
-            for w in self.world_tree.intersect_aabb(&reach) {
-                let w = w as usize;
-                let b = &self.world_bodies[w];
-                if let Some(c) = closest(a, pa, b, &self.world_placed[w], world_within) {
-                    visit(a, b, c);
+        let mut world_memos = self.world_memos.borrow_mut();
+        for ((a, pa), memo) in self.link_bodies.iter().zip(placed.iter()).zip(world_memos.iter_mut()) {
+            // World bodies never move: one memo per link body, its gap to the nearest of them.
+            if memo.may_rule_out(world_within) && memo.rules_out(&Relative::absolute(pa), a.radius, world_within) {
+                #[cfg(test)]
+                self.memo_skips.set(self.memo_skips.get() + 1);
+                continue;
+            }
+            // The bodies the tree leaves out are at least `lookahead` beyond `world_within`.
+            let mut gap = world_within + LOOKAHEAD;
+            let r = Vector3::repeat(a.radius + gap);
+            for w in self.world_tree.intersect_aabb(&Aabb::new(pa.center - r, pa.center + r)) {
+                let (b, pb) = (&self.world_bodies[w as usize], &self.world_placed[w as usize]);
+                if !spheres_within(a, pa, b, pb, world_within) {
+                    gap = gap.min((pa.center - pb.center).norm() - a.radius - b.radius);
+                    continue;
+                }
+                match approach(a, pa, b, pb, world_within, LOOKAHEAD) {
+                    Approach::Close(c) => {
+                        gap = f64::NEG_INFINITY;
+                        visit(a, b, c);
+                    }
+                    Approach::Apart(g) => gap = gap.min(g),
                 }
             }
+            *memo = PairMemo::new(gap, Relative::absolute(pa));
         }
     }
 
@@ -239,6 +258,7 @@ impl CollisionWorld {
     #[cfg(test)]
     pub(super) fn forget_memos(&self) {
         self.self_memos.borrow_mut().iter_mut().for_each(|m| *m = PairMemo::default());
+        self.world_memos.borrow_mut().iter_mut().for_each(|m| *m = PairMemo::default());
     }
 
     /// Number of link–link body pairs checked for self-collision.
