@@ -1,6 +1,7 @@
 //! What the last exact query of a self pair found, so that the next evaluations can skip it while
 //! it cannot have come within the self margin; likewise, per link body, its gap to the nearest
-//! world body (they never move, so the body's own motion bounds the change). Body `b` seen from body `a`: its bounding-sphere
+//! world body (they never move, so the body's own motion bounds the change; a shape update
+//! rebuilds the world and forgets every memo). Body `b` seen from body `a`: its bounding-sphere
 //! centre and rotation in `a`'s frame. Since that query, no point of `b` has moved, relative to
 //! `a`, by more than `|Δcentre| + 2·r_b·sin(θ/2)` (θ the relative rotation's angle; `sin(θ/2)` is
 //! the length of its quaternion's vector part), so the pair is still at least `gap − that` apart.
