@@ -55,7 +55,8 @@ const pytestCount = (file) => () => {
 
 const bin = (name) => join(root, 'node_modules', '.bin', name);
 for (const gate of gates(root)) suite(gate.name, gate.cmd, gate.args, single, gate.cwd);
-suite('cargo test', 'cargo', ['test', '--workspace', '--color', 'never'], cargoCount, join(root, 'solver-wasm'));
+// brio-py has no Rust tests (pytest runs it, built by maturin); compiling it here would only cost time.
+suite('cargo test', 'cargo', ['test', '--workspace', '--exclude', 'brio-py', '--color', 'never'], cargoCount, join(root, 'solver-wasm'));
 const pytestXml = join(reports, 'pytest.xml');
 suite('pytest', venvPython(root), ['-m', 'pytest', 'python/tests', '-q', '-p', 'no:cacheprovider', `--junitxml=${pytestXml}`], pytestCount(pytestXml));
 suite('type check', bin('tsc'), ['-p', '.'], single);
