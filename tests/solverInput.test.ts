@@ -22,7 +22,11 @@ describe('located input errors', () => {
     cyclic.self = cyclic;
     const solve = (input: unknown) => thrown(() => s.solve(input as SolveInput));
     expect(solve({ time: 1, goals: { reach: { type: 'Translation', value: [0, 'x', 0] } } })).toBe(
-      'invalidInput: solve input goals.reach: invalid type: string "x", expected f64',
+      'invalidInput: solve input goals.reach.value[1]: invalid type: string "x", expected f64',
+    );
+    // A field the goal's type does not have is refused, not dropped.
+    expect(solve({ time: 1, goals: { reach: { type: 'Translation', value: [0, 0, 0], extra: 1 } } })).toBe(
+      'invalidInput: solve input goals.reach.extra: unknown field `extra`, expected `value`',
     );
     expect(solve({ time: 1, weights: { reach: NaN } })).toBe('invalidNumber: solve input: weights.reach is NaN, not a finite number');
     expect(
@@ -48,7 +52,7 @@ describe('located input errors', () => {
       'invalidInput: solver config rootBounds: has more elements than it takes',
     );
     expect(make({ ...base, objectives: [{ ...reach, goal: { type: 'Translation', value: [0, 0] } }] })).toBe(
-      'invalidInput: solver config objectives[0].goal: invalid length 2, expected an array of length 3',
+      'invalidInput: solver config objectives[0].goal.value: invalid length 2, expected an array of length 3',
     );
     expect(make({ ...base, objectives: [reach, { ...turn, weight: 'x' }] })).toBe(
       'invalidInput: solver config objectives[1].weight: invalid type: string "x", expected f64',

@@ -50,7 +50,7 @@ def test_python_values_the_js_walk_also_refuses(panda_urdf):
         'solve input: goals["two words"].value[2] is NaN, not a finite number')
     # A mismatch serde finds is located by its field path, as in JS.
     assert raised(lambda: s.solve(0, goals={"reach": {"type": "Translation", "value": [0, 0, "x"]}})) == (
-        brio.InvalidInput, 'solve input goals.reach: invalid type: string "x", expected f64')
+        brio.InvalidInput, 'solve input goals.reach.value[2]: invalid type: string "x", expected f64')
 
 
 def test_python_only_values_are_refused_with_where_and_why(panda_urdf):

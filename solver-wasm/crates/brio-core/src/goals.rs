@@ -9,8 +9,10 @@ use crate::error::{finite, non_negative};
 use crate::limits::MAX_COORDINATE;
 use crate::SolverError;
 
-/// A goal, as sent by callers. Call [`Goal::validated`] before use.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// A goal, as sent by callers. Call [`Goal::validated`] before use. Read by the hand-written
+/// `Deserialize` of `goal_input.rs` (errors with the path into the goal; unknown fields refused);
+/// the serde attributes here give the JSON it writes and its TypeScript declaration.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(tag = "type")]
 pub enum Goal {
@@ -30,8 +32,8 @@ pub enum Goal {
     ScalarRange { value: f64, delta: f64 },
 }
 
-/// The closed set of goal kinds, for "expected X, got Y" messages.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The closed set of goal kinds, for "expected X, got Y" messages (and a goal's "type").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
 pub enum GoalType {
     Translation,
     Rotation,
@@ -184,5 +186,36 @@ mod tests {
     fn goals_parse_from_tagged_json() {
         let g: Goal = serde_json::from_str(r#"{"type":"ScalarRange","value":0.5,"delta":0.1}"#).unwrap();
         assert_eq!(g, Goal::ScalarRange { value: 0.5, delta: 0.1 });
+        // The type after the fields reads the same.
+        let g: Goal = serde_json::from_str(r#"{"delta":0.1,"value":0.5,"type":"ScalarRange"}"#).unwrap();
+        assert_eq!(g, Goal::ScalarRange { value: 0.5, delta: 0.1 });
+        // Every goal reads back what it writes.
+        for g in [
+            Goal::Translation { value: [1.0, 2.0, 3.0] },
+            Goal::Rotation { value: [0.0, 0.0, 0.0, 1.0] },
+            Goal::Scalar { value: 0.5 },
+            Goal::Size { value: [0.1, 0.2, 0.3] },
+            Goal::Ellipse { translation: [0.0; 3], rotation: [0.0, 0.0, 0.0, 1.0], size: [0.1; 3] },
+            Goal::RotationRange { rotation: [0.0, 0.0, 0.0, 1.0], delta: 0.2 },
+            Goal::ScalarRange { value: 0.5, delta: 0.1 },
+        ] {
+            assert_eq!(serde_json::from_str::<Goal>(&serde_json::to_string(&g).unwrap()).unwrap(), g);
+        }
+    }
+
+    /// The error names the field inside the goal, and a field the type does not have is refused.
+    #[test]
+    fn goal_errors_point_into_the_goal() {
+        let at = |json: &str| {
+            let mut de = serde_json::Deserializer::from_str(json);
+            let e = serde_path_to_error::deserialize::<_, std::collections::BTreeMap<String, Goal>>(&mut de).unwrap_err();
+            format!("{}: {}", e.path(), e.inner())
+        };
+        assert!(at(r#"{"reach":{"type":"Translation","value":[0,"x",0]}}"#).starts_with("reach.value[1]: invalid type: string \"x\""));
+        assert!(at(r#"{"reach":{"type":"Translation","value":[0,0,0],"extra":1}}"#).starts_with("reach.extra: unknown field `extra`"));
+        assert!(at(r#"{"reach":{"type":"Nope","value":1}}"#).starts_with("reach.type: unknown variant `Nope`"));
+        assert!(at(r#"{"reach":{"type":"Ellipse","translation":[0,0,0],"rotation":[0,0,0,1]}}"#).contains("missing field `size`"));
+        assert!(at(r#"{"reach":{"value":[0,0,0]}}"#).starts_with("reach: missing field `type`"));
+        assert!(at(r#"{"reach":{"value":[0,"x",0],"type":"Translation"}}"#).contains("invalid type: string \"x\""));
     }
 }

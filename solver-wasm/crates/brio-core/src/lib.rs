@@ -13,6 +13,7 @@ mod capture;
 mod collision;
 mod error;
 mod eval;
+mod goal_input;
 mod goals;
 mod history;
 pub mod limits;
