@@ -17,12 +17,12 @@ export function TrajectoryExport() {
   };
   return (
     <div className="trajectory-export" role="group" aria-label="Trajectory export">
-      <span className="muted">{frames ? `${frames} frames recorded` : 'no run recorded yet'}</span>
-      <button type="button" disabled={!frames} onClick={() => save('csv')}>
-        Export CSV
+      <span className="muted">{frames ? `${frames} frames recorded · export` : 'no run recorded yet · export'}</span>
+      <button type="button" aria-label="Export CSV" disabled={!frames} onClick={() => save('csv')}>
+        CSV
       </button>
-      <button type="button" disabled={!frames} onClick={() => save('json')}>
-        Export JSON
+      <button type="button" aria-label="Export JSON" disabled={!frames} onClick={() => save('json')}>
+        JSON
       </button>
     </div>
   );
