@@ -215,7 +215,12 @@ describe('npm run play -- --realtime --link', () => {
     const robot = await new StandInRobot({ port: 8768 }).start();
     try {
       const run = play([KIOSK, '--realtime', '--link', robot.url, '--out', join(dir, 'interrupted.csv')]);
-      await until(() => robot.commands().length > 60, 50_000);
+      let ended = false;
+      void run.exit.then(() => (ended = true));
+      await until(() => robot.commands().length > 60 || ended, 50_000).catch((e: Error) => {
+        throw new Error(`${e.message}; the robot received ${robot.commands().length} commands; the run's stderr:\n${run.stderr()}`);
+      });
+      expect(ended, `the run ended before Ctrl-C:\n${run.stderr()}`).toBe(false);
       run.child.kill('SIGINT');
       const signalled = Date.now();
       const r = await run.exit;
