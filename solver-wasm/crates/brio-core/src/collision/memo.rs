@@ -67,10 +67,4 @@ impl PairMemo {
         let turned = (self.at.rotation.inverse() * now.rotation).imag().norm();
         self.gap - (now.centre - self.at.centre).norm() - 2.0 * radius_b * turned >= within
     }
-
-    /// Whether a check of `rules_out` can succeed at all (saves placing `b` relative to `a`).
-    #[inline]
-    pub fn may_rule_out(&self, within: f64) -> bool {
-        self.gap >= within
-    }
 }

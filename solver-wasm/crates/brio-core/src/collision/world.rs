@@ -205,7 +205,8 @@ impl CollisionWorld {
             if !spheres_within(a, pa, b, pb, self_within) {
                 continue;
             }
-            if memo.may_rule_out(self_within) && memo.rules_out(&Relative::of(pa, pb), b.radius, self_within) {
+            let now = Relative::of(pa, pb);
+            if memo.rules_out(&now, b.radius, self_within) {
                 #[cfg(test)]
                 self.memo_skips.set(self.memo_skips.get() + 1);
                 continue;
@@ -215,7 +216,7 @@ impl CollisionWorld {
                     *memo = PairMemo::default();
                     visit(a, b, c);
                 }
-                Approach::Apart(gap) => *memo = PairMemo::new(gap, Relative::of(pa, pb)),
+                Approach::Apart(gap) => *memo = PairMemo::new(gap, now),
             }
         }
         if self.world_bodies.is_empty() {
@@ -224,7 +225,8 @@ impl CollisionWorld {
         let mut world_memos = self.world_memos.borrow_mut();
         for ((a, pa), memo) in self.link_bodies.iter().zip(placed.iter()).zip(world_memos.iter_mut()) {
             // World bodies never move: one memo per link body, its gap to the nearest of them.
-            if memo.may_rule_out(world_within) && memo.rules_out(&Relative::absolute(pa), a.radius, world_within) {
+            let now = Relative::absolute(pa);
+            if memo.rules_out(&now, a.radius, world_within) {
                 #[cfg(test)]
                 self.memo_skips.set(self.memo_skips.get() + 1);
                 continue;
@@ -246,7 +248,7 @@ impl CollisionWorld {
                     Approach::Apart(g) => gap = gap.min(g),
                 }
             }
-            *memo = PairMemo::new(gap, Relative::absolute(pa));
+            *memo = PairMemo::new(gap, now);
         }
     }
 
