@@ -75,6 +75,37 @@ describe('playback session with the real solver', () => {
     s.dispose();
   });
 
+  it('states list only their own weights: an objective of the state left is sent as 0 once, then not at all', () => {
+    const sparse = pandaKeyframes();
+    sparse.objectives.push({ name: 'elbow', kind: 'JointMatch', joint: 'panda_joint4', weight: 0, goal: { type: 'Scalar', value: -2 } });
+    sparse.states.on.weights = { limits: 10, smooth: 5 };
+    sparse.states.a.weights = { grip: 50, limits: 10, smooth: 5 };
+    sparse.states.b.weights = { elbow: 40, limits: 10, smooth: 5 };
+    sparse.states.b.goals = {};
+    sparse.states.off.weights = { limits: 10, smooth: 5 };
+    const sent: Record<string, number>[] = [];
+    const recording: SolverFactory = (config) => {
+      const solver = factory(config);
+      const solve = solver.solve.bind(solver);
+      solver.solve = (input) => (sent.push({ ...input.weights }), solve(input));
+      return solver;
+    };
+    const s = new PlaybackSession(recording, urdf(), sparse);
+    s.play();
+    const frames: SessionFrame[] = [];
+    for (let i = 0; i < 150; i++) frames.push(s.step(DT)!);
+    const zeroed = sent.findIndex((w) => w.grip === 0); // the frame the blend into b completes
+    expect(zeroed).toBeGreaterThan(0);
+    expect(sent[zeroed - 1].grip).toBeGreaterThan(0);
+    expect(sent[zeroed]).toEqual({ elbow: 40, limits: 10, smooth: 5, grip: 0 });
+    const inB = sent.filter((_, i) => i > zeroed && frames[i].playback!.activeStateId === 'b');
+    expect(inB.length).toBeGreaterThan(20);
+    for (const w of inB) expect(w).toEqual({ elbow: 40, limits: 10, smooth: 5 });
+    const elbow = frames[zeroed + 25].state.jointValues[3];
+    expect(elbow).toBeCloseTo(-2, 1); // with a's hand target gone, the elbow reaches its goal
+    s.dispose();
+  });
+
   it('pause holds, step advances one frame, stop returns to preview', () => {
     const s = new PlaybackSession(factory, urdf(), pandaKeyframes());
     s.play();

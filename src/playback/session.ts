@@ -50,6 +50,8 @@ export class PlaybackSession {
   private program: CompiledProgram;
   private key: string;
   private pendingShapes: SolveInput['shapeUpdates'] = [];
+  /** Objectives the solver holds at a nonzero weight this session put there (see `weightsToSend`). */
+  private weighted = new Set<string>();
   private runtime: PlaybackRuntime | null = null;
   private reported = 0;
   private lastState: SolverState | null = null;
@@ -88,9 +90,7 @@ export class PlaybackSession {
       // Same robot: rebuild from the current pose; another robot starts from its own.
       const next = this.makeSolver(solverConfig(urdf, program, urdf === this.urdf ? this.currentJoints() : undefined));
       this.runtime?.setProgram(program);
-      this.solver.free();
-      this.solver = next;
-      this.pendingShapes = [];
+      this.replaceSolver(next);
     } else {
       this.runtime?.setProgram(program);
       this.pendingShapes = [...(this.pendingShapes ?? []), ...diffShapes(this.program.shapes, program.shapes)];
@@ -112,10 +112,7 @@ export class PlaybackSession {
       this.mode = 'playing';
       return;
     }
-    const fresh = this.makeSolver(solverConfig(this.urdf, this.program));
-    this.solver.free();
-    this.solver = fresh;
-    this.pendingShapes = [];
+    this.replaceSolver(this.makeSolver(solverConfig(this.urdf, this.program)));
     this.lastState = null;
     this.solverTime = 0;
     this.runtime = new PlaybackRuntime(this.program, 0);
@@ -170,10 +167,11 @@ export class PlaybackSession {
       targets = this.previewTargets();
     }
     const shapeUpdates = this.pendingShapes;
-    const input: SolveInput = { time: this.solverTime, weights: targets.weights, goals: targets.goals };
+    const input: SolveInput = { time: this.solverTime, weights: this.weightsToSend(targets.weights), goals: targets.goals };
     if (shapeUpdates?.length) input.shapeUpdates = shapeUpdates;
     if (this.proximity) input.proximity = true;
     const state = this.solver.solve(input);
+    this.weighted = new Set(Object.keys(targets.weights).filter((name) => targets.weights[name] > 0));
     this.pendingShapes = [];
     this.lastState = state;
     return {
@@ -199,6 +197,24 @@ export class PlaybackSession {
 
   dispose() {
     this.solver.free();
+  }
+
+  /**
+   * Targets list only the objectives in play (absent = weight 0), but the solver keeps a weight until
+   * told otherwise: an objective weighted last frame and absent now is sent as 0.
+   */
+  private weightsToSend(weights: Record<string, number>): Record<string, number> {
+    const out = { ...weights };
+    for (const name of this.weighted) if (!(name in out)) out[name] = 0;
+    return out;
+  }
+
+  /** A new solver holds the compiled weights: 0 for every property. */
+  private replaceSolver(next: Solver) {
+    this.solver.free();
+    this.solver = next;
+    this.weighted.clear();
+    this.pendingShapes = [];
   }
 
   private previewTargets(): Targets {

@@ -18,16 +18,31 @@ describe('compileProgram', () => {
     expect(c.seed).toBe(3);
   });
 
-  it('gives every state a weight for every objective: 0 where unused, baselines fixed, inferred otherwise', () => {
+  it('gives each state the baselines’ weights and its own properties’ (inferred); others are absent, i.e. 0', () => {
     const p = twoStateProgram();
     const c = compileProgram(p);
-    const names = c.objectives.map((o) => o.name).sort();
-    for (const s of Object.values(c.states)) expect(Object.keys(s.weights).sort()).toEqual(names);
-    expect(c.states.on.weights).toMatchObject({ 'reach-hand': 0, 'rest-elbow': 0, [BASELINE.smoothness.name]: 10, [BASELINE.jointLimits.name]: 10 });
+    const baselines = [BASELINE.jointLimits.name, BASELINE.smoothness.name];
+    expect(Object.keys(c.states.on.weights).sort()).toEqual(baselines.sort());
+    expect(c.states.on.weights).toEqual({ [BASELINE.smoothness.name]: 10, [BASELINE.jointLimits.name]: 10 });
+    expect(Object.keys(c.states.reach.weights).sort()).toEqual([...baselines, 'reach-hand', 'reach-level'].sort());
     expect(c.states.reach.weights['reach-hand']).toBeCloseTo(inferWeights(p.states[1].items)['reach-hand']);
     expect(c.states.reach.weights['reach-level']).toBeCloseTo(50 * Math.exp(-1 / 2) * 5);
-    expect(c.states.reach.weights['rest-elbow']).toBe(0);
+    expect(c.states.reach.weights).not.toHaveProperty('rest-elbow');
     expect(c.states.rest.weights['rest-elbow']).toBe(50);
+  });
+
+  it('keeps a state’s size its own: 200 states of 10 properties give 12 weights each (the compile grows with the program, not its square)', () => {
+    const p = twoStateProgram();
+    const template = p.states[2];
+    const states = Array.from({ length: 200 }, (_, n) => ({
+      ...template,
+      id: `s${n}`,
+      items: Array.from({ length: 10 }, (_, k) => ({ ...(template.items[0] as Extract<(typeof template.items)[number], { type: 'property' }>), id: `p${n}-${k}` })),
+    }));
+    const big = { ...p, states: [p.states[0], ...states] };
+    const c = compileProgram(big);
+    expect(c.objectives).toHaveLength(2 + 2000 + p.states[0].items.length);
+    expect(Object.keys(c.states.s7.weights)).toHaveLength(12);
   });
 
   it('mutes to 0 and lets overrides win', () => {

@@ -62,8 +62,10 @@ export function baselineObjectives(program: Program, options: CompileOptions): O
 
 /**
  * One objective per property across all states, named by property id (weight 0 and its first goal
- * at construction); per state, a weight for every objective (0 where the state does not use it,
- * muted = 0, override wins, baselines at their fixed weights) and the goals of its own properties.
+ * at construction); per state, the weights of the baselines (fixed) and of its own properties
+ * (muted = 0, override wins), and the goals of its own properties. An objective absent from a
+ * state's weights has weight 0 there: the size of a state stays its own, not the program's
+ * (`PlaybackSession` sends the zeros the solver needs when a state is left).
  * Throws CompileError when the program has no Power On or uses a reserved name.
  */
 export function compileProgram(program: Program, options: CompileOptions = {}): CompiledProgram {
@@ -75,13 +77,12 @@ export function compileProgram(program: Program, options: CompileOptions = {}): 
     if (property.id.startsWith(RESERVED_PREFIX)) throw new CompileError(`property id "${property.id}" starts with the reserved "${RESERVED_PREFIX}"`);
     objectives.push({ ...property.behavior, name: property.id, weight: 0, ...(property.goal ? { goal: solverGoal(property.goal) } : {}) } as ObjectiveSpec);
   }
-  const zero = Object.fromEntries(objectives.map((o) => [o.name, 0]));
   const fixed = Object.fromEntries(baseline.map((o) => [o.name, o.weight ?? 0]));
   const states: Record<string, CompiledState> = {};
   for (const state of program.states) {
     const goals: Record<string, Goal> = {};
     for (const p of propertiesOf(state)) if (p.goal) goals[p.id] = solverGoal(p.goal);
-    states[state.id] = { id: state.id, name: state.name, kind: state.kind, weights: { ...zero, ...fixed, ...inferWeights(state.items) }, goals };
+    states[state.id] = { id: state.id, name: state.name, kind: state.kind, weights: { ...fixed, ...inferWeights(state.items) }, goals };
   }
   return {
     objectives,

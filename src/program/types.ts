@@ -86,7 +86,7 @@ export type CompiledState = {
   id: string;
   name: string;
   kind: StateKind;
-  /** Every objective of the program has a weight here (0 where the state does not use it). */
+  /** The baselines' and the state's own properties' weights; an objective absent here has weight 0 in this state. */
   weights: Record<string, number>;
   goals: Record<string, Goal>;
 };
