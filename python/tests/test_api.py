@@ -123,4 +123,4 @@ def test_questions_answered_without_solving(panda_urdf):
     assert frames["panda_hand"].world == state.frames["panda_hand"].world
     pairs = solver.collision_pairs()
     assert {"link1", "link2", "checked", "excluded"} <= set(pairs[0])
-    assert brio.limits()["maxObjectives"] == 1000
+    assert brio.limits()["maxObjectives"] == 10_000

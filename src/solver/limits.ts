@@ -9,7 +9,7 @@ export const SOLVER_LIMITS = {
   maxXmlDepth: 32,
   maxLinks: 1000,
   maxJoints: 1000,
-  maxObjectives: 1000,
+  maxObjectives: 10_000,
   maxShapes: 1000,
   maxShapeUpdates: 1000,
   maxHullPoints: 10_000,

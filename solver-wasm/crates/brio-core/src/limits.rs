@@ -12,8 +12,8 @@ pub const MAX_XML_DEPTH: usize = 32;
 /// Links of a robot (Romeo has 82). Joints are at most one fewer.
 pub const MAX_LINKS: usize = 1000;
 pub const MAX_JOINTS: usize = 1000;
-/// Objectives of one solver.
-pub const MAX_OBJECTIVES: usize = 1000;
+/// Objectives of one solver (a program has one per property: 200 states of 10 properties are 2 000).
+pub const MAX_OBJECTIVES: usize = 10_000;
 /// User shapes (environment and link shapes) at construction, and after any update.
 pub const MAX_SHAPES: usize = 1000;
 /// Shape updates in one frame.
