@@ -89,4 +89,24 @@ describe('routeEdge around other states', () => {
   it('stays straight when nothing is in the way', () => {
     expect(routeEdge(top, middle, one, label, [bottom]).path).toMatch(/ L /);
   });
+
+  it('routes the same with a canvas of 400 states as with the ones near it', () => {
+    const grid: Rect[] = Array.from({ length: 400 }, (_, n) => ({ x: 2000 + 260 * (n % 20), y: 160 * Math.floor(n / 20), width: 220, height: 140 }));
+    for (const [from, to, others] of [
+      [bottom, top, [middle]],
+      [top, middle, [bottom]],
+    ] as const) {
+      expect(routeEdge(from, to, one, label, [...grid, ...others])).toEqual(routeEdge(from, to, one, label, others));
+    }
+    // and among them: a route across the grid still bends round the states in its way
+    expect(
+      routeEdge(
+        grid[0],
+        grid[40],
+        one,
+        label,
+        grid.filter((_, n) => n !== 0 && n !== 40),
+      ).path,
+    ).toMatch(/ Q /);
+  });
 });

@@ -75,7 +75,7 @@ const bezier = (s: Point, c: Point, e: Point, t: number): Point => {
 };
 
 /** True when the curve (straight when `control` is null) passes through one of `obstacles` (grown by `gap`). */
-function crosses(source: Point, control: Point | null, target: Point, obstacles: Rect[], gap = 6): boolean {
+function crosses(source: Point, control: Point | null, target: Point, obstacles: Rect[], gap = CLEARANCE): boolean {
   const c = control ?? { x: (source.x + target.x) / 2, y: (source.y + target.y) / 2 };
   for (let i = 1; i < 24; i++) {
     const p = bezier(source, c, target, i / 24);
@@ -86,6 +86,23 @@ function crosses(source: Point, control: Point | null, target: Point, obstacles:
 
 /** Extra bends tried, in px off the line, when the plain route runs through another state. */
 const DETOURS = [1, -1, 2, -2, 3, -3, 4, -4, 6, -6, 8, -8].map((k) => k * 40);
+const WIDEST_DETOUR = Math.max(...DETOURS);
+/** Px an obstacle must keep from the curve (`crosses`). */
+const CLEARANCE = 6;
+
+/**
+ * The obstacles any route between `from` and `to` with a bend up to `offset` px could meet: a
+ * quadratic curve stays inside the triangle of its ends and control point (at most 2·offset off the
+ * line), so rectangles outside that box grown by the bend cannot be crossed. Only a speed-up.
+ */
+function nearby(from: Rect, to: Rect, offset: number, obstacles: Rect[]): Rect[] {
+  const grow = 2 * offset + CLEARANCE;
+  const x0 = Math.min(from.x, to.x) - grow;
+  const y0 = Math.min(from.y, to.y) - grow;
+  const x1 = Math.max(from.x + from.width, to.x + to.width) + grow;
+  const y1 = Math.max(from.y + from.height, to.y + to.height) + grow;
+  return obstacles.filter((r) => r.x < x1 && r.x + r.width > x0 && r.y < y1 && r.y + r.height > y0);
+}
 
 /**
  * The route of one transition from `from` to `to`. With one lane it is a straight line between the
@@ -111,11 +128,12 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
   };
   const offset = k * LANE_GAP;
   let route = shape(offset);
-  if (obstacles.length > 0 && crosses(route.source, route.control, route.target, obstacles)) {
+  const near = nearby(from, to, Math.abs(offset) + WIDEST_DETOUR, obstacles);
+  if (near.length > 0 && crosses(route.source, route.control, route.target, near)) {
     for (const extra of DETOURS) {
       // lanes of a pair detour together, on their own side when they have one
       const candidate = shape(offset + (k < 0 ? -extra : extra));
-      if (!crosses(candidate.source, candidate.control, candidate.target, obstacles)) {
+      if (!crosses(candidate.source, candidate.control, candidate.target, near)) {
         route = candidate;
         break;
       }

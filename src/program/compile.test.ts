@@ -37,7 +37,10 @@ describe('compileProgram', () => {
     const states = Array.from({ length: 200 }, (_, n) => ({
       ...template,
       id: `s${n}`,
-      items: Array.from({ length: 10 }, (_, k) => ({ ...(template.items[0] as Extract<(typeof template.items)[number], { type: 'property' }>), id: `p${n}-${k}` })),
+      items: Array.from({ length: 10 }, (_, k) => ({
+        ...(template.items[0] as Extract<(typeof template.items)[number], { type: 'property' }>),
+        id: `p${n}-${k}`,
+      })),
     }));
     const big = { ...p, states: [p.states[0], ...states] };
     const c = compileProgram(big);

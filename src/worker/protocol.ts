@@ -46,6 +46,7 @@ export type SessionStatus = {
 
 /** One solved frame from the worker's fixed-rate loop. */
 export type LoopFrame = {
+  /** The solved State, its `costs` only of the objectives in play (weight > 0): a program's other properties' costs are not sent. */
   state: SolverState;
   solveMs: number;
   solverTime: number;

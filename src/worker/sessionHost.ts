@@ -56,7 +56,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
     post({
       type: 'frame',
       frame: {
-        state: frame.state,
+        state: { ...frame.state, costs: frame.state.costs.filter((c) => c.weight > 0) },
         solveMs,
         solverTime: frame.solverTime,
         status: { mode: frame.mode, previewStateId: frame.previewStateId, speed: session.speed, rate: loop.rate, playback: frame.playback, log: frame.log },

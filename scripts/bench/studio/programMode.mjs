@@ -45,7 +45,9 @@ export async function runProgramMode(page, url, program) {
     JSON.stringify({ program, docName: null }),
   );
   await page.goto(url);
-  const load_ms = Math.round(await page.evaluate(() => window.__benchFirstDrawn));
+  // A build that cannot play the program (the one before issue 14's fixes refused 2 000 objectives) never draws it.
+  const drawn = await page.evaluate(() => Promise.race([window.__benchFirstDrawn, new Promise((r) => setTimeout(() => r(null), 60_000))]));
+  const load_ms = drawn === null ? 'not drawn in 60 s' : Math.round(drawn);
   const idle = await observe(page, 3);
   const add = await clickCost(page, 'State block');
   const undo = await clickCost(page, 'Undo');

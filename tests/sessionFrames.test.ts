@@ -1,4 +1,5 @@
-// The studio's session lists proximity pairs only while something shows them (the proximity lines):
+// The studio session's frames: proximity pairs only while something shows them (the proximity lines),
+// and the costs of the objectives in play only. Proximity is
 // off by default (no distance queries per frame), on with the `proximity` command or with the flag
 // every load carries (SolverClient sends its current setting with each load and after a restart).
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -62,6 +63,17 @@ describe('session proximity', () => {
     const { h, send, stepFrame } = host();
     send({ type: 'loadProgram', urdf: urdf(), program: withObstacle(), proximity: true });
     expect(stepFrame().proximity.length).toBeGreaterThan(0);
+    h.dispose();
+  });
+});
+
+describe('session frames', () => {
+  it('list the costs of the objectives in play only (a large program’s other properties are not sent)', () => {
+    const { h, send, stepFrame } = host();
+    send({ type: 'loadProgram', urdf: readRobotFile('panda/urdf/panda_collision.urdf'), program: withObstacle() });
+    const costs = stepFrame().costs; // Power On: the joint limits and collision avoidance
+    expect(costs.map((c) => c.name).sort()).toEqual(['avoid', 'limits']);
+    expect(costs.every((c) => c.weight > 0 && Number.isFinite(c.cost))).toBe(true);
     h.dispose();
   });
 });
