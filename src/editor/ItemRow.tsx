@@ -1,6 +1,6 @@
 // One property row inside a state node: category colour, name, what it acts on, its weight.
 // Click selects it; Alt+↑/↓ reorders; drag moves it (drop on another row to insert before it).
-import { useState } from 'react';
+import { memo, useState } from 'react';
 import { BEHAVIORS, CATEGORY_STYLE } from '../program/behaviors';
 import type { PropertyItem } from '../program/types';
 import { formatWeight } from '../program/weights';
@@ -20,7 +20,8 @@ function weightText(p: { muted?: boolean; weightOverride?: number | null }, weig
   return `${p.weightOverride != null ? '✎' : 'w'} ${formatWeight(weight)}`;
 }
 
-export function ItemRow({ property, stateId, groupId, index, weight }: Props) {
+/** A row re-renders when its own props change (not for every edit of its state). */
+export const ItemRow = memo(function ItemRow({ property, stateId, groupId, index, weight }: Props) {
   const selected = useSelectionStore((s) => s.selection?.kind === 'item' && s.selection.itemId === property.id);
   const select = useSelectionStore((s) => s.select);
   const [over, setOver] = useState(false);
@@ -59,4 +60,4 @@ export function ItemRow({ property, stateId, groupId, index, weight }: Props) {
       </button>
     </li>
   );
-}
+});

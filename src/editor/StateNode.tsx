@@ -1,7 +1,7 @@
 // A state on the canvas: header with inline rename and collapse, then its ordered items with their
 // weights. Power On has only an outgoing handle, Power Off only an incoming one.
 import { Handle, Position, type NodeProps, type Node } from '@xyflow/react';
-import { useMemo, useState } from 'react';
+import { memo, useMemo, useState } from 'react';
 import { KIND_LABEL } from '../program/stateEdits';
 import type { ProgramState } from '../program/types';
 import { inferWeights } from '../program/weights';
@@ -52,7 +52,14 @@ function InlineName({ state }: { state: ProgramState }) {
   );
 }
 
-export function StateNode({ data, selected }: NodeProps<StateNodeType>) {
+/**
+ * Re-renders only when its state or selection changes: an edit elsewhere in a large program (a new
+ * state, an undo) gives React Flow new node objects for every state, but keeps the untouched states'
+ * objects, so their nodes and rows are left alone.
+ */
+export const StateNode = memo(StateNodeView, (a, b) => a.data.state === b.data.state && a.selected === b.selected);
+
+function StateNodeView({ data, selected }: NodeProps<StateNodeType>) {
   const { state } = data;
   const weights = useMemo(() => inferWeights(state.items), [state.items]);
   const [overEnd, setOverEnd] = useState(false);

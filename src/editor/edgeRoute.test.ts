@@ -92,10 +92,11 @@ describe('routeEdge around other states', () => {
 
   it('routes the same with a canvas of 400 states as with the ones near it', () => {
     const grid: Rect[] = Array.from({ length: 400 }, (_, n) => ({ x: 2000 + 260 * (n % 20), y: 160 * Math.floor(n / 20), width: 220, height: 140 }));
-    for (const [from, to, others] of [
+    const cases: [Rect, Rect, Rect[]][] = [
       [bottom, top, [middle]],
       [top, middle, [bottom]],
-    ] as const) {
+    ];
+    for (const [from, to, others] of cases) {
       expect(routeEdge(from, to, one, label, [...grid, ...others])).toEqual(routeEdge(from, to, one, label, others));
     }
     // and among them: a route across the grid still bends round the states in its way

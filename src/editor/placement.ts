@@ -15,7 +15,9 @@ export function overlaps(a: Rect, b: Rect, gap = 0): boolean {
  */
 export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, step = 20): Point {
   const origin = { x: Math.round(center.x - size.width / 2), y: Math.round(center.y - size.height / 2) };
-  const free = (p: Point) => !occupied.some((r) => overlaps({ ...p, ...size }, r, gap));
+  // each rectangle grown by the gap and the box's size: the box at p overlaps r exactly when p is inside
+  const blocked = occupied.map((r) => ({ x0: r.x - size.width - gap, x1: r.x + r.width + gap, y0: r.y - size.height - gap, y1: r.y + r.height + gap }));
+  const free = (p: Point) => !blocked.some((b) => p.x > b.x0 && p.x < b.x1 && p.y > b.y0 && p.y < b.y1);
   if (free(origin)) return origin;
   for (let ring = 1; ring < 400; ring++) {
     let best: Point | null = null;
