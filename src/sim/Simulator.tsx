@@ -5,6 +5,7 @@ import { Canvas } from '@react-three/fiber';
 import * as THREE from 'three';
 import { GhostRobot } from './GhostRobot';
 import { EventButtons } from '../playback/ui/EventButtons';
+import { DrawOnChange } from './DrawOnChange';
 import { EnvironmentObjects } from './EnvironmentObjects';
 import { ExposeProjection } from './ExposeProjection';
 import { GoalGizmos } from './GoalGizmos';
@@ -22,6 +23,7 @@ export function Simulator() {
   return (
     <div className="simulator" data-testid="simulator" role="region" aria-label="Robot simulator">
       <Canvas
+        frameloop="demand"
         onPointerMissed={() => selectShape(null)}
         gl={{ preserveDrawingBuffer: true, antialias: true }}
         dpr={[1, 1.5]}
@@ -50,6 +52,7 @@ export function Simulator() {
         <OrbitControls makeDefault target={[0.2, 0, 0.4]} />
         <ExposeProjection />
         <RenderRate />
+        <DrawOnChange />
       </Canvas>
       <SceneToolbar />
       <EventButtons />
