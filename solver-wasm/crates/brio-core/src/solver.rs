@@ -12,7 +12,10 @@ use crate::goals::Goal;
 use crate::objectives::{ObjectiveSpec, WeightedObjective};
 use crate::random::{mix, SplitMix64};
 use crate::robot::{Kinematics, RobotModel, ROOT_VARS};
-use crate::solve::{at_joint_limit, frame_bounds, validate_root_bounds, Escape, FrameCost, Lbfgsb, MinimizeReport, RootBounds, SolveOptions, SolveOutcome};
+use crate::solve::{
+    at_joint_limit, copies_of, frame_bounds, frame_terms, validate_root_bounds, Escape, FrameCost, Lbfgsb, MinimizeReport, RootBounds, SolveOptions,
+    SolveOutcome,
+};
 use crate::state::{History, State, NOMINAL_STEP};
 use crate::SolverError;
 
@@ -64,6 +67,10 @@ pub struct SolveInput {
 pub struct Solver {
     model: RobotModel,
     objectives: Vec<WeightedObjective>,
+    /// For each objective, the first that is the same function of the pose ([`copies_of`]).
+    copy_of: Vec<usize>,
+    /// This frame's terms of the cost ([`frame_terms`]).
+    terms: Vec<(usize, f64)>,
     by_name: HashMap<String, usize>,
     root_bounds: RootBounds,
     options: SolveOptions,
@@ -106,6 +113,8 @@ impl Solver {
             }
             objectives.push(spec.build(&model, options.seed)?);
         }
+        let kinds: Vec<_> = config.objectives.iter().map(|s| s.kind.clone()).collect();
+        let copy_of = copies_of(&kinds, &objectives);
         let collision = CollisionWorld::new(&model, &config.shapes, options.collision, options.seed)?;
         let n = model.variable_count();
         let mut x = vec![0.0; n];
@@ -148,6 +157,8 @@ impl Solver {
             shape_count: config.shapes.len(),
             model,
             objectives,
+            copy_of,
+            terms: Vec::new(),
             by_name,
             root_bounds,
             options,
@@ -255,6 +266,7 @@ impl Solver {
             o.objective.advance(time, &self.model, &self.history);
         }
         frame_bounds(&self.model, &self.root_bounds, self.history.previous(0), self.history.step(0), &mut self.lo, &mut self.hi);
+        frame_terms(&self.objectives, &self.copy_of, &mut self.terms);
 
         let report = self.minimize(time, changed);
         self.kin.update(&self.model, &self.x);
@@ -274,7 +286,8 @@ impl Solver {
                 return report;
             }
         }
-        let frame = FrameCost { model: &self.model, objectives: &self.objectives, history: &self.history, collision: &self.collision, time };
+        let frame =
+            FrameCost { model: &self.model, objectives: &self.objectives, terms: &self.terms, history: &self.history, collision: &self.collision, time };
         let kin = &mut self.kin;
         let mut f = |x: &[f64], grad: &mut [f64]| frame.total(kin, x, grad);
         let options = &self.options;
@@ -305,7 +318,8 @@ impl Solver {
             return None;
         }
         // `next` is free again: it takes the gradient nobody reads.
-        let frame = FrameCost { model: &self.model, objectives: &self.objectives, history: &self.history, collision: &self.collision, time };
+        let frame =
+            FrameCost { model: &self.model, objectives: &self.objectives, terms: &self.terms, history: &self.history, collision: &self.collision, time };
         let cost = frame.total(&mut self.kin, &self.x, &mut self.next);
         Some(MinimizeReport { cost, iterations: 0, converged: false })
     }

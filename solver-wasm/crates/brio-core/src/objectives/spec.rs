@@ -46,7 +46,7 @@ fn yes() -> bool {
 
 /// Which objective, with its link and joint parameters (JSON: `"kind": "<variant>"` plus the fields).
 /// The goal type of each is in its doc and in its record of the app's catalog (`src/program/behaviors.ts`).
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "typescript", derive(tsify::Tsify))]
 #[serde(tag = "kind")]
 pub enum ObjectiveKind {

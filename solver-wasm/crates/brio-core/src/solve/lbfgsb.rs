@@ -4,12 +4,21 @@
 //! direction is computed on the others, projected onto the box, and backtracked until it decreases
 //! the cost enough. Deterministic: no randomness, no allocation after [`Lbfgsb::new`].
 //!
+//! The initial inverse Hessian of the two-loop recursion is diagonal, not a multiple of the
+//! identity: a diagonal Hessian estimate kept by the diagonal of each BFGS update (Gilbert and
+//! Lemaréchal's M1QN3 scaling). A robot's variables differ in curvature by orders of magnitude (a
+//! knee moves the whole body, a wrist one link, a wheel nothing but its own smoothness term), and a
+//! scalar scaling leaves the descent to crawl along the stiff ones.
+//!
 //! The curvature pairs persist from one minimisation to the next: warm-started per frame, the
 //! previous frame's curvature is a good model of this frame's, so the first step is already a
 //! quasi-Newton step (a direction that fails to descend drops the memory). [`Lbfgsb::forget`]
 //! starts from scratch. A solve stops when the projected gradient is below the tolerance, or when
-//! two accepted steps in a row lower the cost by less than [`RELATIVE_DECREASE`] of its value (the
-//! remaining gain is far below anything visible, and real-time frames cannot afford it).
+//! two accepted steps in a row lower the cost by less than [`RELATIVE_DECREASE`] of the decrease
+//! the solve has achieved so far (the remaining gain is far below anything visible, and real-time
+//! frames cannot afford it). Measured against the achieved decrease, not the cost: a goal that
+//! cannot be met (a joint asked past its velocity limit) adds a constant to the cost that says
+//! nothing about how far the descent still has to go.
 
 /// Curvature pairs kept.
 const MEMORY: usize = 10;
@@ -22,12 +31,16 @@ const FIRST_STEP: f64 = 0.1;
 /// Largest change of any variable in one quasi-Newton step (keeps unbounded, e.g. continuous,
 /// joints from leaping whole turns on a flat stretch of cost).
 const MAX_STEP: f64 = 1.0;
-/// Converged when a step lowers the cost by less than this fraction of it (or of 1e-9 when the
-/// cost is nearly 0, so exact matches are still polished to the tolerance).
-pub const RELATIVE_DECREASE: f64 = 1e-8;
+/// A step is negligible when it lowers the cost by less than this fraction of the decrease
+/// achieved since the start of the solve (of [`NEGLIGIBLE_COST`] when that is smaller).
+pub const RELATIVE_DECREASE: f64 = 1e-7;
+/// A decrease too small to count, in weighted cost (a joint 5 µrad off its goal at weight 1).
+const NEGLIGIBLE_COST: f64 = 1e-10;
 /// Consecutive negligible decreases that end a solve: one alone may be a poor step from curvature
 /// carried over from the previous frame, not the end of the descent.
 const SMALL_STEPS: usize = 2;
+/// Smallest entry of the diagonal Hessian estimate, as a fraction of its largest.
+const DIAGONAL_FLOOR: f64 = 1e-8;
 
 /// What a minimisation did.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,6 +63,9 @@ pub struct Lbfgsb {
     x_new: Vec<f64>,
     /// 1 for variables free in the current step, 0 for those held at a bound.
     free: Vec<f64>,
+    /// Diagonal Hessian estimate (meaningful once `scaled`).
+    diag: Vec<f64>,
+    scaled: bool,
     /// Curvature pairs held (≤ MEMORY) and the slot the next one goes to.
     stored: usize,
     head: usize,
@@ -67,6 +83,8 @@ impl Lbfgsb {
             d: vec![0.0; n],
             x_new: vec![0.0; n],
             free: vec![1.0; n],
+            diag: vec![1.0; n],
+            scaled: false,
             stored: 0,
             head: 0,
         }
@@ -89,6 +107,7 @@ impl Lbfgsb {
             *v = v.clamp(l, h);
         }
         let mut fx = f(x, &mut self.g);
+        let start = fx;
         let mut iterations = 0;
         let mut converged = false;
         // Consecutive steps with a negligible decrease.
@@ -112,7 +131,7 @@ impl Lbfgsb {
             self.accept_step(x);
             let improvement = fx - f_new;
             fx = f_new;
-            if improvement <= RELATIVE_DECREASE * fx.abs().max(1e-9) {
+            if improvement <= RELATIVE_DECREASE * (start - fx).max(NEGLIGIBLE_COST) {
                 small += 1;
                 if small >= SMALL_STEPS {
                     converged = true;
@@ -187,6 +206,7 @@ impl Lbfgsb {
             sy += s[i] * y[i];
         }
         if sy > 1e-12 {
+            self.update_diagonal(head, sy);
             self.rho[head] = 1.0 / sy;
             self.head = (head + 1) % MEMORY;
             self.stored = (self.stored + 1).min(MEMORY);
@@ -195,10 +215,44 @@ impl Lbfgsb {
         std::mem::swap(&mut self.g, &mut self.g_new);
     }
 
-    /// Drops the curvature pairs, so the next minimisation starts with a steepest-descent step.
+    /// Updates the diagonal Hessian estimate with the pair in slot `m` (`sy = s·y > 0`): the
+    /// diagonal of the BFGS update of `diag(B)`, `Bᵢ + yᵢ²/sy − (Bᵢsᵢ)²/sBs`, on the variables free
+    /// in the step (held ones keep theirs: their `s` is 0 and their `y` says nothing of their
+    /// curvature). The first pair starts it at `y·y / s·y` (the usual scalar scaling). Each entry
+    /// stays ≥ `yᵢ²/sy ≥ 0`; a floor relative to the largest keeps it invertible.
+    fn update_diagonal(&mut self, m: usize, sy: f64) {
+        let (s, y, free) = (&self.s[m], &self.y[m], &self.free);
+        if !self.scaled {
+            let yy: f64 = y.iter().zip(free).map(|(y, f)| y * y * f).sum();
+            self.diag.iter_mut().for_each(|b| *b = yy / sy);
+            self.scaled = true;
+        }
+        let sbs: f64 = s.iter().zip(&self.diag).map(|(s, b)| s * s * b).sum();
+        if sbs <= 0.0 {
+            return;
+        }
+        let mut largest = 0.0f64;
+        for i in 0..s.len() {
+            if free[i] > 0.0 {
+                let b = self.diag[i];
+                self.diag[i] = b + y[i] * y[i] / sy - (b * s[i]).powi(2) / sbs;
+                largest = largest.max(self.diag[i]);
+            }
+        }
+        let floor = largest * DIAGONAL_FLOOR;
+        for (b, f) in self.diag.iter_mut().zip(free) {
+            if *f > 0.0 {
+                *b = b.max(floor);
+            }
+        }
+    }
+
+    /// Drops the curvature pairs and the diagonal estimate, so the next minimisation starts with a
+    /// steepest-descent step.
     pub fn forget(&mut self) {
         self.stored = 0;
         self.head = 0;
+        self.scaled = false;
     }
 
     /// The gradient at the point the last [`Lbfgsb::minimize`] returned.
@@ -206,7 +260,8 @@ impl Lbfgsb {
         &self.g
     }
 
-    /// `d = −H g` on the free variables (two-loop recursion over the newest `stored` pairs).
+    /// `d = −H g` on the free variables (two-loop recursion over the newest `stored` pairs, from
+    /// the diagonal estimate).
     /// `d` is 0 on held variables throughout, so plain dot products with it are the masked ones.
     fn direction(&mut self) {
         let (stored, head) = (self.stored, self.head);
@@ -224,12 +279,7 @@ impl Lbfgsb {
             }
         }
         if stored > 0 {
-            let m = (head + MEMORY - 1) % MEMORY;
-            let yy: f64 = self.y[m].iter().zip(free).map(|(y, f)| y * y * f).sum();
-            if yy > 0.0 {
-                let gamma = 1.0 / (self.rho[m] * yy);
-                self.d.iter_mut().for_each(|v| *v *= gamma);
-            }
+            self.d.iter_mut().zip(&self.diag).for_each(|(d, b)| *d /= b);
         }
         for k in (0..stored).rev() {
             let m = (head + MEMORY - 1 - k) % MEMORY;

@@ -11,4 +11,4 @@ pub(crate) use escape::{Escape, SolveOutcome};
 pub use lbfgsb::{Lbfgsb, MinimizeReport};
 pub(crate) use options::validate_root_bounds;
 pub use options::{RootBound, RootBounds, SolveOptions};
-pub(crate) use total::{at_joint_limit, FrameCost};
+pub(crate) use total::{at_joint_limit, copies_of, frame_terms, FrameCost};
