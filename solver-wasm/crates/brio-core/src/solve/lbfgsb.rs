@@ -20,8 +20,11 @@
 //! cannot be met (a joint asked past its velocity limit) adds a constant to the cost that says
 //! nothing about how far the descent still has to go.
 
-/// Curvature pairs kept.
-const MEMORY: usize = 10;
+/// Curvature pairs kept: more than most robots have free variables. The pairs carry over from
+/// frame to frame, where the Hessian changes little, so a long memory holds a model of nearly
+/// full rank and a frame's solve takes a few quasi-Newton steps (with 10, Pepper's 20 variables
+/// took 25 a frame, Romeo's 29).
+const MEMORY: usize = 30;
 /// Armijo sufficient-decrease constant.
 const ARMIJO: f64 = 1e-4;
 /// Most halvings of the step in one line search.
