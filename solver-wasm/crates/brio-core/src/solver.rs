@@ -148,7 +148,7 @@ impl Solver {
             x,
             history,
             last_time: None,
-            lbfgs: Lbfgsb::new(n),
+            lbfgs: Lbfgsb::new(n, full_lo.iter().zip(&full_hi).filter(|(l, h)| h > l).count()),
             lo: vec![0.0; n],
             hi: vec![0.0; n],
             goals: vec![None; objectives.len()],

@@ -58,7 +58,8 @@ pub(crate) struct Escape {
 impl Escape {
     pub fn new(lo: Vec<f64>, hi: Vec<f64>, rng: SplitMix64) -> Escape {
         let n = lo.len();
-        Escape { streak: 0, target: None, lo, hi, lbfgs: Lbfgsb::new(n), trial: vec![0.0; n], rng }
+        let movable = lo.iter().zip(&hi).filter(|(l, h)| h > l).count();
+        Escape { streak: 0, target: None, lo, hi, lbfgs: Lbfgsb::new(n, movable), trial: vec![0.0; n], rng }
     }
 
     /// The request changed: forget the streak and any escape under way.

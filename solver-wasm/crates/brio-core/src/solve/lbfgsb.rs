@@ -20,11 +20,12 @@
 //! cannot be met (a joint asked past its velocity limit) adds a constant to the cost that says
 //! nothing about how far the descent still has to go.
 
-/// Curvature pairs kept: more than most robots have free variables. The pairs carry over from
-/// frame to frame, where the Hessian changes little, so a long memory holds a model of nearly
-/// full rank and a frame's solve takes a few quasi-Newton steps (with 10, Pepper's 20 variables
-/// took 25 a frame, Romeo's 29).
-const MEMORY: usize = 30;
+/// Curvature pairs kept: twice the variables that can move, within these bounds. The pairs carry
+/// over from frame to frame, where the Hessian changes little, so a memory longer than the
+/// variables holds a model of nearly full rank and a frame's solve takes a few quasi-Newton steps
+/// (with 10, Pepper's 20 joints took 25 a frame, Romeo's 29). The bounds keep the two-loop
+/// recursion cheap next to a small arm's evaluation and a large robot's from growing without end.
+const MEMORY: std::ops::RangeInclusive<usize> = 10..=30;
 /// Armijo sufficient-decrease constant.
 const ARMIJO: f64 = 1e-4;
 /// Most halvings of the step in one line search.
@@ -69,18 +70,21 @@ pub struct Lbfgsb {
     /// Diagonal Hessian estimate (meaningful once `scaled`).
     diag: Vec<f64>,
     scaled: bool,
-    /// Curvature pairs held (≤ MEMORY) and the slot the next one goes to.
+    /// Curvature pairs held (≤ `s.len()`, the memory) and the slot the next one goes to.
     stored: usize,
     head: usize,
 }
 
 impl Lbfgsb {
-    pub fn new(n: usize) -> Self {
+    /// Work space for `n` variables of which `movable` can move at all (the others are fixed by
+    /// their bounds); the memory follows `movable` ([`MEMORY`]).
+    pub fn new(n: usize, movable: usize) -> Self {
+        let memory = (2 * movable).clamp(*MEMORY.start(), *MEMORY.end());
         Lbfgsb {
-            s: vec![vec![0.0; n]; MEMORY],
-            y: vec![vec![0.0; n]; MEMORY],
-            rho: vec![0.0; MEMORY],
-            alpha: vec![0.0; MEMORY],
+            s: vec![vec![0.0; n]; memory],
+            y: vec![vec![0.0; n]; memory],
+            rho: vec![0.0; memory],
+            alpha: vec![0.0; memory],
             g: vec![0.0; n],
             g_new: vec![0.0; n],
             d: vec![0.0; n],
@@ -211,8 +215,8 @@ impl Lbfgsb {
         if sy > 1e-12 {
             self.update_diagonal(head, sy);
             self.rho[head] = 1.0 / sy;
-            self.head = (head + 1) % MEMORY;
-            self.stored = (self.stored + 1).min(MEMORY);
+            self.head = (head + 1) % self.s.len();
+            self.stored = (self.stored + 1).min(self.s.len());
         }
         x.copy_from_slice(&self.x_new);
         std::mem::swap(&mut self.g, &mut self.g_new);
@@ -267,14 +271,14 @@ impl Lbfgsb {
     /// the diagonal estimate).
     /// `d` is 0 on held variables throughout, so plain dot products with it are the masked ones.
     fn direction(&mut self) {
-        let (stored, head) = (self.stored, self.head);
+        let (stored, head, memory) = (self.stored, self.head, self.s.len());
         let free = &self.free;
         for ((d, &g), &f) in self.d.iter_mut().zip(&self.g).zip(free) {
             *d = if f > 0.0 { -g } else { 0.0 };
         }
         let dot = |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(p, q)| p * q).sum() };
         for k in 0..stored {
-            let m = (head + MEMORY - 1 - k) % MEMORY;
+            let m = (head + memory - 1 - k) % memory;
             let a = self.rho[m] * dot(&self.s[m], &self.d);
             self.alpha[m] = a;
             for ((d, y), f) in self.d.iter_mut().zip(&self.y[m]).zip(free) {
@@ -285,7 +289,7 @@ impl Lbfgsb {
             self.d.iter_mut().zip(&self.diag).for_each(|(d, b)| *d /= b);
         }
         for k in (0..stored).rev() {
-            let m = (head + MEMORY - 1 - k) % MEMORY;
+            let m = (head + memory - 1 - k) % memory;
             let b = self.rho[m] * dot(&self.y[m], &self.d);
             let c = self.alpha[m] - b;
             for ((d, s), f) in self.d.iter_mut().zip(&self.s[m]).zip(free) {
@@ -309,21 +313,21 @@ mod tests {
     #[test]
     fn finds_the_rosenbrock_minimum() {
         let mut x = [-1.2, 1.0];
-        let r = Lbfgsb::new(2).minimize(&mut x, &[-5.0, -5.0], &[5.0, 5.0], 500, 1e-8, rosenbrock);
+        let r = Lbfgsb::new(2, 2).minimize(&mut x, &[-5.0, -5.0], &[5.0, 5.0], 500, 1e-8, rosenbrock);
         assert!((x[0] - 1.0).abs() < 1e-4 && (x[1] - 1.0).abs() < 1e-4, "{x:?} {r:?}");
     }
 
     #[test]
     fn respects_bounds_and_stops_on_the_active_one() {
         let mut x = [0.0, 0.0];
-        Lbfgsb::new(2).minimize(&mut x, &[-5.0, -5.0], &[0.5, 5.0], 500, 1e-8, rosenbrock);
+        Lbfgsb::new(2, 2).minimize(&mut x, &[-5.0, -5.0], &[0.5, 5.0], 500, 1e-8, rosenbrock);
         assert!((x[0] - 0.5).abs() < 1e-9, "{x:?}");
         assert!((x[1] - 0.25).abs() < 1e-3, "{x:?}");
     }
 
     #[test]
     fn a_warm_start_reuses_the_curvature() {
-        let mut lbfgs = Lbfgsb::new(2);
+        let mut lbfgs = Lbfgsb::new(2, 2);
         let mut x = [-1.2, 1.0];
         lbfgs.minimize(&mut x, &[-5.0, -5.0], &[5.0, 5.0], 500, 1e-8, rosenbrock);
         let mut near = [x[0] + 1e-3, x[1] - 1e-3];
@@ -338,7 +342,7 @@ mod tests {
     #[test]
     fn a_fixed_variable_never_moves() {
         let mut x = [0.3, 0.0];
-        Lbfgsb::new(2).minimize(&mut x, &[0.3, -5.0], &[0.3, 5.0], 100, 1e-8, rosenbrock);
+        Lbfgsb::new(2, 2).minimize(&mut x, &[0.3, -5.0], &[0.3, 5.0], 100, 1e-8, rosenbrock);
         assert_eq!(x[0], 0.3);
     }
 }
