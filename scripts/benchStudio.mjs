@@ -56,9 +56,20 @@ for (let run = 0; run < runs; run++) {
     }
     await onePage(url, async (page) => {
       add(b, 'first load (panda)', { load_ms: await firstLoad(page, url) });
+      log(`  first load: ${samples[b].get('first load (panda)').at(-1).load_ms} ms`);
+      // The first visit opens the Cobot example, whose Panda links no other robot has (the solver
+      // refuses it there, so a switch would never show a solved frame): switch with a new program.
+      await page.getByRole('button', { name: 'File ▾' }).click();
+      await page.getByRole('menuitem', { name: 'New' }).click();
       const order = [...catalog.robots.filter((r) => r.id !== 'panda'), catalog.robots.find((r) => r.id === 'panda')];
-      for (const preset of order) add(b, `switch → ${preset.id}`, { load_ms: await switchPreset(page, preset) });
-      for (const ex of EXAMPLES) add(b, `example ${ex.title}`, await playExample(page, ex));
+      for (const preset of order) {
+        add(b, `switch → ${preset.id}`, { load_ms: await switchPreset(page, preset) });
+        log(`  switch → ${preset.id}: ${samples[b].get(`switch → ${preset.id}`).at(-1).load_ms} ms`);
+      }
+      for (const ex of EXAMPLES) {
+        add(b, `example ${ex.title}`, await playExample(page, ex));
+        log(`  example ${ex.title}: ${JSON.stringify(samples[b].get(`example ${ex.title}`).at(-1))}`);
+      }
     });
   }
 }

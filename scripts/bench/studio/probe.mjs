@@ -17,14 +17,16 @@ export function installProbe() {
   };
   requestAnimationFrame(tick);
   const frames = () => w.__brio?.live.getState().frame ?? -1;
-  /** Resolves with performance.now() when robot `id` is drawn with a frame solved after `since`. */
-  w.__benchRobotDrawn = (id) =>
+  /** Resolves with performance.now() when robot `id` is drawn with a frame solved after that; null after `timeoutMs`. */
+  w.__benchRobotDrawn = (id, timeoutMs = 60_000) =>
     new Promise((resolve) => {
+      const deadline = performance.now() + timeoutMs;
       let seen = null; // the solver frame counter when the meshes settled
       const poll = () => {
         const o = document.querySelector('[data-testid="robot-overlay"]');
         const d = o?.dataset;
         const settled = d && d.robot === id && d.loading === 'false' && d.meshesDone === 'true';
+        if (performance.now() > deadline) return resolve(null); // never drawn: the row says so
         if (!settled) seen = null;
         else if (seen === null) seen = frames();
         else if (frames() > seen) return resolve(performance.now());

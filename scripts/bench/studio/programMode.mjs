@@ -46,7 +46,7 @@ export async function runProgramMode(page, url, program) {
   );
   await page.goto(url);
   // A build that cannot play the program (the one before issue 14's fixes refused 2 000 objectives) never draws it.
-  const drawn = await page.evaluate(() => Promise.race([window.__benchFirstDrawn, new Promise((r) => setTimeout(() => r(null), 60_000))]));
+  const drawn = await page.evaluate(() => window.__benchFirstDrawn);
   const load_ms = drawn === null ? 'not drawn in 60 s' : Math.round(drawn);
   const idle = await observe(page, 3);
   const add = await clickCost(page, 'State block');

@@ -4,11 +4,13 @@ import { windowStats } from './probe.mjs';
 
 const PLAY_SECONDS = 4;
 
+const since = (t0, t) => (t === null ? 'not drawn in 60 s' : Math.round(t - t0));
+
 async function robotDrawnAfter(page, id, act) {
   const t0 = await page.evaluate(() => performance.now());
   const drawn = page.evaluate((rid) => window.__benchRobotDrawn(rid), id);
   await act();
-  return Math.round((await drawn) - t0);
+  return since(t0, await drawn);
 }
 
 /** Metrics over `seconds` of whatever the page is doing now. */
@@ -21,7 +23,7 @@ export async function observe(page, seconds) {
 
 export async function firstLoad(page, url) {
   await page.goto(url);
-  return Math.round(await page.evaluate(() => window.__benchFirstDrawn));
+  return since(0, await page.evaluate(() => window.__benchFirstDrawn));
 }
 
 /** From the press on the preset in the open Robot dialog (pressed inside the page, so the time is exact). */
@@ -35,7 +37,7 @@ export async function switchPreset(page, preset) {
     el.click();
     return t;
   });
-  return Math.round((await drawn) - t0);
+  return since(t0, await drawn);
 }
 
 export async function playExample(page, example) {
