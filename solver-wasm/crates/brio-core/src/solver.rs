@@ -69,8 +69,9 @@ pub struct Solver {
     objectives: Vec<WeightedObjective>,
     /// For each objective, the first that is the same function of the pose ([`copies_of`]).
     copy_of: Vec<usize>,
-    /// This frame's terms of the cost ([`frame_terms`]).
+    /// This frame's terms of the cost ([`frame_terms`]) and their scratch space.
     terms: Vec<(usize, f64)>,
+    term_sums: Vec<f64>,
     by_name: HashMap<String, usize>,
     root_bounds: RootBounds,
     options: SolveOptions,
@@ -159,6 +160,7 @@ impl Solver {
             objectives,
             copy_of,
             terms: Vec::new(),
+            term_sums: Vec::new(),
             by_name,
             root_bounds,
             options,
@@ -266,7 +268,7 @@ impl Solver {
             o.objective.advance(time, &self.model, &self.history);
         }
         frame_bounds(&self.model, &self.root_bounds, self.history.previous(0), self.history.step(0), &mut self.lo, &mut self.hi);
-        frame_terms(&self.objectives, &self.copy_of, &mut self.terms);
+        frame_terms(&self.objectives, &self.copy_of, &mut self.term_sums, &mut self.terms);
 
         let report = self.minimize(time, changed);
         self.kin.update(&self.model, &self.x);

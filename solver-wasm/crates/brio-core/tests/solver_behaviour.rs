@@ -163,3 +163,20 @@ fn every_error_case_is_typed_and_specific() {
     let next = s.solve(&input(1.0 / 60.0, &[])).unwrap();
     assert!(distance(link_pose(&next, "panda_hand").translation, link_pose(&good, "panda_hand").translation) < 0.05);
 }
+
+#[test]
+fn copies_of_a_goal_less_objective_solve_as_one_at_their_summed_weight_and_report_their_own_costs() {
+    let one = panda_config(panda_urdf(), core_objectives("panda_hand"));
+    let mut split = core_objectives("panda_hand");
+    split[2] = objective(r#"{"name":"smooth","weight":6,"kind":"SmoothnessMacro"}"#);
+    split.push(objective(r#"{"name":"smooth again","weight":4,"kind":"SmoothnessMacro"}"#));
+    split.push(objective(r#"{"name":"smooth unweighted","weight":0,"kind":"SmoothnessMacro"}"#));
+    let split = panda_config(panda_urdf(), split);
+    let (a, b) = (run(&one, 90), run(&split, 90));
+    assert!(a.iter().flatten().zip(b.iter().flatten()).all(|(x, y)| x.to_bits() == y.to_bits()), "6 + 4 solves as 10");
+    let mut s = solver(&split);
+    let state = s.solve(&input(0.0, &[])).unwrap();
+    let cost = |name: &str| state.costs.iter().find(|c| c.name == name).unwrap();
+    assert_eq!((cost("smooth").weight, cost("smooth again").weight, cost("smooth unweighted").weight), (6.0, 4.0, 0.0));
+    assert_eq!(cost("smooth").cost.to_bits(), cost("smooth again").cost.to_bits());
+}

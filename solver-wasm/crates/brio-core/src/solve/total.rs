@@ -1,5 +1,7 @@
 //! The cost the minimiser sees, and the test for a solve pressed on a joint limit.
 
+use std::collections::HashMap;
+
 use crate::collision::CollisionWorld;
 use crate::eval::EvalContext;
 use crate::objectives::{ObjectiveKind, WeightedObjective};
@@ -19,26 +21,30 @@ pub(crate) fn at_joint_limit(model: &RobotModel, x: &[f64], grad: &[f64]) -> boo
 /// baseline Smoothness Macro and Collision Avoidance besides each state's own). Only the goal-less
 /// ones qualify: they hold no goal and no state of their own.
 pub(crate) fn copies_of(kinds: &[ObjectiveKind], objectives: &[WeightedObjective]) -> Vec<usize> {
+    // Keyed by the kind's JSON (kind and parameters): one lookup per objective, not a scan of the
+    // ones before (a program has one objective per property: thousands). At construction only.
+    let mut firsts: HashMap<String, usize> = HashMap::new();
     (0..kinds.len())
-        .map(|i| {
-            let goal_less = |j: usize| objectives[j].objective.goal_type().is_none();
-            (0..i).find(|&j| goal_less(i) && goal_less(j) && kinds[j] == kinds[i]).unwrap_or(i)
+        .map(|i| match objectives[i].objective.goal_type() {
+            Some(_) => i,
+            None => *firsts.entry(serde_json::to_string(&kinds[i]).unwrap_or_else(|_| format!("#{i}"))).or_insert(i),
         })
         .collect()
 }
 
 /// The terms the minimiser evaluates, into `terms`: each distinct objective (`copy_of[i] == i`)
-/// once, weighted by the sum of its copies' weights, when that is positive.
-pub(crate) fn frame_terms(objectives: &[WeightedObjective], copy_of: &[usize], terms: &mut Vec<(usize, f64)>) {
-    terms.clear();
-    for (i, &first) in copy_of.iter().enumerate() {
-        if first == i {
-            let w: f64 = objectives.iter().zip(copy_of).filter(|&(o, &c)| c == i && o.weight > 0.0).map(|(o, _)| o.weight).sum();
-            if w > 0.0 {
-                terms.push((i, w));
-            }
+/// once, weighted by the sum of its copies' positive weights, when that is positive. One pass over
+/// the objectives (a program has one per property: thousands); `sums` is scratch space.
+pub(crate) fn frame_terms(objectives: &[WeightedObjective], copy_of: &[usize], sums: &mut Vec<f64>, terms: &mut Vec<(usize, f64)>) {
+    sums.clear();
+    sums.resize(objectives.len(), 0.0);
+    for (o, &first) in objectives.iter().zip(copy_of) {
+        if o.weight > 0.0 {
+            sums[first] += o.weight;
         }
     }
+    terms.clear();
+    terms.extend(sums.iter().enumerate().filter(|&(_, &w)| w > 0.0).map(|(i, &w)| (i, w)));
 }
 
 /// The frame's cost as the minimiser sees it: everything it reads but the point being evaluated.
