@@ -50,7 +50,7 @@ export function StatusBar() {
       <span data-testid="worst-solve" title={`the slowest solve of the last ${WORST_FRAME_WINDOW_MS / 1000} s`}>
         {worst ? `worst ${worst.ms.toFixed(2)} ms` : ''}
       </span>
-      <span title="the worker's solver loop rate · solved frames received in the last second · frames the simulator drew in the last second">
+      <span title="the worker's solver loop rate · solved frames received in the last second · frames the simulator drew in the last second (it draws only when something changes: 0 while the robot stands still)">
         {rate} Hz · <span data-testid="solved-fps">{solvedPerSecond(now)} solved/s</span> · <span data-testid="drawn-fps">{drawnPerSecond(now)} fps drawn</span>
       </span>
       <span>{live.frame} frames</span>

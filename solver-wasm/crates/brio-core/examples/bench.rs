@@ -4,39 +4,18 @@
 
 use std::time::Instant;
 
-use brio_core::{Goal, SolveInput, Solver, SolverConfig};
-use serde::Deserialize;
+use brio_core::Solver;
 
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
-struct Frame {
-    time: f64,
-    /// The circle's target, or the whole recorded solve input (example rows).
-    #[serde(default)]
-    target: [f64; 3],
-    #[serde(default)]
-    input: Option<SolveInput>,
-}
-
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
-struct Scenario {
-    config: SolverConfig,
-    end_effector: String,
-    frames: Vec<Frame>,
-}
+#[path = "shared/scenario.rs"]
+mod scenario;
 
 fn main() {
     let path = std::env::args().nth(1).unwrap_or_else(|| {
         eprintln!("usage: bench <scenario.json>");
         std::process::exit(2)
     });
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| {
-        eprintln!("{path}: {e}");
-        std::process::exit(2)
-    });
-    let scenario: Scenario = serde_json::from_str(&text).unwrap_or_else(|e| {
-        eprintln!("{path}: {e}");
+    let scenario = scenario::read(&path).unwrap_or_else(|e| {
+        eprintln!("{e}");
         std::process::exit(2)
     });
     let mut solver = Solver::new(&scenario.config).unwrap_or_else(|e| {
@@ -47,11 +26,7 @@ fn main() {
     let mut positions = Vec::with_capacity(scenario.frames.len());
     let mut min_distance = Vec::with_capacity(scenario.frames.len());
     for f in &scenario.frames {
-        let input = f.input.clone().unwrap_or_else(|| {
-            let mut input = SolveInput { time: f.time, ..SolveInput::default() };
-            input.goals.insert("position".into(), Goal::Translation { value: f.target });
-            input
-        });
+        let input = f.solve_input();
         let start = Instant::now();
         let state = solver.solve(&input).unwrap_or_else(|e| {
             eprintln!("solve: {e}");

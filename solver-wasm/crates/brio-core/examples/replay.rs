@@ -1,43 +1,20 @@
 //! Replays a bench scenario file (written by scripts/bench/ into `$TMPDIR/brio-bench/`) and prints
-//! one JSON object per frame: iterations, convergence, total and per-objective (unweighted) costs
-//! and the joint values, then a summary line on stderr. For comparing solver changes frame by
-//! frame: `cargo run --release --example replay -- scenario.json > frames.jsonl`.
+//! one JSON object per frame: iterations, convergence, total and per-objective (unweighted) costs,
+//! the joint values and the end effector's position, then a summary line on stderr. For comparing
+//! solver changes frame by frame: `cargo run --release --example replay -- scenario.json > frames.jsonl`.
 
 use std::time::Instant;
 
-use brio_core::{Goal, SolveInput, Solver, SolverConfig};
-use serde::Deserialize;
+use brio_core::{SolveInput, Solver};
 
-#[derive(Deserialize)]
-struct Frame {
-    time: f64,
-    #[serde(default)]
-    target: [f64; 3],
-    #[serde(default)]
-    input: Option<SolveInput>,
-}
-
-#[derive(Deserialize)]
-struct Scenario {
-    config: SolverConfig,
-    frames: Vec<Frame>,
-}
+#[path = "shared/scenario.rs"]
+mod scenario;
 
 fn main() {
     let path = std::env::args().nth(1).expect("usage: replay <scenario.json> [passes]");
     let passes: usize = std::env::args().nth(2).map_or(1, |p| p.parse().expect("passes"));
-    let scenario: Scenario = serde_json::from_str(&std::fs::read_to_string(&path).expect("read")).expect("parse");
-    let inputs: Vec<SolveInput> = scenario
-        .frames
-        .iter()
-        .map(|f| {
-            f.input.clone().unwrap_or_else(|| {
-                let mut input = SolveInput { time: f.time, ..SolveInput::default() };
-                input.goals.insert("position".into(), Goal::Translation { value: f.target });
-                input
-            })
-        })
-        .collect();
+    let scenario = scenario::read(&path).expect("a readable scenario file");
+    let inputs: Vec<SolveInput> = scenario.frames.iter().map(scenario::Frame::solve_input).collect();
     let mut times = Vec::new();
     for pass in 0..passes {
         let mut solver = Solver::new(&scenario.config).expect("solver");
@@ -47,8 +24,10 @@ fn main() {
             times.push(start.elapsed().as_secs_f64() * 1e3);
             if pass == 0 {
                 let costs: Vec<(String, f64)> = state.costs.iter().filter(|c| c.weight > 0.0).map(|c| (c.name.clone(), c.cost)).collect();
+                // the end effector's position, when the scenario names one (its tracking rows)
+                let ee = state.frames.iter().find(|l| l.link == scenario.end_effector).map(|l| l.world.translation);
                 let line = serde_json::json!({ "t": state.time, "it": state.iterations, "conv": state.converged,
-                    "total": state.total_cost, "costs": costs, "q": state.joint_values });
+                    "total": state.total_cost, "costs": costs, "q": state.joint_values, "ee": ee });
                 println!("{line}");
             }
         }
