@@ -119,10 +119,12 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
     const names = await pb.jointNames();
     const commands = robot.commands();
     expect(commands.length).toBeGreaterThan(120);
-    for (const c of commands) {
-      expect(c.name).toEqual(names);
-      c.velocity.forEach((v, i) => expect(Math.abs(v), c.name[i]).toBeLessThanOrEqual((PEPPER_LIMITS.get(c.name[i]) ?? Infinity) * (1 + 1e-6)));
-    }
+    // Checked in plain code and asserted once: an expect() per joint per command took ~2 minutes.
+    expect(commands.filter((c) => JSON.stringify(c.name) !== JSON.stringify(names)).map((c) => c.name)).toEqual([]);
+    const tooFast = commands.flatMap((c) =>
+      c.velocity.flatMap((v, i) => (Math.abs(v) <= (PEPPER_LIMITS.get(c.name[i]) ?? Infinity) * (1 + 1e-6) ? [] : [`${c.name[i]} at ${c.t}: ${v} rad/s`])),
+    );
+    expect(tooFast, 'commands over the velocity limits').toEqual([]);
     const recent = commands.filter((c) => c.t > commands.at(-1)!.t - 2);
     expect.soft(receivedRate(recent), 'commands per second the robot received').toBeGreaterThanOrEqual(55);
 
