@@ -1,5 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { parseProgram, parseProgramValue } from './parseProgram';
+import { SOLVER_LIMITS } from '../solver/limits';
+import { BASELINE } from './compile';
 import { twoStateProgram } from './testPrograms';
 
 const text = (v: unknown) => JSON.stringify(v);
@@ -104,5 +106,22 @@ describe('parseProgram (import)', () => {
     p.states[1].id = '__proto__';
     const reserved = parseProgram(text(p));
     expect(!reserved.ok && reserved.issues.map((i) => i.path)).toContain('$.states[1].id');
+  });
+
+  it('refuses a program with more properties than the solver takes objectives, and accepts one at the limit', () => {
+    const p = twoStateProgram();
+    const rest = p.states[2];
+    const template = rest.items[0];
+    const withProperties = (n: number) => ({
+      ...p,
+      states: [p.states[0], { ...rest, items: Array.from({ length: n }, (_, k) => ({ ...template, id: `p${k}` })) }],
+      transitions: [],
+    });
+    const most = SOLVER_LIMITS.maxObjectives - Object.keys(BASELINE).length;
+    expect(parseProgram(text(withProperties(most))).ok).toBe(true);
+    const over = parseProgram(text(withProperties(most + 1)));
+    expect(!over.ok && over.issues.map((i) => `${i.path}: ${i.message}`)).toContain(
+      `$.states: the program has ${most + 1} properties; the solver takes at most ${most} (one objective each, besides its own 3)`,
+    );
   });
 });

@@ -5,6 +5,7 @@ import { z } from 'zod';
 import { SOLVER_LIMITS } from '../solver/limits';
 import type { ObjectiveKindName } from '../solver/types';
 import { BEHAVIORS, type BehaviorParam } from './behaviors';
+import { BASELINE } from './compile';
 import { PRIORITIES, PROGRAM_FORMAT, PROGRAM_VERSION } from './types';
 
 const { maxCoordinate, maxWeight, maxFrequency } = SOLVER_LIMITS;
@@ -162,6 +163,15 @@ export function structureIssues(p: unknown): StructureIssue[] {
     out,
   );
 
+  // Every property is one solver objective, besides the baselines: more than the solver takes
+  // could be opened but never played.
+  const maxProperties = SOLVER_LIMITS.maxObjectives - Object.keys(BASELINE).length;
+  const properties = itemIds.length - states.flatMap((s) => list(field(s, 'items'))).filter((i) => field(i, 'type') === 'group').length;
+  if (properties > maxProperties)
+    out.push({
+      path: ['states'],
+      message: `the program has ${properties} properties; the solver takes at most ${maxProperties} (one objective each, besides its own ${Object.keys(BASELINE).length})`,
+    });
   const powerOns = states.filter((s) => field(s, 'kind') === 'powerOn').length;
   if (powerOns !== 1) out.push({ path: ['states'], message: `a program needs exactly one Power On state (found ${powerOns})` });
   states.forEach((s, si) => {
