@@ -163,17 +163,9 @@ export function structureIssues(p: unknown): StructureIssue[] {
     out,
   );
 
-  // Every property is one solver objective, besides the baselines: more than the solver takes
-  // could be opened but never played.
-  const maxProperties = SOLVER_LIMITS.maxObjectives - Object.keys(BASELINE).length;
-  const properties = itemIds.length - states.flatMap((s) => list(field(s, 'items'))).filter((i) => field(i, 'type') === 'group').length;
-  if (properties > maxProperties)
-    out.push({
-      path: ['states'],
-      message: `the program has ${properties} properties; the solver takes at most ${maxProperties} (one objective each, besides its own ${Object.keys(BASELINE).length})`,
-    });
   const powerOns = states.filter((s) => field(s, 'kind') === 'powerOn').length;
   if (powerOns !== 1) out.push({ path: ['states'], message: `a program needs exactly one Power On state (found ${powerOns})` });
+  let properties = 0;
   states.forEach((s, si) => {
     const kind = field(s, 'kind');
     const items = list(field(s, 'items'));
@@ -184,6 +176,7 @@ export function structureIssues(p: unknown): StructureIssue[] {
         field(item, 'type') === 'group'
           ? list(field(item, 'items')).map((c, ci) => ({ prop: c, path: ['states', si, 'items', ii, 'items', ci] }))
           : [{ prop: item, path: ['states', si, 'items', ii] }];
+      properties += props.length;
       for (const { prop, path } of props) {
         const behaviorKind = field(field(prop, 'behavior'), 'kind');
         if (typeof behaviorKind !== 'string' || !Object.hasOwn(BEHAVIORS, behaviorKind)) continue;
@@ -199,6 +192,15 @@ export function structureIssues(p: unknown): StructureIssue[] {
       }
     });
   });
+  // Every property is one solver objective, besides the baselines: more than the solver takes
+  // could be opened but never played.
+  const baselines = Object.keys(BASELINE).length;
+  const maxProperties = SOLVER_LIMITS.maxObjectives - baselines;
+  if (properties > maxProperties)
+    out.push({
+      path: ['states'],
+      message: `the program has ${properties} properties; the solver takes at most ${maxProperties} (one objective each, besides its own ${baselines})`,
+    });
   const stateIds = new Set(states.map((s) => field(s, 'id')).filter((id) => typeof id === 'string'));
   transitions.forEach((t, ti) => {
     for (const end of ['from', 'to'] as const) {
