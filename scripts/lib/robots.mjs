@@ -7,7 +7,7 @@ import { pathToFileURL } from 'node:url';
 import { run, StepError } from './run.mjs';
 
 /** Bump when the generated files (transforms, collision shapes, converted meshes) change, to regenerate them. */
-const GENERATOR_VERSION = 5;
+const GENERATOR_VERSION = 8;
 
 const cacheDir = () => join(process.env.BRIO_CACHE ?? join(homedir(), '.cache', 'brio'), 'wheels');
 

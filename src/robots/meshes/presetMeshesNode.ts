@@ -12,6 +12,7 @@ import { installNodeDomParser } from '../nodeDom';
 import { readUrdfGeometry } from '../urdfGeometry';
 import { partsToGlb } from './glb';
 import { meshParts } from './meshParts';
+import { simplifyPart } from './simplify';
 import { cleanLoadedScene, treatColladaColoursAsLinear } from './sceneFixes';
 import { CONVERTED_DIR, CONVERTED_FORMAT, type ConvertedManifest } from './converted';
 
@@ -65,7 +66,7 @@ export async function writePresetConvertedMeshes(robotsDir: string, preset: Robo
       if (!url.startsWith(folder)) continue;
       try {
         const { root, ownMaterials } = await loadAsViewerDoes(served(url), url);
-        const glb = await partsToGlb(meshParts(root, { ownMaterials }));
+        const glb = await partsToGlb(await Promise.all(meshParts(root, { ownMaterials }).map(simplifyPart)));
         const target = `${folder}${CONVERTED_DIR}/${url.slice(folder.length)}.glb`;
         mkdirSync(dirname(served(target)), { recursive: true });
         writeFileSync(served(target), glb);
