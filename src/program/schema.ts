@@ -69,7 +69,7 @@ const groupSchema = z.strictObject({
   muted: z.boolean().optional(),
 });
 
-const stateSchema = z.strictObject({
+export const stateSchema = z.strictObject({
   id,
   name: z.string(),
   kind: z.enum(['powerOn', 'state', 'powerOff']),
@@ -112,6 +112,9 @@ export const programObjectSchema = z.strictObject({
   transitions: z.array(transitionSchema),
   settings: z.strictObject({ seed: z.number().int().nonnegative() }),
 });
+
+/** The program with its states unchecked inside: the live validator checks each state on its own. */
+export const programShellSchema = programObjectSchema.extend({ states: z.array(z.unknown()) });
 
 type Path = (string | number)[];
 export type StructureIssue = { path: Path; message: string };

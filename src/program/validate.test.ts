@@ -70,6 +70,26 @@ describe('validateProgram', () => {
     expect(issues[1].message).toContain('blend');
   });
 
+  it('checks each state once per version of it: an edit is seen, an untouched problem stays listed', () => {
+    const p = twoStateProgram();
+    const target = (q: typeof p) =>
+      validateProgram(q, panda)
+        .filter((i) => i.code === 'invalidValue')
+        .map((i) => i.target);
+    expect(target(p)).toEqual([]);
+    // an edit as the store makes it: a new state object, the others kept
+    const bad = structuredClone(p.states[2]);
+    const elbow = bad.items[0];
+    if (elbow.type !== 'property') throw new Error('fixture changed');
+    elbow.goal = { type: 'Scalar', value: Number.NaN };
+    const edited = { ...p, states: p.states.map((s, i) => (i === 2 ? bad : s)) };
+    expect(target(edited)).toEqual([{ kind: 'item', stateId: 'rest', itemId: 'rest-elbow' }]);
+    // another state edited: the bad one, untouched, is still reported, at its place
+    const renamed = { ...edited, states: edited.states.map((s, i) => (i === 1 ? { ...s, name: 'Reach far' } : s)) };
+    expect(target(renamed)).toEqual([{ kind: 'item', stateId: 'rest', itemId: 'rest-elbow' }]);
+    expect(target(p)).toEqual([]);
+  });
+
   it('flags duplicate transitions, two transitions on one event, and transitions out of Power Off', () => {
     const p = twoStateProgram();
     p.transitions.push({ ...p.transitions[1], id: 't2-again' });
