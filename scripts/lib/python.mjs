@@ -55,7 +55,14 @@ export function pythonPackage(root) {
   const digest = inputsHash(root, python);
   if (existsSync(stamp) && readFileSync(stamp, 'utf8') === digest) return 'up to date';
   // The venv's bin first on PATH, as in an activated venv: the maturin backend runs `maturin`.
-  const env = { ...process.env, PATH: `${join(venvDir(root), 'bin')}:${process.env.PATH}`, VIRTUAL_ENV: venvDir(root) };
+  // Its own Cargo target folder: the wasm build runs beside it during set-up, and two builds in one
+  // folder would wait on each other's lock.
+  const env = {
+    ...process.env,
+    PATH: `${join(venvDir(root), 'bin')}:${process.env.PATH}`,
+    VIRTUAL_ENV: venvDir(root),
+    CARGO_TARGET_DIR: join(root, 'solver-wasm', 'target', 'python'),
+  };
   const pip = (args) => run(python, ['-m', 'pip', '--disable-pip-version-check', 'install', '-q', ...args], { cwd: root, env });
   pip(['-r', join('python', 'requirements-dev.txt')]);
   // The build tools are in the venv already: no isolated build environment to fetch them again.

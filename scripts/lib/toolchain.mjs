@@ -60,8 +60,11 @@ export function wasmBuild(root) {
   if (existsSync(stamp) && readFileSync(stamp, 'utf8') === digest && existsSync(join(pkg, 'brio_wasm_bg.wasm'))) {
     return 'up to date';
   }
-  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'brio-wasm'], { cwd: ws });
-  const wasm = join(ws, 'target', 'wasm32-unknown-unknown', 'release', 'brio_wasm.wasm');
+  // Its own Cargo target folder: set-up and `npm test` build the Python package, clippy and the
+  // tests beside it, and builds sharing a folder wait on each other's lock.
+  const target = join(ws, 'target', 'wasm');
+  run('cargo', ['build', '--release', '--target', 'wasm32-unknown-unknown', '-p', 'brio-wasm'], { cwd: ws, env: { ...process.env, CARGO_TARGET_DIR: target } });
+  const wasm = join(target, 'wasm32-unknown-unknown', 'release', 'brio_wasm.wasm');
   run('wasm-bindgen', ['--target', 'web', '--out-dir', pkg, wasm]);
   writeFileSync(stamp, digest);
   return `built ${(statSync(join(pkg, 'brio_wasm_bg.wasm')).size / 1024).toFixed(0)} KB`;
