@@ -1,7 +1,7 @@
 // Import: text of a `*.brio.json` file → a Program, or every problem with its JSON path and reason.
 import { formatPath, zodIssues, type FileIssue } from './issues';
 import { migrate } from './migrations';
-import { programSchema, structureIssues } from './schema';
+import { programSchema, rememberSoundStates, structureIssues } from './schema';
 import { PROGRAM_FORMAT, type Program } from './types';
 
 export type ParseResult = { ok: true; program: Program; migratedFrom: number | null } | { ok: false; issues: FileIssue[] };
@@ -62,6 +62,7 @@ function checkValue(raw: unknown): ParseResult {
     return { ok: false, issues };
   }
   const from = doc.version as number;
+  rememberSoundStates(parsed.data.states);
   return { ok: true, program: parsed.data as Program, migratedFrom: from === parsed.data.version ? null : from };
 }
 

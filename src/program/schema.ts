@@ -119,6 +119,26 @@ export const programShellSchema = programObjectSchema.extend({ states: z.array(z
 type Path = (string | number)[];
 export type StructureIssue = { path: Path; message: string };
 
+/**
+ * Each state's schema problems (paths inside the state), kept per state object: an edit replaces
+ * only the objects it changes, so the live check of a large program re-parses the state edited.
+ */
+const checkedStates = new WeakMap<object, StructureIssue[]>();
+
+export function stateIssues(state: unknown): StructureIssue[] {
+  const known = typeof state === 'object' && state !== null ? checkedStates.get(state) : undefined;
+  if (known) return known;
+  const parsed = stateSchema.safeParse(state);
+  const found = parsed.success ? [] : parsed.error.issues.map((i) => ({ path: i.path as Path, message: i.message }));
+  if (typeof state === 'object' && state !== null) checkedStates.set(state, found);
+  return found;
+}
+
+/** The states of a program that passed `programSchema` as a whole: known sound, not parsed again. */
+export function rememberSoundStates(states: readonly object[]) {
+  for (const s of states) checkedStates.set(s, []);
+}
+
 const list = (v: unknown): unknown[] => (Array.isArray(v) ? v : []);
 const field = (v: unknown, key: string): unknown =>
   v !== null && typeof v === 'object' && Object.hasOwn(v, key) ? (v as Record<string, unknown>)[key] : undefined;

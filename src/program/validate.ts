@@ -3,8 +3,8 @@
 import type { RobotInfo } from '../solver/types';
 import { BEHAVIORS } from './behaviors';
 import { RESERVED_PREFIX } from './compile';
-import { programShellSchema, stateSchema, structureIssues, type StructureIssue } from './schema';
-import type { Program, ProgramState, Transition } from './types';
+import { programShellSchema, stateIssues, structureIssues, type StructureIssue } from './schema';
+import type { Program, Transition } from './types';
 
 export type IssueTarget =
   | { kind: 'program' }
@@ -48,27 +48,11 @@ function targetOf(program: Program, path: readonly PropertyKey[]): IssueTarget {
   return { kind: 'program' };
 }
 
-/**
- * A state's schema problems (paths inside the state), kept per state object: an edit replaces only
- * the objects it changes, so a large program re-checks the state edited, not all of them.
- */
-const stateProblems = new WeakMap<ProgramState, StructureIssue[]>();
-
-function stateSchemaIssues(state: ProgramState): StructureIssue[] {
-  let found = stateProblems.get(state);
-  if (!found) {
-    const parsed = stateSchema.safeParse(state);
-    found = parsed.success ? [] : parsed.error.issues.map((i) => ({ path: i.path as StructureIssue['path'], message: i.message }));
-    if (typeof state === 'object' && state !== null) stateProblems.set(state, found);
-  }
-  return found;
-}
-
 /** The schema's problems, as `programSchema` finds them: the rest of the program, each state, the structure. */
 function schemaIssues(program: Program): ProgramIssue[] {
   const shell = programShellSchema.safeParse(program);
   const states = (Array.isArray(program.states) ? program.states : []).flatMap((s, si) =>
-    stateSchemaIssues(s).map((i) => ({ ...i, path: ['states', si, ...i.path] })),
+    stateIssues(s).map((i) => ({ ...i, path: ['states', si, ...i.path] })),
   );
   // in the order of the program's fields, as one parse of the whole would list them
   const keys = Object.keys(programShellSchema.shape);
