@@ -1,15 +1,24 @@
 // In-page instruments of the studio bench, installed before the app's own scripts (addInitScript):
-// long tasks, animation frames, and "robot drawn" = the robot named, its meshes settled and a solved
+// long tasks, long animation frames (their script part and their rendering part), animation frames, and "robot drawn" = the robot named, its meshes settled and a solved
 // frame shown after that (the next animation frame after a new solver frame).
 export function installProbe() {
   const w = window;
-  w.__bench = { longTasks: [], rafs: [] };
+  w.__bench = { longTasks: [], longFrames: [], rafs: [] };
   try {
     new PerformanceObserver((list) => {
       for (const e of list.getEntries()) w.__bench.longTasks.push({ start: e.startTime, ms: e.duration });
     }).observe({ type: 'longtask', buffered: true });
+    // a frame over 50 ms: until styleAndLayoutStart its tasks and rAF callbacks, after it style, layout, paint, commit
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries())
+        w.__bench.longFrames.push({
+          start: e.startTime,
+          ms: e.duration,
+          renderMs: e.startTime + e.duration - (e.styleAndLayoutStart || e.startTime + e.duration),
+        });
+    }).observe({ type: 'long-animation-frame', buffered: true });
   } catch {
-    /* no long-task timing in this browser */
+    /* no long-task or long-frame timing in this browser */
   }
   const tick = (t) => {
     w.__bench.rafs.push(t);

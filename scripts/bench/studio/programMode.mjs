@@ -17,7 +17,12 @@ export async function compileMs(root, program, runs = 7) {
   return times.sort((a, b) => a - b)[runs >> 1];
 }
 
-/** Clicks the button labelled `label` inside the page; ms of the click itself and until the next paint. */
+/**
+ * Clicks the button labelled `label` inside the page: ms of the click itself (React renders after it,
+ * in a microtask), until the next frame is painted, and of main-thread work in the second after it:
+ * long tasks, and of long animation frames their rendering part (style, layout, paint, commit; the
+ * commit also waits for a WebGL draw of the robot view, which SwiftShader does on the CPU).
+ */
 const clickCost = (page, label) =>
   page.evaluate(async (name) => {
     const el = document.querySelector(`button[aria-label="${name}"]`);
@@ -27,8 +32,16 @@ const clickCost = (page, label) =>
     await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
     const t2 = performance.now();
     await new Promise((r) => setTimeout(r, 1000));
-    const long = window.__bench.longTasks.filter((l) => l.start >= t0 - 1 && l.start <= t2 + 1000);
-    return { sync_ms: Number((t1 - t0).toFixed(1)), to_paint_ms: Number((t2 - t0).toFixed(1)), long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)) };
+    const within = (l) => l.start >= t0 - 1 && l.start <= t2 + 1000;
+    const long = window.__bench.longTasks.filter(within);
+    const frames = window.__bench.longFrames.filter(within);
+    return {
+      sync_ms: Number((t1 - t0).toFixed(1)),
+      to_paint_ms: Number((t2 - t0).toFixed(1)),
+      long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)),
+      long_tasks: long.length,
+      frame_render_ms: Math.round(frames.reduce((s, f) => s + f.renderMs, 0)),
+    };
   }, label);
 
 export function programFixture(root) {
