@@ -5,6 +5,7 @@ import '@xyflow/react/dist/style.css';
 import { useEffect, useMemo, useState } from 'react';
 import { transitionLabel } from '../program/layout';
 import { KIND_LABEL } from '../program/stateEdits';
+import type { ProgramState, Transition } from '../program/types';
 import { connect, moveStatesTo } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
@@ -15,6 +16,7 @@ import { addBehaviorStateInView, addStateInView, registerCanvasView } from './ca
 import { edgeLanes } from './edgeRoute';
 import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
+import { stableItem, type ItemMemo } from './stableItem';
 import { StateNode, type StateNodeType } from './StateNode';
 import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
 
@@ -22,6 +24,8 @@ const nodeTypes = { brioState: StateNode };
 /** Fitting never zooms past 100 % (node text at its own size) and keeps clear of the zoom bar at the bottom. */
 const FIT: FitViewOptions = { padding: { top: '16px', left: '16px', right: '16px', bottom: '52px' }, maxZoom: 1 };
 const edgeTypes = { transition: TransitionEdge };
+const nodeMemo: ItemMemo<ProgramState, StateNodeType> = new WeakMap();
+const edgeMemo: ItemMemo<Transition, TransitionEdgeType> = new WeakMap();
 
 export function StateCanvas() {
   const program = useProgramStore((s) => s.program);
@@ -55,33 +59,43 @@ export function StateCanvas() {
     [flow, paneWidth, paneHeight],
   );
 
+  // an unchanged state or transition keeps its object (stableItem), so React Flow re-renders only what an edit touched
   const nodes: StateNodeType[] = useMemo(
     () =>
-      program.states.map((state) => ({
-        id: state.id,
-        type: 'brioState',
-        position: dragging[state.id] ?? state.position,
-        data: { state },
-        // the focusable wrapper around StateNode (Tab reaches it); Enter / F2 handled by onCanvasKey
-        ariaLabel: `${state.name} (${KIND_LABEL[state.kind]}): Enter selects, F2 renames`,
-        measured: sizes[state.id],
-        selected: selection?.kind !== 'transition' && selection?.stateId === state.id,
-      })),
+      program.states.map((state) => {
+        const selected = selection?.kind !== 'transition' && selection?.stateId === state.id;
+        const position = dragging[state.id] ?? state.position;
+        const measured = sizes[state.id];
+        return stableItem(nodeMemo, state, [position, measured, selected], () => ({
+          id: state.id,
+          type: 'brioState' as const,
+          position,
+          data: { state },
+          // the focusable wrapper around StateNode (Tab reaches it); Enter / F2 handled by onCanvasKey
+          ariaLabel: `${state.name} (${KIND_LABEL[state.kind]}): Enter selects, F2 renames`,
+          measured,
+          selected,
+        }));
+      }),
     [program.states, dragging, selection, sizes],
   );
   const names = useMemo(() => Object.fromEntries(program.states.map((s) => [s.id, s.name])), [program.states]);
   const edges: TransitionEdgeType[] = useMemo(() => {
     const lanes = edgeLanes(program.transitions, transitionLabel);
-    return program.transitions.map((t) => ({
-      id: t.id,
-      source: t.from,
-      target: t.to,
-      type: 'transition',
-      markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
-      focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
-      selected: selection?.kind === 'transition' && selection.transitionId === t.id,
-      data: { transition: t, fromName: names[t.from] ?? t.from, toName: names[t.to] ?? t.to, lane: lanes[t.id] },
-    }));
+    return program.transitions.map((t) => {
+      const selected = selection?.kind === 'transition' && selection.transitionId === t.id;
+      const [fromName, toName, lane] = [names[t.from] ?? t.from, names[t.to] ?? t.to, lanes[t.id]];
+      return stableItem(edgeMemo, t, [selected, fromName, toName, lane.index, lane.count, lane.forward, lane.widestLabel], () => ({
+        id: t.id,
+        source: t.from,
+        target: t.to,
+        type: 'transition' as const,
+        markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
+        focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
+        selected,
+        data: { transition: t, fromName, toName, lane },
+      }));
+    });
   }, [program.transitions, selection, names]);
 
   const onNodesChange = (changes: NodeChange<StateNodeType>[]) => {

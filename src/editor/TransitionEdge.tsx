@@ -5,8 +5,8 @@ import { estimateLabelWidth, LABEL_HEIGHT, transitionLabel, triggerLabel } from 
 import type { Transition } from '../program/types';
 import { useTimerRemaining } from '../store/playbackStore';
 import { useSelectionStore } from '../store/selectionStore';
-import { routeEdge, type Lane, type Rect } from './edgeRoute';
-import { useOtherStateRects } from './useStateRects';
+import { routeEdge, routeReach, type Lane, type Rect } from './edgeRoute';
+import { useStateRectsNear } from './useStateRects';
 
 export type TransitionEdgeType = Edge<{ transition: Transition; fromName: string; toName: string; lane: Lane }, 'transition'>;
 
@@ -19,7 +19,7 @@ function rectOf(node: InternalNode | undefined): Rect | null {
 export function TransitionEdge({ id, source, target, markerEnd, data, selected }: EdgeProps<TransitionEdgeType>) {
   const from = rectOf(useInternalNode(source));
   const to = rectOf(useInternalNode(target));
-  const others = useOtherStateRects(source, target);
+  const others = useStateRectsNear(source, target, from && to && data ? routeReach(from, to, data.lane) : null);
   const select = useSelectionStore((s) => s.select);
   const remaining = useTimerRemaining(id);
   if (!data || !from || !to) return null;

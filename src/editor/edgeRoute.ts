@@ -91,17 +91,26 @@ const WIDEST_DETOUR = Math.max(...DETOURS);
 const CLEARANCE = 6;
 
 /**
- * The obstacles any route between `from` and `to` with a bend up to `offset` px could meet: a
- * quadratic curve stays inside the triangle of its ends and control point (at most 2·offset off the
- * line), so rectangles outside that box grown by the bend cannot be crossed. Only a speed-up.
+ * The box any route between `from` and `to` with a bend up to `offset` px stays in: a quadratic
+ * curve stays inside the triangle of its ends and control point (at most 2·offset off the line), so
+ * rectangles outside this box grown by the clearance cannot be crossed.
  */
-function nearby(from: Rect, to: Rect, offset: number, obstacles: Rect[]): Rect[] {
+function reach(from: Rect, to: Rect, offset: number): Rect {
   const grow = 2 * offset + CLEARANCE;
-  const x0 = Math.min(from.x, to.x) - grow;
-  const y0 = Math.min(from.y, to.y) - grow;
-  const x1 = Math.max(from.x + from.width, to.x + to.width) + grow;
-  const y1 = Math.max(from.y + from.height, to.y + to.height) + grow;
-  return obstacles.filter((r) => r.x < x1 && r.x + r.width > x0 && r.y < y1 && r.y + r.height > y0);
+  const x = Math.min(from.x, to.x) - grow;
+  const y = Math.min(from.y, to.y) - grow;
+  return { x, y, width: Math.max(from.x + from.width, to.x + to.width) + grow - x, height: Math.max(from.y + from.height, to.y + to.height) + grow - y };
+}
+
+/** Whether two rectangles overlap. */
+export const overlaps = (a: Rect, b: Rect) => a.x < b.x + b.width && a.x + a.width > b.x && a.y < b.y + b.height && a.y + a.height > b.y;
+
+/** A lane's place among its pair's lanes, centred on the line joining the states: …, -1, 0, 1, … (or halves). */
+const centredIndex = (lane: Lane) => (lane.count > 1 ? lane.index - (lane.count - 1) / 2 : 0);
+
+/** Where the states a transition's route may have to go round can be: only those inside matter to `routeEdge`. */
+export function routeReach(from: Rect, to: Rect, lane: Lane): Rect {
+  return reach(from, to, Math.abs(centredIndex(lane) * LANE_GAP) + WIDEST_DETOUR);
 }
 
 /**
@@ -119,7 +128,7 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
   const len = Math.hypot(q.x - p.x, q.y - p.y) || 1;
   const dir = { x: (q.x - p.x) / len, y: (q.y - p.y) / len };
   const normal = { x: -dir.y, y: dir.x };
-  const k = lane.count > 1 ? lane.index - (lane.count - 1) / 2 : 0;
+  const k = centredIndex(lane);
   const mid = { x: (a.x + b.x) / 2, y: (a.y + b.y) / 2 };
   const shape = (offset: number) => {
     if (offset === 0) return { source: borderPoint(from, b), control: null, target: borderPoint(to, a, 2) }; // 2 px short: the arrow head touches the border
@@ -128,7 +137,8 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
   };
   const offset = k * LANE_GAP;
   let route = shape(offset);
-  const near = nearby(from, to, Math.abs(offset) + WIDEST_DETOUR, obstacles);
+  const box = routeReach(from, to, lane);
+  const near = obstacles.filter((r) => overlaps(r, box));
   if (near.length > 0 && crosses(route.source, route.control, route.target, near)) {
     for (const extra of DETOURS) {
       // lanes of a pair detour together, on their own side when they have one

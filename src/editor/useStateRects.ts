@@ -1,39 +1,30 @@
-// The rectangles of every state on the canvas but `source` and `target` (what a transition between
-// those two must not run through). Re-renders only when a state moves or changes size.
-//
-// Every transition reads the same list: it is built once per canvas store state (the selector runs
-// once per transition on each store change, with the same state object) and parsed once per change,
-// so a program of N states and N transitions costs O(N) per change, not O(N²).
+// The rectangles of the states a transition may have to route round: every state but its own two
+// that lies within its route's reach (`routeReach`). A transition re-renders when one of those
+// moves, changes size, comes or goes, not when a state elsewhere on the canvas does: adding a state
+// to a large program re-routes the transitions near it only.
 import { useStore, type ReactFlowState } from '@xyflow/react';
-import { useMemo } from 'react';
-import type { Rect } from './edgeRoute';
+import { useCallback, useMemo } from 'react';
+import { overlaps, type Rect } from './edgeRoute';
 
-type StateRect = Rect & { id: string };
-
-let keyed: { state: ReactFlowState | null; key: string } = { state: null, key: '' };
-let parsed: { key: string; rects: StateRect[] } = { key: '', rects: [] };
-
-/** Every state's id and rectangle, as one string that changes exactly when one of them does. */
-function rectsKey(s: ReactFlowState): string {
-  if (keyed.state === s) return keyed.key;
-  const parts: string[] = [];
+/** The rectangles inside `reach` but those of `source` and `target`, as a string that changes exactly when one of them does. */
+function nearKey(s: ReactFlowState, source: string, target: string, reach: Rect): string {
+  const rows: number[] = [];
   for (const n of s.nodeLookup.values()) {
+    if (n.id === source || n.id === target) continue;
     const { x, y } = n.internals.positionAbsolute;
-    parts.push(JSON.stringify([n.id, x, y, n.measured.width ?? 0, n.measured.height ?? 0]));
+    const r = { x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 };
+    if (overlaps(r, reach)) rows.push(r.x, r.y, r.width, r.height);
   }
-  keyed = { state: s, key: `[${parts.join(',')}]` };
-  return keyed.key;
+  return rows.join(',');
 }
 
-function rectsOf(key: string): StateRect[] {
-  if (parsed.key !== key) {
-    const rows = JSON.parse(key) as [string, number, number, number, number][];
-    parsed = { key, rects: rows.map(([id, x, y, width, height]) => ({ id, x, y, width, height })) };
-  }
-  return parsed.rects;
-}
-
-export function useOtherStateRects(source: string, target: string): Rect[] {
-  const key = useStore(rectsKey);
-  return useMemo(() => rectsOf(key).filter((r) => r.id !== source && r.id !== target), [key, source, target]);
+export function useStateRectsNear(source: string, target: string, reach: Rect | null): Rect[] {
+  const [x, y, width, height] = reach ? [reach.x, reach.y, reach.width, reach.height] : [0, 0, 0, 0];
+  const key = useStore(
+    useCallback((s: ReactFlowState) => (width > 0 ? nearKey(s, source, target, { x, y, width, height }) : ''), [source, target, x, y, width, height]),
+  );
+  return useMemo(() => {
+    const v = key ? key.split(',').map(Number) : [];
+    return Array.from({ length: v.length / 4 }, (_, i) => ({ x: v[4 * i], y: v[4 * i + 1], width: v[4 * i + 2], height: v[4 * i + 3] }));
+  }, [key]);
 }
