@@ -20,6 +20,21 @@ const flat = (items: Item[]): Item[] => items.flatMap((i) => (i.type === 'group'
 /** The solver's unweighted cost of objective `id` in the last frame. */
 const costOf = (page: Page, id: string) => page.evaluate((n) => window.__brio!.live.getState().lastState?.costs.find((c) => c.name === n)?.cost ?? null, id);
 
+/** Waits until `link` moves less than 1 mm in 300 ms: the preview has brought the robot to the selected state's pose. */
+async function settled(page: Page, link: string) {
+  const at = () =>
+    page.evaluate((l) => window.__brio!.live.getState().lastState?.frames.find((f) => f.link === l)?.world.translation ?? null, link) as Promise<
+      number[] | null
+    >;
+  const moved = async () => {
+    const a = await at();
+    await page.waitForTimeout(300);
+    const b = await at();
+    return a && b ? Math.hypot(...a.map((v, i) => v - b[i])) : Infinity;
+  };
+  await expect.poll(moved, { timeout: 20_000 }).toBeLessThan(1e-3);
+}
+
 async function selectState(editor: EditorPage, name: string) {
   await editor.state(name).getByText(name, { exact: true }).click();
   await expect(editor.inspector().getByRole('region', { name: `State ${name}` })).toBeVisible();
@@ -33,6 +48,7 @@ test('a new Position Match targets the end effector at its pose; Orientation Liv
   await robot.waitForRobot('panda');
   await editor.fileMenu('Example: Cobot keyframes (Panda)');
   await selectState(editor, 'Above pick');
+  await settled(page, 'panda_hand'); // the goal is the pose when the block is added: compare it with a still robot
   await editor.block('Position Match').click();
   const link = editor.inspector().getByRole('combobox', { name: 'Link' });
   await expect(link).toHaveValue('panda_hand');

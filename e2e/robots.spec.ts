@@ -9,26 +9,33 @@ import { RobotPage } from './pages/RobotPage';
 
 const shot = (name: string) => `test-results/screenshots/${name}.png`;
 
-for (const preset of catalog.robots) {
-  test(`preset ${preset.id} loads in the viewer with zero mesh errors`, async ({ page }) => {
-    const meshErrors: string[] = [];
-    page.on('console', (m) => /mesh failed/i.test(m.text()) && meshErrors.push(m.text()));
-    const robot = new RobotPage(page);
-    await page.goto('/');
-    await robot.waitForRobot('panda');
-    if (preset.id !== 'panda') await robot.choosePreset(preset.name);
-    await robot.waitForRobot(preset.id);
-    await expect(robot.robotButton()).toHaveText(`Robot: ${preset.name}`);
-    const counts = await robot.meshCounts();
-    expect(counts.failed).toBe(0);
-    if ('visuals' in preset && preset.visuals === 'primitives') expect(counts.total).toBe(0);
-    else expect(counts.total).toBeGreaterThan(5);
-    expect(meshErrors).toEqual([]);
-    await expect(robot.meshWarnings()).toHaveCount(0);
-    await page.waitForTimeout(600); // the camera framing and a few rendered frames
-    await robot.simulator().screenshot({ path: shot(`robot-${preset.id}`) });
-  });
-}
+// One page visits every preset in turn (a fresh page per preset spent most of its time loading the
+// studio again); each is a step of its own, with the same checks and screenshot as before.
+test('every preset loads in the viewer with zero mesh errors, each drawn lit and whole', async ({ page }) => {
+  test.setTimeout(40_000 * catalog.robots.length);
+  const meshErrors: string[] = [];
+  page.on('console', (m) => /mesh failed/i.test(m.text()) && meshErrors.push(m.text()));
+  const robot = new RobotPage(page);
+  await page.goto('/');
+  await robot.waitForRobot('panda');
+  const order = [...catalog.robots.filter((r) => r.id === 'panda'), ...catalog.robots.filter((r) => r.id !== 'panda')];
+  for (const preset of order) {
+    await test.step(`preset ${preset.id}`, async () => {
+      meshErrors.length = 0;
+      if (preset.id !== 'panda') await robot.choosePreset(preset.name);
+      await robot.waitForRobot(preset.id);
+      await expect(robot.robotButton()).toHaveText(`Robot: ${preset.name}`);
+      const counts = await robot.meshCounts();
+      expect(counts.failed).toBe(0);
+      if ('visuals' in preset && preset.visuals === 'primitives') expect(counts.total).toBe(0);
+      else expect(counts.total).toBeGreaterThan(5);
+      expect(meshErrors).toEqual([]);
+      await expect(robot.meshWarnings()).toHaveCount(0);
+      await page.waitForTimeout(600); // the camera framing and a few rendered frames
+      await robot.simulator().screenshot({ path: shot(`robot-${preset.id}`) });
+    });
+  }
+});
 
 test('the URDF editor validates live with line numbers, and an edited URDF becomes the robot', async ({ page }) => {
   const robot = new RobotPage(page);
