@@ -102,8 +102,10 @@ function reach(from: Rect, to: Rect, offset: number): Rect {
   return { x, y, width: Math.max(from.x + from.width, to.x + to.width) + grow - x, height: Math.max(from.y + from.height, to.y + to.height) + grow - y };
 }
 
-/** Whether two rectangles overlap. */
-export const overlaps = (a: Rect, b: Rect) => a.x < b.x + b.width && a.x + a.width > b.x && a.y < b.y + b.height && a.y + a.height > b.y;
+/** True when `a` and `b` overlap once `a` is grown by `gap` on every side. */
+export function overlaps(a: Rect, b: Rect, gap = 0): boolean {
+  return a.x - gap < b.x + b.width && b.x < a.x + a.width + gap && a.y - gap < b.y + b.height && b.y < a.y + a.height + gap;
+}
 
 /** A lane's place among its pair's lanes, centred on the line joining the states: …, -1, 0, 1, … (or halves). */
 const centredIndex = (lane: Lane) => (lane.count > 1 ? lane.index - (lane.count - 1) / 2 : 0);

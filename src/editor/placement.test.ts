@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { contains, freeSpot, overlaps, preferredCenter } from './placement';
+import { overlaps } from './edgeRoute';
+import { contains, freeSpot, preferredCenter } from './placement';
 
 const size = { width: 200, height: 80 };
 

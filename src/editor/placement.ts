@@ -3,11 +3,6 @@
 import type { Point, Size } from '../program/layout';
 import type { Rect } from './edgeRoute';
 
-/** True when `a` and `b` overlap once `a` is grown by `gap` on every side. */
-export function overlaps(a: Rect, b: Rect, gap = 0): boolean {
-  return a.x - gap < b.x + b.width && b.x < a.x + a.width + gap && a.y - gap < b.y + b.height && b.y < a.y + a.height + gap;
-}
-
 /**
  * A top-left corner near putting the box's centre on `center` where a box of `size` keeps `gap` px
  * from every rectangle of `occupied`: searched on a `step` px grid, square ring after ring outwards,
