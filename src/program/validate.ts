@@ -4,7 +4,7 @@ import type { RobotInfo } from '../solver/types';
 import { BEHAVIORS } from './behaviors';
 import { RESERVED_PREFIX } from './compile';
 import { programShellSchema, stateIssues, structureIssues, type StructureIssue } from './schema';
-import type { Program, Transition } from './types';
+import type { Program, ProgramState, Transition } from './types';
 
 export type IssueTarget =
   | { kind: 'program' }
@@ -70,39 +70,51 @@ function schemaIssues(program: Program): ProgramIssue[] {
   }));
 }
 
-function robotIssues(program: Program, robot: RobotInfo, robotName: string): ProgramIssue[] {
-  const links = new Set(robot.links);
-  const joints = new Set(robot.joints.filter((j) => j.kind !== 'fixed').map((j) => j.name));
+/** A state's unknown link and joint names and reserved ids, kept per state object for the robot (by identity) and its name. */
+const stateRobotProblems = new WeakMap<ProgramState, { robot: RobotInfo; robotName: string; issues: ProgramIssue[] }>();
+
+function stateRobotIssues(state: ProgramState, robot: RobotInfo, robotName: string, names: () => { links: Set<string>; joints: Set<string> }): ProgramIssue[] {
+  const known = stateRobotProblems.get(state);
+  if (known && known.robot === robot && known.robotName === robotName) return known.issues;
+  const { links, joints } = names();
   const out: ProgramIssue[] = [];
-  for (const state of program.states)
-    for (const item of state.items)
-      for (const p of item.type === 'property' ? [item] : item.items) {
-        const params = p.behavior as unknown as Record<string, unknown>;
-        if (p.id.startsWith(RESERVED_PREFIX))
+  for (const item of state.items)
+    for (const p of item.type === 'property' ? [item] : item.items) {
+      const params = p.behavior as unknown as Record<string, unknown>;
+      if (p.id.startsWith(RESERVED_PREFIX))
+        out.push({
+          severity: 'error',
+          code: 'reservedName',
+          message: `“${p.name}”: ids starting with ${RESERVED_PREFIX} are reserved`,
+          target: { kind: 'item', stateId: state.id, itemId: p.id },
+        });
+      for (const param of BEHAVIORS[p.behavior.kind].params) {
+        const value = params[param.key];
+        if (param.type === 'link' && !links.has(String(value)))
           out.push({
             severity: 'error',
-            code: 'reservedName',
-            message: `“${p.name}”: ids starting with ${RESERVED_PREFIX} are reserved`,
+            code: 'unknownLink',
+            message: `“${p.name}” in ${state.name}: ${robotName} has no link “${String(value)}”`,
             target: { kind: 'item', stateId: state.id, itemId: p.id },
           });
-        for (const param of BEHAVIORS[p.behavior.kind].params) {
-          const value = params[param.key];
-          if (param.type === 'link' && !links.has(String(value)))
-            out.push({
-              severity: 'error',
-              code: 'unknownLink',
-              message: `“${p.name}” in ${state.name}: ${robotName} has no link “${String(value)}”`,
-              target: { kind: 'item', stateId: state.id, itemId: p.id },
-            });
-          if (param.type === 'joint' && !joints.has(String(value)))
-            out.push({
-              severity: 'error',
-              code: 'unknownJoint',
-              message: `“${p.name}” in ${state.name}: ${robotName} has no movable joint “${String(value)}”`,
-              target: { kind: 'item', stateId: state.id, itemId: p.id },
-            });
-        }
+        if (param.type === 'joint' && !joints.has(String(value)))
+          out.push({
+            severity: 'error',
+            code: 'unknownJoint',
+            message: `“${p.name}” in ${state.name}: ${robotName} has no movable joint “${String(value)}”`,
+            target: { kind: 'item', stateId: state.id, itemId: p.id },
+          });
       }
+    }
+  stateRobotProblems.set(state, { robot, robotName, issues: out });
+  return out;
+}
+
+function robotIssues(program: Program, robot: RobotInfo, robotName: string): ProgramIssue[] {
+  let sets: { links: Set<string>; joints: Set<string> } | null = null;
+  const names = () => (sets ??= { links: new Set(robot.links), joints: new Set(robot.joints.filter((j) => j.kind !== 'fixed').map((j) => j.name)) });
+  const out = program.states.flatMap((state) => stateRobotIssues(state, robot, robotName, names));
+  const { links } = names();
   for (const shape of program.environment)
     if (shape.frame !== 'world' && !links.has(shape.frame))
       out.push({
