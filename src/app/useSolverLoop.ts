@@ -68,6 +68,22 @@ class SolverLoop {
     this.client.control({ type: 'preview', stateId: states.some((s) => s.id === stateId) ? stateId : null }).catch(() => {});
   }
 
+  private loadQueued = false;
+
+  /**
+   * `load` after the current task (an edit's click, a step of a drag): the page paints the edit
+   * before the program is compiled and sent (~35 ms for 2 000 properties), and a burst of edits is
+   * sent once. The session previews the selected state again when the new program is in.
+   */
+  requestLoad() {
+    if (this.loadQueued) return;
+    this.loadQueued = true;
+    setTimeout(() => {
+      this.loadQueued = false;
+      if (this.alive) this.load();
+    }, 0);
+  }
+
   /** Sends the program to the worker when it or the robot changed, once the robot is the program's. */
   load() {
     const program = useProgramStore.getState().program;
@@ -123,8 +139,8 @@ export function useSolverLoop() {
     loop.showProximity();
     loop.load();
     const unsubscribe = [
-      useProgramStore.subscribe((s, prev) => s.program !== prev.program && loop.load()),
-      useRobotStore.subscribe((s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info) && loop.load()),
+      useProgramStore.subscribe((s, prev) => s.program !== prev.program && loop.requestLoad()),
+      useRobotStore.subscribe((s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info) && loop.requestLoad()),
       useSelectionStore.subscribe((s, prev) => selectSelectedStateId(s) !== selectSelectedStateId(prev) && loop.preview()),
       useSceneStore.subscribe((s, prev) => s.showProximity !== prev.showProximity && loop.showProximity()),
     ];
