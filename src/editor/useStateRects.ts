@@ -4,33 +4,29 @@
 // to a large program re-routes the transitions near it only.
 import { useStore, type ReactFlowState } from '@xyflow/react';
 import { useCallback, useMemo } from 'react';
-import type { Rect } from './edgeRoute';
+import { overlaps, type Rect } from './edgeRoute';
+
+type StateRect = Rect & { id: string };
 
 /** Every state's id and rectangle, read once per canvas store state (every transition's selector runs on each change). */
-let table: { state: ReactFlowState | null; ids: string[]; rects: Float64Array } = { state: null, ids: [], rects: new Float64Array() };
+let table: { state: ReactFlowState | null; rects: StateRect[] } = { state: null, rects: [] };
 
-function rectTable(s: ReactFlowState) {
-  if (table.state === s) return table;
-  const ids: string[] = [];
-  const rects = new Float64Array(4 * s.nodeLookup.size);
-  for (const n of s.nodeLookup.values()) {
-    const i = ids.length;
-    ids.push(n.id);
-    rects.set([n.internals.positionAbsolute.x, n.internals.positionAbsolute.y, n.measured.width ?? 0, n.measured.height ?? 0], 4 * i);
+function rectTable(s: ReactFlowState): StateRect[] {
+  if (table.state !== s) {
+    const rects: StateRect[] = [];
+    for (const n of s.nodeLookup.values()) {
+      const { x, y } = n.internals.positionAbsolute;
+      rects.push({ id: n.id, x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 });
+    }
+    table = { state: s, rects };
   }
-  table = { state: s, ids, rects };
-  return table;
+  return table.rects;
 }
 
 /** The rectangles inside `reach` but those of `source` and `target`, as a string that changes exactly when one of them does. */
 function nearKey(s: ReactFlowState, source: string, target: string, reach: Rect): string {
-  const { ids, rects } = rectTable(s);
   const rows: number[] = [];
-  for (let i = 0; i < ids.length; i++) {
-    const [x, y, width, height] = [rects[4 * i], rects[4 * i + 1], rects[4 * i + 2], rects[4 * i + 3]];
-    if (x < reach.x + reach.width && x + width > reach.x && y < reach.y + reach.height && y + height > reach.y && ids[i] !== source && ids[i] !== target)
-      rows.push(x, y, width, height);
-  }
+  for (const r of rectTable(s)) if (r.id !== source && r.id !== target && overlaps(r, reach)) rows.push(r.x, r.y, r.width, r.height);
   return rows.join(',');
 }
 

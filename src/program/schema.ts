@@ -125,11 +125,14 @@ export type StructureIssue = { path: Path; message: string };
  */
 const checkedStates = new WeakMap<object, StructureIssue[]>();
 
+/** A failed parse's issues as paths and messages. */
+export const issuesOf = (error: z.ZodError): StructureIssue[] => error.issues.map((i) => ({ path: i.path as Path, message: i.message }));
+
 export function stateIssues(state: unknown): StructureIssue[] {
   const known = typeof state === 'object' && state !== null ? checkedStates.get(state) : undefined;
   if (known) return known;
   const parsed = stateSchema.safeParse(state);
-  const found = parsed.success ? [] : parsed.error.issues.map((i) => ({ path: i.path as Path, message: i.message }));
+  const found = parsed.success ? [] : issuesOf(parsed.error);
   if (typeof state === 'object' && state !== null) checkedStates.set(state, found);
   return found;
 }

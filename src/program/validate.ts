@@ -3,7 +3,7 @@
 import type { RobotInfo } from '../solver/types';
 import { BEHAVIORS } from './behaviors';
 import { RESERVED_PREFIX } from './compile';
-import { programShellSchema, stateIssues, structureIssues, type StructureIssue } from './schema';
+import { issuesOf, programShellSchema, stateIssues, structureIssues, type StructureIssue } from './schema';
 import type { Program, ProgramState, Transition } from './types';
 
 export type IssueTarget =
@@ -56,7 +56,7 @@ function schemaIssues(program: Program): ProgramIssue[] {
   );
   // in the order of the program's fields, as one parse of the whole would list them
   const keys = Object.keys(programShellSchema.shape);
-  const typed = [...(shell.success ? [] : shell.error.issues.map((i) => ({ path: i.path as StructureIssue['path'], message: i.message }))), ...states];
+  const typed = [...(shell.success ? [] : issuesOf(shell.error)), ...states];
   const rank = (i: StructureIssue) => {
     const k = keys.indexOf(String(i.path[0]));
     return k < 0 ? keys.length : k; // an issue of the whole value last

@@ -8,7 +8,7 @@
 import { MeshoptSimplifier } from 'meshoptimizer';
 import type { MeshPart } from './meshParts';
 
-/** The geometric error allowed, relative to the part's extent: 0.1 % (a 20 cm link moves by 0.2 mm at most). */
+/** The geometric error allowed, relative to the part's extent: 0.3 % (a 20 cm link moves by 0.6 mm at most). */
 export const MAX_ERROR = 3e-3;
 export const CREASE_DEGREES = 35;
 /** Parts smaller than this are left as they are. */
