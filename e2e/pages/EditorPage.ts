@@ -1,5 +1,6 @@
 // Page object for the editor (block picker, state canvas, inspector, top bar), by accessible names.
 import { expect, type Locator, type Page } from '@playwright/test';
+import { readAutosaved } from './autosaved';
 
 export type Box = { name: string; x: number; y: number; width: number; height: number };
 
@@ -124,7 +125,7 @@ export class EditorPage {
 
   /** The program as autosaved in the browser (what a reload restores). */
   autosaved(): Promise<unknown> {
-    return this.page.evaluate(() => JSON.parse(localStorage.getItem('brio.autosave') ?? 'null')?.program ?? null);
+    return readAutosaved(this.page);
   }
 
   async exportToFile(): Promise<{ path: string; name: string; text: string }> {

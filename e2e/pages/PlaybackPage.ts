@@ -1,6 +1,7 @@
 // Page object for playback and the simulator's scene tools: what a person sees and uses, by
 // accessible names, plus read-only access to the live solver data for assertions.
 import { expect, type Locator, type Page } from '@playwright/test';
+import { readAutosaved } from './autosaved';
 
 type Vec3 = [number, number, number];
 
@@ -111,8 +112,8 @@ export class PlaybackPage {
     await this.page.mouse.up();
   }
 
-  autosaved(): Promise<{ environment: { name: string; pose: { translation: Vec3 } }[]; states: { items: unknown[] }[] } | null> {
-    return this.page.evaluate(() => JSON.parse(localStorage.getItem('brio.autosave') ?? 'null')?.program ?? null);
+  autosaved() {
+    return readAutosaved<{ environment: { name: string; pose: { translation: Vec3 } }[]; states: { items: unknown[] }[] }>(this.page);
   }
 
   async screenshot(name: string) {

@@ -1,6 +1,7 @@
 // The top bar: program name, robot (the robots' own button and dialog), undo/redo, the play controls (slot), settings, File, help.
 import type { ReactNode } from 'react';
 import { RobotButton } from '../robots/ui/RobotButton';
+import { useAutosaveStore } from '../store/autosave';
 import { redo, renameProgram, undo } from '../store/documentActions';
 import { selectCanRedo, selectCanUndo, useProgramStore } from '../store/programStore';
 import { useUiStore } from '../store/uiStore';
@@ -13,6 +14,7 @@ export function TopBar({ playControls }: { playControls?: ReactNode }) {
   const canUndo = useProgramStore(selectCanUndo);
   const canRedo = useProgramStore(selectCanRedo);
   const openDialog = useUiStore((s) => s.openDialog);
+  const saving = useAutosaveStore((s) => s.pending);
   return (
     <header className="top-bar">
       <span className="brand" aria-label="Brio">
@@ -20,8 +22,9 @@ export function TopBar({ playControls }: { playControls?: ReactNode }) {
       </span>
       <FileMenu />
       <input className="program-name-input" aria-label="Program name" value={name} onChange={(e) => renameProgram(e.target.value)} />
-      <span className="doc-state hint" aria-live="polite">
-        {docName ? `saved as “${docName}” · autosaved` : 'autosaved'}
+      <span className="doc-state hint" data-autosave={saving ? 'pending' : 'saved'}>
+        {docName && <span aria-live="polite">saved as “{docName}” · </span>}
+        {saving ? 'saving…' : 'autosaved'}
       </span>
       <RobotButton />
       <div className="button-group" role="group" aria-label="History">

@@ -47,7 +47,7 @@ class SolverLoop {
     if (!this.alive || this.runningUrdf !== this.shownUrdf) return;
     recordLoopFrame(frame, performance.now());
     this.playback.applyStatus(frame.status);
-    if (this.recording) this.playback.setRecordedFrames(recordRunFrame(frame, this.recording));
+    if (this.recording) recordRunFrame(frame, this.recording);
   };
 
   private control: PlaybackController = (command) => {

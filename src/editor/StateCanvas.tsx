@@ -2,13 +2,13 @@
 // as edges. Drag between handles to connect, drop blocks from the picker, move states.
 import { Background, Controls, MarkerType, ReactFlow, useReactFlow, useStore, type Connection, type FitViewOptions, type NodeChange } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
-import { useEffect, useMemo, useState } from 'react';
+import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { transitionLabel } from '../program/layout';
 import { KIND_LABEL } from '../program/stateEdits';
 import type { ProgramState, Transition } from '../program/types';
 import { connect, moveStatesTo } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
-import { useSelectionStore } from '../store/selectionStore';
+import { useSelectionStore, type Selection } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 import { hasBlock, readBlock } from './blockDrag';
 import { ArrangeButton } from './ArrangeButton';
@@ -26,14 +26,25 @@ const FIT: FitViewOptions = { padding: { top: '16px', left: '16px', right: '16px
 const edgeTypes = { transition: TransitionEdge };
 const nodeMemo: ItemMemo<ProgramState, StateNodeType> = new WeakMap();
 const edgeMemo: ItemMemo<Transition, TransitionEdgeType> = new WeakMap();
+/**
+ * Each state's measured size, given to its next node object so React Flow never hides the node to
+ * re-measure it. Not React state: a measurement alone re-renders nothing (React Flow has it already).
+ */
+const measuredSizes = new Map<string, { width: number; height: number }>();
+
+// React Flow hands its click handlers to every node and edge wrapper as props: a new function on
+// each render of the canvas re-rendered all of them (400 components in a 200-state program) on
+// every edit. These never change.
+const select = (s: Selection) => useSelectionStore.getState().select(s);
+const onNodeClick = (_: unknown, node: StateNodeType) => select({ kind: 'state', stateId: node.id });
+const onEdgeClick = (_: unknown, edge: TransitionEdgeType) => select({ kind: 'transition', transitionId: edge.id });
+const onPaneClick = () => select(null);
+const onConnect = (c: Connection) => void (c.source && c.target && connect(c.source, c.target));
 
 export function StateCanvas() {
   const program = useProgramStore((s) => s.program);
   const selection = useSelectionStore((s) => s.selection);
-  const select = useSelectionStore((s) => s.select);
   const [dragging, setDragging] = useState<Record<string, { x: number; y: number }>>({});
-  // measured sizes, passed back so React Flow never hides a node to re-measure it on a re-render
-  const [sizes, setSizes] = useState<Record<string, { width: number; height: number }>>({});
   const flow = useReactFlow();
   const loads = useProgramStore((s) => s.loads);
   const [paneWidth, paneHeight] = [useStore((s) => s.width), useStore((s) => s.height)];
@@ -49,10 +60,7 @@ export function StateCanvas() {
           const { x, y, zoom } = flow.getViewport();
           return { x: -x / zoom, y: -y / zoom, width: paneWidth / zoom, height: paneHeight / zoom };
         },
-        sizes: () =>
-          Object.fromEntries(
-            flow.getNodes().flatMap((n) => (n.measured?.width && n.measured.height ? [[n.id, { width: n.measured.width, height: n.measured.height }]] : [])),
-          ),
+        sizes: () => Object.fromEntries(measuredSizes),
         center: (r) => void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: flow.getZoom(), duration: 200 }),
         fit: () => void flow.fitView({ ...FIT, duration: 200 }),
       }),
@@ -65,19 +73,18 @@ export function StateCanvas() {
       program.states.map((state) => {
         const selected = selection?.kind !== 'transition' && selection?.stateId === state.id;
         const position = dragging[state.id] ?? state.position;
-        const measured = sizes[state.id];
-        return stableItem(nodeMemo, state, [position, measured, selected], () => ({
+        return stableItem(nodeMemo, state, [position, selected], () => ({
           id: state.id,
           type: 'brioState' as const,
           position,
           data: { state },
           // the focusable wrapper around StateNode (Tab reaches it); Enter / F2 handled by onCanvasKey
           ariaLabel: `${state.name} (${KIND_LABEL[state.kind]}): Enter selects, F2 renames`,
-          measured,
+          measured: measuredSizes.get(state.id),
           selected,
         }));
       }),
-    [program.states, dragging, selection, sizes],
+    [program.states, dragging, selection],
   );
   const names = useMemo(() => Object.fromEntries(program.states.map((s) => [s.id, s.name])), [program.states]);
   const edges: TransitionEdgeType[] = useMemo(() => {
@@ -98,10 +105,12 @@ export function StateCanvas() {
     });
   }, [program.transitions, selection, names]);
 
-  const onNodesChange = (changes: NodeChange<StateNodeType>[]) => {
-    const measured: Record<string, { width: number; height: number }> = {};
-    for (const c of changes) if (c.type === 'dimensions' && c.dimensions) measured[c.id] = c.dimensions;
-    if (Object.keys(measured).length > 0) setSizes((old) => ({ ...old, ...measured }));
+  // the drag positions as of the last render, for a drag's end (onNodesChange keeps one identity:
+  // React Flow puts it in its store, and a new one each render notified every node and edge)
+  const lastDragging = useRef(dragging);
+  useEffect(() => void (lastDragging.current = dragging), [dragging]);
+  const onNodesChange = useCallback((changes: NodeChange<StateNodeType>[]) => {
+    for (const c of changes) if (c.type === 'dimensions' && c.dimensions) measuredSizes.set(c.id, c.dimensions);
     for (const c of changes) {
       if (c.type !== 'position' || !c.position) continue;
       if (c.dragging) setDragging((d) => ({ ...d, [c.id]: c.position! }));
@@ -110,13 +119,13 @@ export function StateCanvas() {
     if (ended.length > 0) {
       const positions: Record<string, { x: number; y: number }> = {};
       for (const c of ended) {
-        const pos = c.position ?? dragging[c.id];
+        const pos = c.position ?? lastDragging.current[c.id];
         if (pos) positions[c.id] = pos;
       }
       moveStatesTo(positions);
       setDragging({});
     }
-  };
+  }, []);
 
   const onDrop = (e: React.DragEvent) => {
     // on a state (its header or border, outside its item list): into that state, at the end
@@ -157,10 +166,10 @@ export function StateCanvas() {
         nodeTypes={nodeTypes}
         edgeTypes={edgeTypes}
         onNodesChange={onNodesChange}
-        onConnect={(c: Connection) => c.source && c.target && connect(c.source, c.target)}
-        onNodeClick={(_, node) => select({ kind: 'state', stateId: node.id })}
-        onEdgeClick={(_, edge) => select({ kind: 'transition', transitionId: edge.id })}
-        onPaneClick={() => select(null)}
+        onConnect={onConnect}
+        onNodeClick={onNodeClick}
+        onEdgeClick={onEdgeClick}
+        onPaneClick={onPaneClick}
         deleteKeyCode={null}
         zoomOnDoubleClick={false}
         autoPanOnNodeFocus={false}

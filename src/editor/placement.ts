@@ -12,9 +12,12 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
   const origin = { x: Math.round(center.x - size.width / 2), y: Math.round(center.y - size.height / 2) };
   // each rectangle grown by the gap and the box's size: the box at p overlaps r exactly when p is inside
   const blocked = occupied.map((r) => ({ x0: r.x - size.width - gap, x1: r.x + r.width + gap, y0: r.y - size.height - gap, y1: r.y + r.height + gap }));
-  const free = (p: Point) => !blocked.some((b) => p.x > b.x0 && p.x < b.x1 && p.y > b.y0 && p.y < b.y1);
-  if (free(origin)) return origin;
+  const freeOf = (near: typeof blocked) => (p: Point) => !near.some((b) => p.x > b.x0 && p.x < b.x1 && p.y > b.y0 && p.y < b.y1);
+  if (freeOf(blocked)(origin)) return origin;
   for (let ring = 1; ring < 400; ring++) {
+    // a ring's points lie on a square: only the rectangles reaching into that square can block them
+    const [lo, hi] = [-ring * step, ring * step];
+    const free = freeOf(blocked.filter((b) => b.x1 > origin.x + lo && b.x0 < origin.x + hi && b.y1 > origin.y + lo && b.y0 < origin.y + hi));
     let best: Point | null = null;
     let bestDistance = Infinity;
     for (let i = -ring; i <= ring; i++) {

@@ -8,25 +8,49 @@ import { overlaps, type Rect } from './edgeRoute';
 
 type StateRect = Rect & { id: string };
 
-/** Every state's id and rectangle, read once per canvas store state (every transition's selector runs on each change). */
-let table: { state: ReactFlowState | null; rects: StateRect[] } = { state: null, rects: [] };
+/**
+ * Every state's id and rectangle, sorted by left edge, read once per canvas store state (every
+ * transition's selector runs on each change); `widest` bounds how far left of a reach a rectangle
+ * that overlaps it can start.
+ */
+let table: { state: ReactFlowState | null; rects: StateRect[]; widest: number } = { state: null, rects: [], widest: 0 };
 
-function rectTable(s: ReactFlowState): StateRect[] {
+function rectTable(s: ReactFlowState): typeof table {
   if (table.state !== s) {
     const rects: StateRect[] = [];
+    let widest = 0;
     for (const n of s.nodeLookup.values()) {
       const { x, y } = n.internals.positionAbsolute;
-      rects.push({ id: n.id, x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 });
+      const width = n.measured.width ?? 0;
+      rects.push({ id: n.id, x, y, width, height: n.measured.height ?? 0 });
+      widest = Math.max(widest, width);
     }
-    table = { state: s, rects };
+    rects.sort((a, b) => a.x - b.x);
+    table = { state: s, rects, widest };
   }
-  return table.rects;
+  return table;
+}
+
+/** The index of the first rectangle whose left edge is at or right of `x` (binary search). */
+function firstFrom(rects: StateRect[], x: number): number {
+  let [lo, hi] = [0, rects.length];
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (rects[mid].x < x) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
 }
 
 /** The rectangles inside `reach` but those of `source` and `target`, as a string that changes exactly when one of them does. */
 function nearKey(s: ReactFlowState, source: string, target: string, reach: Rect): string {
+  const { rects, widest } = rectTable(s);
   const rows: number[] = [];
-  for (const r of rectTable(s)) if (r.id !== source && r.id !== target && overlaps(r, reach)) rows.push(r.x, r.y, r.width, r.height);
+  // only rectangles starting within [reach.x - widest, reach right edge) can overlap it
+  for (let i = firstFrom(rects, reach.x - widest); i < rects.length && rects[i].x < reach.x + reach.width; i++) {
+    const r = rects[i];
+    if (r.id !== source && r.id !== target && overlaps(r, reach)) rows.push(r.x, r.y, r.width, r.height);
+  }
   return rows.join(',');
 }
 

@@ -126,13 +126,23 @@ function robotIssues(program: Program, robot: RobotInfo, robotName: string): Pro
   return out;
 }
 
-function reachable(from: string, transitions: Transition[]): Set<string> {
+/** The transitions leaving each state, in program order. */
+function outgoingOf(transitions: Transition[]): Map<string, Transition[]> {
+  const out = new Map<string, Transition[]>();
+  for (const t of transitions) {
+    const list = out.get(t.from);
+    if (list) list.push(t);
+    else out.set(t.from, [t]);
+  }
+  return out;
+}
+
+function reachable(from: string, outgoing: Map<string, Transition[]>): Set<string> {
   const seen = new Set([from]);
   const queue = [from];
-  while (queue.length) {
-    const id = queue.shift()!;
-    for (const t of transitions) {
-      if (t.from !== id || seen.has(t.to)) continue;
+  for (let i = 0; i < queue.length; i++) {
+    for (const t of outgoing.get(queue[i]) ?? []) {
+      if (seen.has(t.to)) continue;
       seen.add(t.to);
       queue.push(t.to);
     }
@@ -145,9 +155,10 @@ const triggerText = (t: Transition) => (t.trigger.type === 'event' ? `event “$
 function graphIssues(program: Program): ProgramIssue[] {
   const out: ProgramIssue[] = [];
   const powerOn = program.states.find((s) => s.kind === 'powerOn');
-  const seen = powerOn ? reachable(powerOn.id, program.transitions) : new Set<string>();
+  const leaving = outgoingOf(program.transitions);
+  const seen = powerOn ? reachable(powerOn.id, leaving) : new Set<string>();
   for (const s of program.states) {
-    const outgoing = program.transitions.filter((t) => t.from === s.id);
+    const outgoing = leaving.get(s.id) ?? [];
     const target = { kind: 'state', stateId: s.id } as const;
     // (an unreachable Power Off is also the "program never ends" warning)
     if (powerOn && !seen.has(s.id)) out.push({ severity: 'warning', code: 'unreachable', message: `${s.name} cannot be reached from Power On`, target });
@@ -157,26 +168,29 @@ function graphIssues(program: Program): ProgramIssue[] {
       out.push({ severity: 'warning', code: 'deadEnd', message: `${s.name} has no way out (no outgoing transition)`, target });
     if (s.kind === 'state' && s.items.length === 0) out.push({ severity: 'warning', code: 'emptyState', message: `${s.name} has no properties`, target });
   }
-  program.transitions.forEach((t, i) => {
-    const earlier = program.transitions.slice(0, i);
-    if (earlier.some((u) => sameTransition(u, t)))
+  // the transitions seen so far, by what makes two the same (sameTransition) and by source and event
+  const [triggers, events] = [new Set<string>(), new Set<string>()];
+  const triggerKey = (t: Transition) => JSON.stringify([t.from, t.to, t.trigger.type, t.trigger.type === 'event' ? t.trigger.label : t.trigger.seconds]);
+  for (const t of program.transitions) {
+    const [key, eventKey] = [triggerKey(t), t.trigger.type === 'event' ? JSON.stringify([t.from, t.trigger.label]) : null];
+    const [duplicate, ambiguous] = [triggers.has(key), eventKey !== null && events.has(eventKey)];
+    triggers.add(key);
+    if (eventKey !== null) events.add(eventKey);
+    if (duplicate)
       out.push({
         severity: 'error',
         code: 'duplicateTransition',
         message: `duplicate transition ${nameOf(program, t.from)} → ${nameOf(program, t.to)} (${triggerText(t)})`,
         target: { kind: 'transition', transitionId: t.id },
       });
-    else if (
-      t.trigger.type === 'event' &&
-      earlier.some((u) => u.from === t.from && u.trigger.type === 'event' && u.trigger.label === (t.trigger as { label: string }).label)
-    )
+    else if (ambiguous)
       out.push({
         severity: 'warning',
         code: 'ambiguousEvent',
         message: `${nameOf(program, t.from)} has two transitions on ${triggerText(t)}; the first one wins`,
         target: { kind: 'transition', transitionId: t.id },
       });
-  });
+  }
   return out;
 }
 

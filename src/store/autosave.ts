@@ -1,4 +1,5 @@
-// Never lose work: restore the autosaved program at start-up, then save it on every change.
+// Never lose work: restore the autosaved program at start-up, then save it after every change.
+import { create } from 'zustand';
 import { readAutosave, writeAutosave, type KeyValueStorage } from './programLibrary';
 import { useProgramStore } from './programStore';
 import { useUiStore } from './uiStore';
@@ -17,14 +18,50 @@ export function restoreAutosave(storage: KeyValueStorage): boolean {
   return save !== null || issues.length > 0;
 }
 
-/** Writes the program on every change; returns the unsubscribe function. */
-export function startAutosave(storage: KeyValueStorage): () => void {
-  return useProgramStore.subscribe((state, prev) => {
-    if (state.program === prev.program && state.docName === prev.docName) return;
+/** Whether an edit is waiting to be written (the top bar says "saving…" meanwhile). */
+export const useAutosaveStore = create<{ pending: boolean }>()(() => ({ pending: false }));
+
+/** How long after the last change the program is written, and the longest a stream of changes (a drag) waits. */
+export const AUTOSAVE_QUIET_MS = 300;
+const AUTOSAVE_MAX_WAIT_MS = 2000;
+
+/**
+ * Writes the program after every change: once the edits pause for `AUTOSAVE_QUIET_MS` (a drag's
+ * steps or a burst of edits are written once; writing a large program costs ~15 ms, too much for
+ * every click), at the latest `AUTOSAVE_MAX_WAIT_MS` after the first unsaved one, and at once when
+ * the page is hidden or closed. Returns the stop function (which writes what is pending).
+ */
+export function startAutosave(storage: KeyValueStorage, page: EventTarget = window): () => void {
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let firstUnsaved = 0;
+  const write = () => {
+    if (timer !== null) clearTimeout(timer);
+    timer = null;
+    if (!useAutosaveStore.getState().pending) return;
+    const { program, docName } = useProgramStore.getState();
     try {
-      writeAutosave(storage, { program: state.program, docName: state.docName });
+      writeAutosave(storage, { program, docName });
     } catch (e) {
       useUiStore.getState().notify(`Autosave failed: ${(e as Error).message}. Export the program to keep it.`, 'error');
     }
+    useAutosaveStore.setState({ pending: false });
+  };
+  const unsubscribe = useProgramStore.subscribe((state, prev) => {
+    if (state.program === prev.program && state.docName === prev.docName) return;
+    const now = Date.now();
+    if (!useAutosaveStore.getState().pending) firstUnsaved = now;
+    useAutosaveStore.setState({ pending: true });
+    if (timer !== null) clearTimeout(timer);
+    timer = setTimeout(write, Math.max(0, Math.min(AUTOSAVE_QUIET_MS, firstUnsaved + AUTOSAVE_MAX_WAIT_MS - now)));
   });
+  // visibilitychange is fired at the document and bubbles to the window
+  const onHide = () => typeof document !== 'undefined' && document.visibilityState === 'hidden' && write();
+  page.addEventListener('pagehide', write);
+  page.addEventListener('visibilitychange', onHide);
+  return () => {
+    unsubscribe();
+    page.removeEventListener('pagehide', write);
+    page.removeEventListener('visibilitychange', onHide);
+    write();
+  };
 }

@@ -28,15 +28,12 @@ export type PlaybackStore = {
   log: PlaybackLogEntry[];
   /** The last thing that went wrong, in words. */
   problem: PlaybackProblem | null;
-  /** Frames recorded in the current (or last) run, for the export buttons. */
-  recordedFrames: number;
   controller: PlaybackController | null;
   send: (command: PlaybackCommand) => void;
   applyStatus: (status: SessionStatus) => void;
   setProblem: (problem: PlaybackProblem | null) => void;
   /** Clears the problem if it is of this kind (a refusal, once a program loads). */
   clearProblem: (kind: ProblemKind) => void;
-  setRecordedFrames: (n: number) => void;
   setController: (controller: PlaybackController | null) => void;
 };
 
@@ -53,7 +50,6 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
   blend: null,
   log: [],
   problem: null,
-  recordedFrames: 0,
   controller: null,
   send: (command) => get().controller?.(command),
   applyStatus: (status) => {
@@ -81,7 +77,6 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
   },
   setProblem: (problem) => set({ problem }),
   clearProblem: (kind) => get().problem?.kind === kind && set({ problem: null }),
-  setRecordedFrames: (recordedFrames) => set({ recordedFrames }),
   setController: (controller) => set({ controller }),
 }));
 

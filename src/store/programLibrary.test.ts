@@ -8,22 +8,8 @@ import {
   readAutosave,
   saveToLibrary,
   writeAutosave,
-  type KeyValueStorage,
 } from './programLibrary';
-
-/** A real key-value store with localStorage's contract (Node has no localStorage). */
-class MemoryStorage implements KeyValueStorage {
-  private map = new Map<string, string>();
-  getItem(key: string) {
-    return this.map.get(key) ?? null;
-  }
-  setItem(key: string, value: string) {
-    this.map.set(key, String(value));
-  }
-  removeItem(key: string) {
-    this.map.delete(key);
-  }
-}
+import { MemoryStorage } from '../../tests/helpers/memoryStorage';
 
 describe('program library', () => {
   it('round-trips the autosave', () => {

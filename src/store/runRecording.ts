@@ -5,6 +5,10 @@ import type { CompiledProgram } from '../program/types';
 import type { LoopFrame } from '../worker/protocol';
 import type { PlaybackLogEntry } from '../playback/runtime';
 import { TrajectoryRecorder, type Trajectory } from '../playback/trajectory';
+import { create } from 'zustand';
+
+/** How many frames the recording holds, for the export buttons (a store of its own: it changes every frame of a run). */
+export const useRecordedFrames = create<{ frames: number }>()(() => ({ frames: 0 }));
 
 let recorder: TrajectoryRecorder | null = null;
 let pending: PlaybackLogEntry[] = [];
@@ -20,14 +24,14 @@ function startIfNew(log: PlaybackLogEntry[], ctx: RecordingContext) {
   pending = [];
 }
 
-/** Records a loop frame if it belongs to a run; returns the number of frames recorded. */
-export function recordRunFrame(frame: LoopFrame, ctx: RecordingContext): number {
+/** Records a loop frame if it belongs to a run. */
+export function recordRunFrame(frame: LoopFrame, ctx: RecordingContext): void {
   const p = frame.status.playback;
-  if (!p) return recorder?.length ?? 0;
+  if (!p) return;
   startIfNew(frame.status.log, ctx);
   recorder!.add(p.time, p.activeStateId, [...pending, ...frame.status.log], frame.state);
   pending = [];
-  return recorder!.length;
+  if (useRecordedFrames.getState().frames !== recorder!.length) useRecordedFrames.setState({ frames: recorder!.length });
 }
 
 /** Log entries reported outside a frame (the reply to Play, an event fired while paused). */

@@ -1,13 +1,12 @@
 // Download what the robot did in the last run: joint values and base pose per frame, with the
 // active state and events, as CSV or JSON.
-import { usePlaybackStore } from '../../store/playbackStore';
 import { selectDocumentName, useProgramStore } from '../../store/programStore';
 import { downloadText, fileStem } from '../download';
-import { currentTrajectory } from '../../store/runRecording';
+import { currentTrajectory, useRecordedFrames } from '../../store/runRecording';
 import { trajectoryToCsv, trajectoryToJson } from '../trajectory';
 
 export function TrajectoryExport() {
-  const frames = usePlaybackStore((s) => s.recordedFrames);
+  const frames = useRecordedFrames((s) => s.frames);
   const save = (kind: 'csv' | 'json') => {
     const t = currentTrajectory();
     if (!t) return;
