@@ -24,7 +24,7 @@ export function TopBar({ playControls }: { playControls?: ReactNode }) {
       <input className="program-name-input" aria-label="Program name" value={name} onChange={(e) => renameProgram(e.target.value)} />
       <span className="doc-state hint" data-autosave={saving ? 'pending' : 'saved'}>
         {docName && <span aria-live="polite">saved as “{docName}” · </span>}
-        {saving ? 'saving…' : 'autosaved'}
+        autosaved
       </span>
       <RobotButton />
       <div className="button-group" role="group" aria-label="History">

@@ -16,6 +16,7 @@ import { selectSelectedStateId, useSelectionStore } from '../store/selectionStor
 import { useSceneStore } from '../sim/sceneStore';
 
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
+const sameNames = (a: readonly string[], b: readonly string[]) => a.length === b.length && a.every((n, i) => n === b[i]);
 
 /** Whether the loaded robot is the one the program names (a preset by id; an embedded URDF as loaded). */
 function robotMatches(program: Program, robot: RobotStoreState): boolean {
@@ -109,7 +110,9 @@ class SolverLoop {
         if (!loaded || !this.alive) return;
         this.runningUrdf = urdf;
         this.recording = { programName: program.name, robotName: robot.name, jointNames: loaded.robot.jointNames, program: compiled };
-        liveStore.setState({ jointNames: loaded.robot.jointNames });
+        // the same names after an edit keep their array: the 3D view redraws when the joints it shows change
+        const shown = liveStore.getState().jointNames;
+        if (!sameNames(shown, loaded.robot.jointNames)) liveStore.setState({ jointNames: loaded.robot.jointNames });
         this.playback.applyStatus(loaded.status);
         this.playback.clearProblem('refused');
         if (first || loaded.status.mode === 'preview') this.preview();

@@ -3,6 +3,9 @@
 import type { Point, Size } from '../program/layout';
 import type { Rect } from './edgeRoute';
 
+/** How many rings of grid points `freeSpot` searches before it gives up (and keeps the wanted point). */
+const MAX_RING = 399;
+
 /**
  * A top-left corner near putting the box's centre on `center` where a box of `size` keeps `gap` px
  * from every rectangle of `occupied`: searched on a `step` px grid, square ring after ring outwards,
@@ -10,32 +13,40 @@ import type { Rect } from './edgeRoute';
  */
 export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, step = 20): Point {
   const origin = { x: Math.round(center.x - size.width / 2), y: Math.round(center.y - size.height / 2) };
-  // each rectangle grown by the gap and the box's size: the box at p overlaps r exactly when p is inside
-  const blocked = occupied.map((r) => ({ x0: r.x - size.width - gap, x1: r.x + r.width + gap, y0: r.y - size.height - gap, y1: r.y + r.height + gap }));
-  const freeOf = (near: typeof blocked) => (p: Point) => !near.some((b) => p.x > b.x0 && p.x < b.x1 && p.y > b.y0 && p.y < b.y1);
-  if (freeOf(blocked)(origin)) return origin;
-  for (let ring = 1; ring < 400; ring++) {
-    // a ring's points lie on a square: only the rectangles reaching into that square can block them
-    const [lo, hi] = [-ring * step, ring * step];
-    const free = freeOf(blocked.filter((b) => b.x1 > origin.x + lo && b.x0 < origin.x + hi && b.y1 > origin.y + lo && b.y0 < origin.y + hi));
-    let best: Point | null = null;
+  // Grid point (i, j) is origin + (i, j)·step. A box there overlaps r exactly when the point is
+  // strictly inside r grown by the gap and the box's size: each rectangle marks the points it
+  // blocks, once, so testing a point is a look-up (a large program has hundreds of states).
+  const span = 2 * MAX_RING + 1;
+  const blocked = new Uint8Array(span * span);
+  const inside = (lo: number, hi: number, o: number): [number, number] => [
+    Math.max(-MAX_RING, Math.floor((lo - o) / step) + 1),
+    Math.min(MAX_RING, Math.ceil((hi - o) / step) - 1),
+  ];
+  for (const r of occupied) {
+    const [i0, i1] = inside(r.x - size.width - gap, r.x + r.width + gap, origin.x);
+    const [j0, j1] = inside(r.y - size.height - gap, r.y + r.height + gap, origin.y);
+    for (let j = j0; j <= j1 && i0 <= i1; j++) blocked.fill(1, (j + MAX_RING) * span + i0 + MAX_RING, (j + MAX_RING) * span + i1 + MAX_RING + 1);
+  }
+  const free = (i: number, j: number) => blocked[(j + MAX_RING) * span + i + MAX_RING] === 0;
+  if (free(0, 0)) return origin;
+  for (let ring = 1; ring <= MAX_RING; ring++) {
+    let best: [number, number] | null = null;
     let bestDistance = Infinity;
-    for (let i = -ring; i <= ring; i++) {
-      for (const [dx, dy] of [
-        [i, -ring],
-        [i, ring],
-        [-ring, i],
-        [ring, i],
+    for (let k = -ring; k <= ring; k++) {
+      for (const [i, j] of [
+        [k, -ring],
+        [k, ring],
+        [-ring, k],
+        [ring, k],
       ]) {
-        const p = { x: origin.x + dx * step, y: origin.y + dy * step };
-        const d = Math.hypot(dx, dy);
-        if (d < bestDistance && free(p)) {
-          best = p;
+        const d = Math.hypot(i, j);
+        if (d < bestDistance && free(i, j)) {
+          best = [i, j];
           bestDistance = d;
         }
       }
     }
-    if (best) return best;
+    if (best) return { x: origin.x + best[0] * step, y: origin.y + best[1] * step };
   }
   return origin;
 }

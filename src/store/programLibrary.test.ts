@@ -1,7 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import { newProgram } from '../program/newProgram';
+import { addState, renameState } from '../program/stateEdits';
 import {
   AUTOSAVE_KEY,
+  autosaveText,
   BROKEN_AUTOSAVE_KEY,
   deleteFromLibrary,
   listLibrary,
@@ -41,5 +43,18 @@ describe('program library', () => {
     expect(list.unreadable.map((u) => u.name)).toEqual(['C']);
     deleteFromLibrary(storage, 'B');
     expect(listLibrary(storage).entries.map((e) => e.name)).toEqual(['A']);
+  });
+
+  it('writes the autosave as JSON.stringify would, reusing the text of unchanged states', () => {
+    const start = newProgram({ preset: 'panda' }, 'Mine');
+    const added = addState(start, 'state', { x: 200, y: 0 }, 'Idle');
+    if ('refused' in added) throw new Error(added.refused);
+    const save = { program: added.program, docName: 'states' };
+    expect(autosaveText(save)).toBe(JSON.stringify(save));
+    const renamed = renameState(added.program, added.program.states.at(-1)!.id, '"states":[] \u0000brio:states\u0000');
+    if ('refused' in renamed) throw new Error(renamed.refused);
+    const again = { program: renamed, docName: null };
+    expect(autosaveText(again)).toBe(JSON.stringify(again));
+    expect(JSON.parse(autosaveText(again))).toEqual(again);
   });
 });

@@ -3,6 +3,7 @@
 import { pathToFileURL } from 'node:url';
 import { join } from 'node:path';
 import { bigProgram } from './bigProgram.mjs';
+import { tracedMainThread } from './mainThread.mjs';
 import { observe } from './scenarios.mjs';
 
 export async function compileMs(root, program, runs = 7) {
@@ -20,29 +21,29 @@ export async function compileMs(root, program, runs = 7) {
 /**
  * Clicks the button labelled `label` inside the page: ms of the click itself (React renders after it,
  * in a microtask), until the next frame is painted, and of main-thread work in the second after it:
- * long tasks, and of long animation frames their rendering part (style, layout, paint, commit; the
- * commit also waits for a WebGL draw of the robot view, which SwiftShader does on the CPU).
+ * long tasks, and every task (from a trace) less the same second measured idle just before
+ * (`work_ms`; `gpu_wait_ms` of it the commit waiting for software WebGL's draw of the robot view).
  */
-const clickCost = (page, label) =>
-  page.evaluate(async (name) => {
-    const el = document.querySelector(`button[aria-label="${name}"]`);
-    const t0 = performance.now();
-    el.click();
-    const t1 = performance.now();
-    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-    const t2 = performance.now();
-    await new Promise((r) => setTimeout(r, 1000));
-    const within = (l) => l.start >= t0 - 1 && l.start <= t2 + 1000;
-    const long = window.__bench.longTasks.filter(within);
-    const frames = window.__bench.longFrames.filter(within);
-    return {
-      sync_ms: Number((t1 - t0).toFixed(1)),
-      to_paint_ms: Number((t2 - t0).toFixed(1)),
-      long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)),
-      long_tasks: long.length,
-      frame_render_ms: Math.round(frames.reduce((s, f) => s + f.renderMs, 0)),
-    };
-  }, label);
+async function clickCost(page, label, idle) {
+  let inPage;
+  const traced = await tracedMainThread(page, async () => {
+    inPage = await page.evaluate(async (name) => {
+      const el = document.querySelector(`button[aria-label="${name}"]`);
+      const t0 = performance.now();
+      el.click();
+      const t1 = performance.now();
+      await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+      const t2 = performance.now();
+      await new Promise((r) => setTimeout(r, 1000 - (t2 - t0)));
+      const long = window.__bench.longTasks.filter((l) => l.start >= t0 - 1 && l.start <= t0 + 1000);
+      return { sync_ms: Number((t1 - t0).toFixed(1)), to_paint_ms: Number((t2 - t0).toFixed(1)), long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)), long_tasks: long.length };
+    }, label);
+  });
+  return { ...inPage, work_ms: traced.busy_ms - idle.busy_ms, gpu_wait_ms: traced.gpu_wait_ms - idle.gpu_wait_ms };
+}
+
+/** The main thread's time over one second of the page left alone. */
+const idleSecond = (page) => tracedMainThread(page, () => page.waitForTimeout(1000));
 
 export function programFixture(root) {
   return bigProgram(root);
@@ -61,8 +62,10 @@ export async function runProgramMode(page, url, program) {
   // A build that cannot play the program (the one before issue 14's fixes refused 2 000 objectives) never draws it.
   const drawn = await page.evaluate(() => window.__benchFirstDrawn);
   const load_ms = drawn === null ? 'not drawn in 60 s' : Math.round(drawn);
-  const idle = await observe(page, 3);
-  const add = await clickCost(page, 'State block');
-  const undo = await clickCost(page, 'Undo');
-  return { load_ms, ...idle, add_state: add, undo };
+  const playing = await observe(page, 3);
+  const idle = await idleSecond(page);
+  const add = await clickCost(page, 'State block', idle);
+  await page.waitForTimeout(1000); // the autosave of the edit, and a frame or two
+  const undo = await clickCost(page, 'Undo', await idleSecond(page));
+  return { load_ms, ...playing, idle_busy_ms: idle.busy_ms, add_state: add, undo };
 }
