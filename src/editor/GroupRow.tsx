@@ -7,11 +7,10 @@ import { useSelectionStore } from '../store/selectionStore';
 import { dropTarget, writeItem } from './itemDrag';
 import { ItemRow } from './ItemRow';
 
-type Props = { group: GroupItem; stateId: string; index: number; weights: Record<string, number> };
+type Props = { group: GroupItem; stateId: string; index: number; weights: Record<string, number>; selectedItemId: string | null };
 
-export function GroupRow({ group, stateId, index, weights }: Props) {
-  const selected = useSelectionStore((s) => s.selection?.kind === 'item' && s.selection.itemId === group.id);
-  const select = useSelectionStore((s) => s.select);
+export function GroupRow({ group, stateId, index, weights, selectedItemId }: Props) {
+  const selected = selectedItemId === group.id;
   const [overBefore, setOverBefore] = useState(false);
   const [overInto, setOverInto] = useState(false);
   return (
@@ -26,7 +25,7 @@ export function GroupRow({ group, stateId, index, weights }: Props) {
         aria-pressed={selected}
         aria-label={`Group ${group.name}, ${group.priority} priority${group.muted ? ', muted' : ''}`}
         onDragStart={(e) => (e.stopPropagation(), writeItem(e, group.id))}
-        onClick={(e) => (e.stopPropagation(), select({ kind: 'item', stateId, itemId: group.id }))}
+        onClick={(e) => (e.stopPropagation(), useSelectionStore.getState().select({ kind: 'item', stateId, itemId: group.id }))}
         onKeyDown={(e) => {
           if (!e.altKey || (e.key !== 'ArrowUp' && e.key !== 'ArrowDown')) return;
           e.preventDefault();
@@ -43,7 +42,7 @@ export function GroupRow({ group, stateId, index, weights }: Props) {
       <ul className="group-items">
         {group.items.length === 0 && <li className="hint drop-hint">Drop properties here</li>}
         {group.items.map((p, j) => (
-          <ItemRow key={p.id} property={p} stateId={stateId} groupId={group.id} index={j} weight={weights[p.id] ?? 0} />
+          <ItemRow key={p.id} property={p} stateId={stateId} groupId={group.id} index={j} weight={weights[p.id] ?? 0} selected={selectedItemId === p.id} />
         ))}
       </ul>
     </li>

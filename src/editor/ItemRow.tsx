@@ -8,7 +8,7 @@ import { nudgeSelectedItem } from '../store/programActions';
 import { useSelectionStore } from '../store/selectionStore';
 import { dropTarget, writeItem } from './itemDrag';
 
-type Props = { property: PropertyItem; stateId: string; groupId: string | null; index: number; weight: number };
+type Props = { property: PropertyItem; stateId: string; groupId: string | null; index: number; weight: number; selected: boolean };
 
 function target(p: PropertyItem): string {
   const b = p.behavior as unknown as Record<string, unknown>;
@@ -20,10 +20,11 @@ function weightText(p: { muted?: boolean; weightOverride?: number | null }, weig
   return `${p.weightOverride != null ? '✎' : 'w'} ${formatWeight(weight)}`;
 }
 
-/** A row re-renders when its own props change (not for every edit of its state). */
-export const ItemRow = memo(function ItemRow({ property, stateId, groupId, index, weight }: Props) {
-  const selected = useSelectionStore((s) => s.selection?.kind === 'item' && s.selection.itemId === property.id);
-  const select = useSelectionStore((s) => s.select);
+/**
+ * A row re-renders when its own props change (not for every edit of its state). Whether it is
+ * selected comes from its state node: one selection subscription per state, not per row.
+ */
+export const ItemRow = memo(function ItemRow({ property, stateId, groupId, index, weight, selected }: Props) {
   const [over, setOver] = useState(false);
   const style = CATEGORY_STYLE[BEHAVIORS[property.behavior.kind].category];
   const on = target(property);
@@ -39,7 +40,7 @@ export const ItemRow = memo(function ItemRow({ property, stateId, groupId, index
         aria-keyshortcuts="Alt+ArrowUp Alt+ArrowDown"
         title={on ? `${property.name} · ${on}` : property.name}
         onDragStart={(e) => (e.stopPropagation(), writeItem(e, property.id))}
-        onClick={(e) => (e.stopPropagation(), select({ kind: 'item', stateId, itemId: property.id }))}
+        onClick={(e) => (e.stopPropagation(), useSelectionStore.getState().select({ kind: 'item', stateId, itemId: property.id }))}
         onKeyDown={(e) => {
           if (e.altKey && (e.key === 'ArrowUp' || e.key === 'ArrowDown')) {
             e.preventDefault();

@@ -16,7 +16,7 @@ import { addBehaviorStateInView, addStateInView, registerCanvasView } from './ca
 import { edgeLanes } from './edgeRoute';
 import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
-import { stableItem, type ItemMemo } from './stableItem';
+import { stableArray, stableItem, type ItemMemo } from './stableItem';
 import { StateNode, type StateNodeType } from './StateNode';
 import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
 
@@ -31,6 +31,8 @@ const edgeMemo: ItemMemo<Transition, TransitionEdgeType> = new WeakMap();
  * re-measure it. Not React state: a measurement alone re-renders nothing (React Flow has it already).
  */
 const measuredSizes = new Map<string, { width: number; height: number }>();
+/** The edge array last given to React Flow for a transition list (`stableArray`). */
+const edgeArrays = new WeakMap<Transition[], TransitionEdgeType[]>();
 
 // React Flow hands its click handlers to every node and edge wrapper as props: a new function on
 // each render of the canvas re-rendered all of them (400 components in a 200-state program) on
@@ -89,20 +91,24 @@ export function StateCanvas() {
   const names = useMemo(() => Object.fromEntries(program.states.map((s) => [s.id, s.name])), [program.states]);
   const edges: TransitionEdgeType[] = useMemo(() => {
     const lanes = edgeLanes(program.transitions, transitionLabel);
-    return program.transitions.map((t) => {
-      const selected = selection?.kind === 'transition' && selection.transitionId === t.id;
-      const [fromName, toName, lane] = [names[t.from] ?? t.from, names[t.to] ?? t.to, lanes[t.id]];
-      return stableItem(edgeMemo, t, [selected, fromName, toName, lane.index, lane.count, lane.forward, lane.widestLabel], () => ({
-        id: t.id,
-        source: t.from,
-        target: t.to,
-        type: 'transition' as const,
-        markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
-        focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
-        selected,
-        data: { transition: t, fromName, toName, lane },
-      }));
-    });
+    return stableArray(
+      edgeArrays,
+      program.transitions,
+      program.transitions.map((t) => {
+        const selected = selection?.kind === 'transition' && selection.transitionId === t.id;
+        const [fromName, toName, lane] = [names[t.from] ?? t.from, names[t.to] ?? t.to, lanes[t.id]];
+        return stableItem(edgeMemo, t, [selected, fromName, toName, lane.index, lane.count, lane.forward, lane.widestLabel], () => ({
+          id: t.id,
+          source: t.from,
+          target: t.to,
+          type: 'transition' as const,
+          markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
+          focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
+          selected,
+          data: { transition: t, fromName, toName, lane },
+        }));
+      }),
+    );
   }, [program.transitions, selection, names]);
 
   // the drag positions as of the last render, for a drag's end (onNodesChange keeps one identity:

@@ -7,6 +7,7 @@ import type { ProgramState } from '../program/types';
 import { inferWeights } from '../program/weights';
 import { renameStateTo, setStateCollapsed } from '../store/programActions';
 import { usePlaybackStore } from '../store/playbackStore';
+import { useSelectionStore } from '../store/selectionStore';
 import { GroupRow } from './GroupRow';
 import { dropTarget } from './itemDrag';
 import { ItemRow } from './ItemRow';
@@ -65,6 +66,7 @@ function StateNodeView({ data, selected }: NodeProps<StateNodeType>) {
   const [overEnd, setOverEnd] = useState(false);
   const count = state.items.length;
   const active = usePlaybackStore((s) => s.activeStateId === state.id);
+  const selectedItemId = useSelectionStore((s) => (s.selection?.kind === 'item' && s.selection.stateId === state.id ? s.selection.itemId : null));
   return (
     <div
       className={`state-node kind-${state.kind}${selected ? ' selected' : ''}${active ? ' active' : ''}`}
@@ -99,9 +101,17 @@ function StateNodeView({ data, selected }: NodeProps<StateNodeType>) {
           <ul className="state-items" aria-label={`Properties of ${state.name}`}>
             {state.items.map((item, i) =>
               item.type === 'property' ? (
-                <ItemRow key={item.id} property={item} stateId={state.id} groupId={null} index={i} weight={weights[item.id] ?? 0} />
+                <ItemRow
+                  key={item.id}
+                  property={item}
+                  stateId={state.id}
+                  groupId={null}
+                  index={i}
+                  weight={weights[item.id] ?? 0}
+                  selected={selectedItemId === item.id}
+                />
               ) : (
-                <GroupRow key={item.id} group={item} stateId={state.id} index={i} weights={weights} />
+                <GroupRow key={item.id} group={item} stateId={state.id} index={i} weights={weights} selectedItemId={selectedItemId} />
               ),
             )}
             <li className={`drop-end${overEnd ? ' over' : ''}`} {...dropTarget({ stateId: state.id, groupId: null }, setOverEnd)}>

@@ -1,29 +1,24 @@
 // A transition on the canvas: an arrow from border to border of its states (edgeRoute: transitions
 // between the same two states bent apart), with a label button saying its trigger and blend.
-import { BaseEdge, EdgeLabelRenderer, useInternalNode, type Edge, type EdgeProps, type InternalNode } from '@xyflow/react';
+import { BaseEdge, EdgeLabelRenderer, type Edge, type EdgeProps } from '@xyflow/react';
 import { estimateLabelWidth, LABEL_HEIGHT, transitionLabel, triggerLabel } from '../program/layout';
 import type { Transition } from '../program/types';
 import { useTimerRemaining } from '../store/playbackStore';
 import { useSelectionStore } from '../store/selectionStore';
-import { routeEdge, routeReach, type Lane, type Rect } from './edgeRoute';
-import { useStateRectsNear } from './useStateRects';
+import { routeEdge, type Lane } from './edgeRoute';
+import { useEdgeGeometry } from './useEdgeGeometry';
 
 export type TransitionEdgeType = Edge<{ transition: Transition; fromName: string; toName: string; lane: Lane }, 'transition'>;
 
-function rectOf(node: InternalNode | undefined): Rect | null {
-  if (!node) return null;
-  const { x, y } = node.internals.positionAbsolute;
-  return { x, y, width: node.measured.width ?? 0, height: node.measured.height ?? 0 };
-}
+const NO_LANE: Lane = { index: 0, count: 1, forward: true, widestLabel: '' };
 
 export function TransitionEdge({ id, source, target, markerEnd, data, selected }: EdgeProps<TransitionEdgeType>) {
-  const from = rectOf(useInternalNode(source));
-  const to = rectOf(useInternalNode(target));
-  const others = useStateRectsNear(source, target, from && to && data ? routeReach(from, to, data.lane) : null);
+  const geometry = useEdgeGeometry(source, target, data?.lane ?? NO_LANE);
   const select = useSelectionStore((s) => s.select);
   const remaining = useTimerRemaining(id);
-  if (!data || !from || !to) return null;
+  if (!data || !geometry) return null;
   const t = data.transition;
+  const { from, to, others } = geometry;
   const route = routeEdge(from, to, data.lane, { width: estimateLabelWidth(data.lane.widestLabel), height: LABEL_HEIGHT }, others);
   const spoken = `Transition ${data.fromName} to ${data.toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`;
   return (

@@ -16,3 +16,15 @@ export function stableItem<K extends object, T>(memo: ItemMemo<K, T>, key: K, pa
   memo.set(key, { parts, item });
   return item;
 }
+
+/**
+ * `next`, or the array last made from `key` when it holds the same items in the same order: React
+ * Flow replaces its whole node or edge table (and notifies every node and edge) when it is given a
+ * new array, so an edit that changed only the states keeps the transitions' array.
+ */
+export function stableArray<K extends object, T>(memo: WeakMap<K, T[]>, key: K, next: T[]): T[] {
+  const last = memo.get(key);
+  if (last && last.length === next.length && last.every((item, i) => item === next[i])) return last;
+  memo.set(key, next);
+  return next;
+}

@@ -88,4 +88,20 @@ describe('compileProgram', () => {
     hand.id = '__sneaky';
     expect(() => compileProgram(p)).toThrow(/reserved/);
   });
+
+  it('recompiles only the states an edit changed, and gives what a fresh compile gives', () => {
+    const p = twoStateProgram();
+    const first = compileProgram(p);
+    const [on, reach, ...rest] = p.states;
+    const renamed = { ...p, states: [on, { ...reach, name: 'Reach far' }, ...rest] };
+    const second = compileProgram(renamed);
+    expect(second.states.on).toBe(first.states.on); // untouched: the same object
+    expect(second.states.reach).not.toBe(first.states.reach);
+    expect(second.states.reach.name).toBe('Reach far');
+    expect(JSON.parse(JSON.stringify(second))).toEqual(JSON.parse(JSON.stringify(compileProgram(structuredClone(renamed)))));
+    // other baseline weights (an environment brings collision avoidance) recompile every state
+    const withCollision = compileProgram(renamed, { robotHasCollision: true });
+    expect(withCollision.states.on).not.toBe(second.states.on);
+    expect(withCollision.states.on.weights).toHaveProperty(BASELINE.collision.name, 20);
+  });
 });

@@ -1,7 +1,7 @@
 // Compile: Program → CompiledProgram, the solver's objectives plus each state's weights and goals.
 import type { Goal, ObjectiveSpec, Quat } from '../solver/types';
-import { allProperties, powerOnState, propertiesOf } from './items';
-import type { CompiledProgram, CompiledState, Program } from './types';
+import { powerOnState, propertiesOf } from './items';
+import type { CompiledProgram, CompiledState, Program, ProgramState } from './types';
 import { inferWeights } from './weights';
 
 /**
@@ -73,16 +73,13 @@ export function compileProgram(program: Program, options: CompileOptions = {}): 
   if (!initial) throw new CompileError('the program has no Power On state');
   const baseline = baselineObjectives(program, options);
   const objectives: ObjectiveSpec[] = [...baseline];
-  for (const { property } of allProperties(program)) {
-    if (property.id.startsWith(RESERVED_PREFIX)) throw new CompileError(`property id "${property.id}" starts with the reserved "${RESERVED_PREFIX}"`);
-    objectives.push({ ...property.behavior, name: property.id, weight: 0, ...(property.goal ? { goal: solverGoal(property.goal) } : {}) } as ObjectiveSpec);
-  }
   const fixed = Object.fromEntries(baseline.map((o) => [o.name, o.weight ?? 0]));
+  const fixedKey = JSON.stringify(fixed);
   const states: Record<string, CompiledState> = {};
   for (const state of program.states) {
-    const goals: Record<string, Goal> = {};
-    for (const p of propertiesOf(state)) if (p.goal) goals[p.id] = solverGoal(p.goal);
-    states[state.id] = { id: state.id, name: state.name, kind: state.kind, weights: { ...fixed, ...inferWeights(state.items) }, goals };
+    const part = compileState(state, fixed, fixedKey);
+    for (const o of part.objectives) objectives.push(o);
+    states[state.id] = part.compiled;
   }
   return {
     objectives,
@@ -93,4 +90,30 @@ export function compileProgram(program: Program, options: CompileOptions = {}): 
     rootBounds: program.rootBounds,
     seed: program.settings.seed,
   };
+}
+
+/** A state's share of the compiled program: the objectives of its properties, and its weights and goals. */
+type CompiledPart = { objectives: ObjectiveSpec[]; compiled: CompiledState; fixedKey: string };
+
+/**
+ * Each state's part, made once per state (program edits keep untouched states' objects, so
+ * compiling a large program after an edit redoes the edited states only) and per set of baseline
+ * weights. The parts are shared between compiled programs: nothing may change them.
+ */
+const compiledParts = new WeakMap<ProgramState, CompiledPart>();
+
+function compileState(state: ProgramState, fixed: Record<string, number>, fixedKey: string): CompiledPart {
+  const known = compiledParts.get(state);
+  if (known && known.fixedKey === fixedKey) return known;
+  const objectives: ObjectiveSpec[] = [];
+  const goals: Record<string, Goal> = {};
+  for (const property of propertiesOf(state)) {
+    if (property.id.startsWith(RESERVED_PREFIX)) throw new CompileError(`property id "${property.id}" starts with the reserved "${RESERVED_PREFIX}"`);
+    objectives.push({ ...property.behavior, name: property.id, weight: 0, ...(property.goal ? { goal: solverGoal(property.goal) } : {}) } as ObjectiveSpec);
+    if (property.goal) goals[property.id] = solverGoal(property.goal);
+  }
+  const compiled = { id: state.id, name: state.name, kind: state.kind, weights: { ...fixed, ...inferWeights(state.items) }, goals };
+  const part = { objectives, compiled, fixedKey };
+  compiledParts.set(state, part);
+  return part;
 }

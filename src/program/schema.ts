@@ -146,13 +146,29 @@ const list = (v: unknown): unknown[] => (Array.isArray(v) ? v : []);
 const field = (v: unknown, key: string): unknown =>
   v !== null && typeof v === 'object' && Object.hasOwn(v, key) ? (v as Record<string, unknown>)[key] : undefined;
 
-function checkUnique(ids: { id: unknown; path: Path }[], what: string, out: StructureIssue[]) {
+/** A check that ids are unique: call it with each id and where it is (the path is made only for a duplicate). */
+function uniqueIds(what: string, out: StructureIssue[]) {
   const seen = new Set<string>();
-  for (const { id, path } of ids) {
-    if (typeof id !== 'string') continue;
-    if (seen.has(id)) out.push({ path, message: `duplicate ${what} id "${id.slice(0, 80)}"` });
+  return (id: unknown, path: () => Path) => {
+    if (typeof id !== 'string') return;
+    if (seen.has(id)) out.push({ path: path(), message: `duplicate ${what} id "${id.slice(0, 80)}"` });
     seen.add(id);
-  }
+  };
+}
+
+/** A property's goal against what its behaviour takes. */
+function goalIssues(prop: unknown, path: () => Path, out: StructureIssue[]) {
+  const behaviorKind = field(field(prop, 'behavior'), 'kind');
+  if (typeof behaviorKind !== 'string' || !Object.hasOwn(BEHAVIORS, behaviorKind)) return;
+  const want = BEHAVIORS[behaviorKind as ObjectiveKindName].goalType;
+  const goal = field(prop, 'goal');
+  const goalType = field(goal, 'type');
+  if (want && goal === undefined) out.push({ path: [...path(), 'goal'], message: `${behaviorKind} needs a ${want} goal` });
+  if (goal !== undefined && typeof goalType === 'string' && goalType !== want)
+    out.push({
+      path: [...path(), 'goal', 'type'],
+      message: want ? `${behaviorKind} takes a ${want} goal, not ${goalType.slice(0, 40)}` : `${behaviorKind} takes no goal`,
+    });
 }
 
 /**
@@ -164,30 +180,20 @@ export function structureIssues(p: unknown): StructureIssue[] {
   const out: StructureIssue[] = [];
   const states = list(field(p, 'states'));
   const transitions = list(field(p, 'transitions'));
-  checkUnique(
-    states.map((s, i) => ({ id: field(s, 'id'), path: ['states', i, 'id'] })),
-    'state',
-    out,
-  );
-  checkUnique(
-    transitions.map((t, i) => ({ id: field(t, 'id'), path: ['transitions', i, 'id'] })),
-    'transition',
-    out,
-  );
-  const itemIds: { id: unknown; path: Path }[] = [];
+  const stateId = uniqueIds('state', out);
+  states.forEach((s, i) => stateId(field(s, 'id'), () => ['states', i, 'id']));
+  const transitionId = uniqueIds('transition', out);
+  transitions.forEach((t, i) => transitionId(field(t, 'id'), () => ['transitions', i, 'id']));
+  const itemId = uniqueIds('property or group', out);
   states.forEach((s, si) =>
     list(field(s, 'items')).forEach((item, ii) => {
-      itemIds.push({ id: field(item, 'id'), path: ['states', si, 'items', ii, 'id'] });
+      itemId(field(item, 'id'), () => ['states', si, 'items', ii, 'id']);
       if (field(item, 'type') === 'group')
-        list(field(item, 'items')).forEach((c, ci) => itemIds.push({ id: field(c, 'id'), path: ['states', si, 'items', ii, 'items', ci, 'id'] }));
+        list(field(item, 'items')).forEach((c, ci) => itemId(field(c, 'id'), () => ['states', si, 'items', ii, 'items', ci, 'id']));
     }),
   );
-  checkUnique(itemIds, 'property or group', out);
-  checkUnique(
-    list(field(p, 'environment')).map((s, i) => ({ id: field(s, 'name'), path: ['environment', i, 'name'] })),
-    'shape',
-    out,
-  );
+  const shapeName = uniqueIds('shape', out);
+  list(field(p, 'environment')).forEach((s, i) => shapeName(field(s, 'name'), () => ['environment', i, 'name']));
 
   const powerOns = states.filter((s) => field(s, 'kind') === 'powerOn').length;
   if (powerOns !== 1) out.push({ path: ['states'], message: `a program needs exactly one Power On state (found ${powerOns})` });
@@ -198,24 +204,14 @@ export function structureIssues(p: unknown): StructureIssue[] {
     if ((kind === 'powerOn' || kind === 'powerOff') && items.length > 0)
       out.push({ path: ['states', si, 'items'], message: `${kind === 'powerOn' ? 'Power On' : 'Power Off'} holds no properties` });
     items.forEach((item, ii) => {
-      const props =
-        field(item, 'type') === 'group'
-          ? list(field(item, 'items')).map((c, ci) => ({ prop: c, path: ['states', si, 'items', ii, 'items', ci] }))
-          : [{ prop: item, path: ['states', si, 'items', ii] }];
-      properties += props.length;
-      for (const { prop, path } of props) {
-        const behaviorKind = field(field(prop, 'behavior'), 'kind');
-        if (typeof behaviorKind !== 'string' || !Object.hasOwn(BEHAVIORS, behaviorKind)) continue;
-        const want = BEHAVIORS[behaviorKind as ObjectiveKindName].goalType;
-        const goal = field(prop, 'goal');
-        const goalType = field(goal, 'type');
-        if (want && goal === undefined) out.push({ path: [...path, 'goal'], message: `${behaviorKind} needs a ${want} goal` });
-        if (goal !== undefined && typeof goalType === 'string' && goalType !== want)
-          out.push({
-            path: [...path, 'goal', 'type'],
-            message: want ? `${behaviorKind} takes a ${want} goal, not ${goalType.slice(0, 40)}` : `${behaviorKind} takes no goal`,
-          });
+      if (field(item, 'type') !== 'group') {
+        properties++;
+        return goalIssues(item, () => ['states', si, 'items', ii], out);
       }
+      list(field(item, 'items')).forEach((c, ci) => {
+        properties++;
+        goalIssues(c, () => ['states', si, 'items', ii, 'items', ci], out);
+      });
     });
   });
   // Every property is one solver objective, besides the baselines: more than the solver takes

@@ -3,6 +3,7 @@
 // null), hands the worker loop's frames to `onFrame`, and turns a dead or crashed worker into a clear
 // error, respawning it (and reloading the program) on the next request.
 import type { CompiledProgram } from '../program/types';
+import { compiledProgramJson } from './programJson';
 import { LatestOnly } from './latestOnly';
 import { SolverRequestError, type FromSolver, type LoopFrame, type PlaybackCommand, type SessionStatus, type SolverErrorData, type ToSolver } from './protocol';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
@@ -123,7 +124,7 @@ export class SolverClient {
   }
 
   private async runLoad(p: { urdf: string; program: CompiledProgram }): Promise<ProgramLoaded> {
-    const msg = await this.expect({ type: 'loadProgram', ...p, proximity: this.proximity }, 'programLoaded');
+    const msg = await this.expect({ type: 'loadProgram', urdf: p.urdf, programJson: compiledProgramJson(p.program), proximity: this.proximity }, 'programLoaded');
     this.program = p;
     this.needsReload = false;
     return { robot: msg.robot, objectiveNames: msg.objectiveNames, status: msg.status };

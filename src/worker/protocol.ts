@@ -2,12 +2,11 @@
 // responses past tense; every request carries an `id` that its response echoes.
 // Conventions: metres, radians, seconds; quaternions [x, y, z, w]; robot base frame, Z up;
 // joint vectors in the order of `RobotInfo.jointNames`. Errors are data: { kind, message }.
-import type { CompiledProgram } from '../program/types';
 import type { EventSource, FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
 import type { SessionMode } from '../playback/session';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
 
-export const SOLVER_PROTOCOL_VERSION = 3;
+export const SOLVER_PROTOCOL_VERSION = 4;
 
 /**
  * The name of the worker that only inspects URDFs (src/worker/urdfInspector.ts): it skips the solver's
@@ -84,8 +83,8 @@ export type ToSolver =
   /** Builds a solver for `config`, solves its first frame with the proximity report and frees it. */
   | { type: 'measureProximity'; id: number; config: SolverConfig }
   /** Builds the playback session (or updates it after an edit) and starts the solve loop. */
-  /** `proximity`: as the `proximity` command, for the loaded session (default false). */
-  | { type: 'loadProgram'; id: number; urdf: string; program: CompiledProgram; proximity?: boolean }
+  /** `programJson`: the CompiledProgram as JSON text (`compiledProgramJson`); `proximity`: as the `proximity` command, for the loaded session (default false). */
+  | { type: 'loadProgram'; id: number; urdf: string; programJson: string; proximity?: boolean }
   | { type: 'control'; id: number; command: PlaybackCommand };
 
 export type FromSolver =

@@ -2,11 +2,20 @@
 // solve loop, applies commands at once (the loop always solves the latest state of things; nothing
 // queues) and posts one `frame` per solve.
 import { PlaybackSession } from '../playback/session';
+import type { CompiledProgram } from '../program/types';
 import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
 import type { Solver, SolverConfig, SolverState, WasmApi } from '../solver/types';
 import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
 
 type Post = (msg: FromSolver) => void;
+
+function parseProgramJson(text: string): CompiledProgram {
+  try {
+    return JSON.parse(text) as CompiledProgram;
+  } catch (e) {
+    throw new Error(`the compiled program is not JSON: ${(e as Error).message}`, { cause: e });
+  }
+}
 
 export type SessionHostOptions = {
   /**
@@ -97,7 +106,8 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
     if (msg.type === 'loadProgram') {
       let loaded;
       try {
-        loaded = session ? session.load(msg.urdf, msg.program) : (session = new PlaybackSession(makeSolver, msg.urdf, msg.program)).robot();
+        const program = parseProgramJson(msg.programJson);
+        loaded = session ? session.load(msg.urdf, program) : (session = new PlaybackSession(makeSolver, msg.urdf, program)).robot();
       } catch (e) {
         // The open program is the refused one: stop solving the one before it (the caller reports why).
         dispose();
