@@ -90,7 +90,7 @@ builds.forEach((build, b) => {
   for (const [key, list] of samples[b]) rows.push({ build: build.name, row: key, ...summarise(list) });
 });
 // Compile is pure TypeScript, timed in Node on this checkout's code (the same V8 as Chromium).
-if (programMode) rows.push({ build: 'this', row: 'compile 200×10 (Node)', compile_ms: Number((await compileMs(root, program)).toFixed(1)) });
+if (programMode) rows.push({ build: 'this', row: 'compile 200×10 (Node)', ...(await compileMs(root, program)) });
 if (args.includes('--json')) rows.forEach((r) => console.log(JSON.stringify(r)));
 else {
   const flat = rows.map((r) =>

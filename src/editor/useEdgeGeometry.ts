@@ -47,20 +47,27 @@ function nearRows(rects: StateRect[], widest: number, source: string, target: st
   // only rectangles starting within [reach.x - widest, reach right edge) can overlap it
   for (let i = firstFrom(rects, reach.x - widest); i < rects.length && rects[i].x < reach.x + reach.width; i++) {
     const r = rects[i];
-    if (r.id !== source && r.id !== target && overlaps(r, reach)) rows.push(r.x, r.y, r.width, r.height);
+    // a state not measured yet (just added) is no obstacle until it is: one re-route, not two
+    if (r.id !== source && r.id !== target && r.width > 0 && overlaps(r, reach)) rows.push(r.x, r.y, r.width, r.height);
   }
 }
 
-/** A transition's two states and the others in its reach, as a string that changes exactly when one of them does. */
-function geometryKey(s: ReactFlowState, source: string, target: string, lane: Lane): string {
+/**
+ * A transition's two states and the others in its reach, as numbers (x, y, width, height each):
+ * compared number by number (`sameNumbers`), never joined into a string (formatting the numbers
+ * was most of the cost, with every transition's selector run on each change of the store).
+ */
+function geometryRows(s: ReactFlowState, source: string, target: string, lane: Lane): number[] {
   const from = rectOfNode(s.nodeLookup.get(source));
   const to = rectOfNode(s.nodeLookup.get(target));
-  if (!from || !to) return '';
+  if (!from || !to) return [];
   const rows = [from.x, from.y, from.width, from.height, to.x, to.y, to.width, to.height];
   const { rects, widest } = rectTable(s);
   nearRows(rects, widest, source, target, routeReach(from, to, lane), rows);
-  return rows.join(',');
+  return rows;
 }
+
+const sameNumbers = (a: number[], b: number[]) => a.length === b.length && a.every((v, i) => v === b[i]);
 
 function rectOfNode(node: InternalNode | undefined): Rect | null {
   if (!node) return null;
@@ -77,15 +84,16 @@ const rectAt = (v: number[], i: number): Rect => ({ x: v[4 * i], y: v[4 * i + 1]
  */
 export function useEdgeGeometry(source: string, target: string, lane: Lane): { from: Rect; to: Rect; others: Rect[] } | null {
   const { index, count, forward, widestLabel } = lane;
-  const key = useStore(
+  const rows = useStore(
     useCallback(
-      (s: ReactFlowState) => geometryKey(s, source, target, { index, count, forward, widestLabel }),
+      (s: ReactFlowState) => geometryRows(s, source, target, { index, count, forward, widestLabel }),
       [source, target, index, count, forward, widestLabel],
     ),
+    sameNumbers,
   );
-  return useMemo(() => {
-    if (!key) return null;
-    const v = key.split(',').map(Number);
-    return { from: rectAt(v, 0), to: rectAt(v, 1), others: Array.from({ length: v.length / 4 - 2 }, (_, i) => rectAt(v, i + 2)) };
-  }, [key]);
+  return useMemo(
+    () =>
+      rows.length ? { from: rectAt(rows, 0), to: rectAt(rows, 1), others: Array.from({ length: rows.length / 4 - 2 }, (_, i) => rectAt(rows, i + 2)) } : null,
+    [rows],
+  );
 }

@@ -6,16 +6,30 @@ import { bigProgram } from './bigProgram.mjs';
 import { tracedMainThread } from './mainThread.mjs';
 import { observe } from './scenarios.mjs';
 
+/**
+ * The app's own compile of `program`, timed in Node (medians of `runs`): of a program never compiled
+ * before (fresh objects each run: what opening it costs), and again after an edit of one state
+ * (compiling keeps each untouched state's part).
+ */
 export async function compileMs(root, program, runs = 7) {
   const { runnerImport } = await import('vite');
   const { module } = await runnerImport(pathToFileURL(join(root, 'src', 'program', 'compile.ts')).href, { configFile: false, logLevel: 'error' });
-  const times = [];
-  for (let i = 0; i < runs; i++) {
+  const median = (xs) => xs.sort((a, b) => a - b)[xs.length >> 1];
+  const time = (p) => {
     const t0 = performance.now();
-    module.compileProgram(program, { robotHasCollision: true });
-    times.push(performance.now() - t0);
+    module.compileProgram(p, { robotHasCollision: true });
+    return performance.now() - t0;
+  };
+  const fresh = [];
+  const edited = [];
+  for (let i = 0; i < runs; i++) {
+    const p = structuredClone(program);
+    fresh.push(time(p));
+    const states = [...p.states];
+    states[1] = { ...states[1], name: `${states[1].name} (edited)` };
+    edited.push(time({ ...p, states }));
   }
-  return times.sort((a, b) => a - b)[runs >> 1];
+  return { compile_ms: Number(median(fresh).toFixed(1)), recompile_after_edit_ms: Number(median(edited).toFixed(1)) };
 }
 
 /**
