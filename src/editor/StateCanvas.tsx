@@ -42,6 +42,11 @@ const onNodeClick = (_: unknown, node: StateNodeType) => select({ kind: 'state',
 const onEdgeClick = (_: unknown, edge: TransitionEdgeType) => select({ kind: 'transition', transitionId: edge.id });
 const onPaneClick = () => select(null);
 const onConnect = (c: Connection) => void (c.source && c.target && connect(c.source, c.target));
+/**
+ * Below this zoom a row's 12 px text is under 5 px, not legible: the rows show as their colour bars
+ * (`.far-out` in editor.css), which spares the browser thousands of text runs on every repaint.
+ */
+export const LEGIBLE_ZOOM = 0.4;
 
 export function StateCanvas() {
   const program = useProgramStore((s) => s.program);
@@ -50,6 +55,7 @@ export function StateCanvas() {
   const flow = useReactFlow();
   const loads = useProgramStore((s) => s.loads);
   const [paneWidth, paneHeight] = [useStore((s) => s.width), useStore((s) => s.height)];
+  const farOut = useStore((s) => s.transform[2] < LEGIBLE_ZOOM);
   useEffect(() => {
     // a newly opened program: fit it once React Flow has measured the new nodes
     const t = setTimeout(() => void flow.fitView(FIT), 60);
@@ -159,7 +165,7 @@ export function StateCanvas() {
 
   return (
     <div
-      className="state-canvas"
+      className={`state-canvas${farOut ? ' far-out' : ''}`}
       role="region"
       aria-label="State machine"
       onKeyDown={onCanvasKey}

@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { overlaps } from './edgeRoute';
 import { contains, freeSpot, preferredCenter } from './placement';
+import type { Size } from '../program/layout';
+import type { Rect } from './edgeRoute';
 
 const size = { width: 200, height: 80 };
 
@@ -25,6 +27,38 @@ describe('freeSpot', () => {
       row.push({ ...at, ...size });
     }
   });
+});
+
+/** The search as it reads, point by point: the oracle `freeSpot` must agree with. */
+function scanned(occupied: Rect[], box: Size, center: { x: number; y: number }, gap = 40, step = 20) {
+  const origin = { x: Math.round(center.x - box.width / 2), y: Math.round(center.y - box.height / 2) };
+  const at = (i: number, j: number) => ({ x: origin.x + i * step, y: origin.y + j * step });
+  const free = (i: number, j: number) => !occupied.some((r) => overlaps({ ...at(i, j), ...box }, r, gap));
+  if (free(0, 0)) return origin;
+  for (let ring = 1; ring < 400; ring++) {
+    let best: [number, number, number] | null = null;
+    for (let k = -ring; k <= ring; k++)
+      for (const [i, j] of [
+        [k, -ring],
+        [k, ring],
+        [-ring, k],
+        [ring, k],
+      ])
+        if ((!best || i * i + j * j < best[2]) && free(i, j)) best = [i, j, i * i + j * j];
+    if (best) return at(best[0], best[1]);
+  }
+  return origin;
+}
+
+it('freeSpot finds the spot the point-by-point search finds', () => {
+  let seed = 11;
+  const rand = () => (seed = (seed * 1664525 + 1013904223) >>> 0) / 2 ** 32;
+  const int = (n: number) => Math.floor(rand() * n);
+  for (let c = 0; c < 60; c++) {
+    const rects = Array.from({ length: 1 + int(40) }, () => ({ x: int(2000), y: int(1200), width: 100 + int(200), height: 60 + int(300) }));
+    const center = { x: int(2000), y: int(1200) };
+    expect(freeSpot(rects, size, center)).toEqual(scanned(rects, size, center));
+  }
 });
 
 describe('preferredCenter', () => {

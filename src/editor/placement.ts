@@ -15,40 +15,69 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
   const origin = { x: Math.round(center.x - size.width / 2), y: Math.round(center.y - size.height / 2) };
   // Grid point (i, j) is origin + (i, j)·step. A box there overlaps r exactly when the point is
   // strictly inside r grown by the gap and the box's size: each rectangle marks the points it
-  // blocks, once, so testing a point is a look-up (a large program has hundreds of states).
-  const span = 2 * MAX_RING + 1;
-  const blocked = new Uint8Array(span * span);
+  // blocks, once, in rows (j) and in columns (i), so a ring's four sides are four native scans.
   const inside = (lo: number, hi: number, o: number): [number, number] => [
     Math.max(-MAX_RING, Math.floor((lo - o) / step) + 1),
     Math.min(MAX_RING, Math.ceil((hi - o) / step) - 1),
   ];
+  const blocks: [number, number, number, number][] = [];
+  let extent = 0; // every point of a ring beyond it is free
   for (const r of occupied) {
     const [i0, i1] = inside(r.x - size.width - gap, r.x + r.width + gap, origin.x);
     const [j0, j1] = inside(r.y - size.height - gap, r.y + r.height + gap, origin.y);
-    for (let j = j0; j <= j1 && i0 <= i1; j++) blocked.fill(1, (j + MAX_RING) * span + i0 + MAX_RING, (j + MAX_RING) * span + i1 + MAX_RING + 1);
+    if (i0 > i1 || j0 > j1) continue;
+    blocks.push([i0, i1, j0, j1]);
+    extent = Math.max(extent, -i0, i1, -j0, j1);
   }
-  const free = (i: number, j: number) => blocked[(j + MAX_RING) * span + i + MAX_RING] === 0;
-  if (free(0, 0)) return origin;
-  for (let ring = 1; ring <= MAX_RING; ring++) {
-    let best: [number, number] | null = null;
-    let bestDistance = Infinity;
-    for (let k = -ring; k <= ring; k++) {
-      for (const [i, j] of [
-        [k, -ring],
-        [k, ring],
-        [-ring, k],
-        [ring, k],
-      ]) {
-        const d = Math.hypot(i, j);
-        if (d < bestDistance && free(i, j)) {
-          best = [i, j];
-          bestDistance = d;
-        }
-      }
+  const radius = Math.min(MAX_RING, extent + 1);
+  const span = 2 * radius + 1;
+  const [rows, columns] = [new Uint8Array(span * span), new Uint8Array(span * span)];
+  const at = (line: number, k: number) => (line + radius) * span + k + radius;
+  for (const [i0, i1, j0, j1] of blocks) {
+    for (let j = j0; j <= j1; j++) rows.fill(1, at(j, i0), at(j, i1) + 1);
+    for (let i = i0; i <= i1; i++) columns.fill(1, at(i, j0), at(i, j1) + 1);
+  }
+  if (rows[at(0, 0)] === 0) return origin;
+  // The nearest free point of the first ring that has one; of equally near ones the first in the
+  // order (k, -ring), (k, ring), (-ring, k), (ring, k) for k rising.
+  for (let ring = 1; ring <= radius; ring++) {
+    const sides = [
+      nearestFree(rows, -ring, ring, radius),
+      nearestFree(rows, ring, ring, radius),
+      nearestFree(columns, -ring, ring, radius),
+      nearestFree(columns, ring, ring, radius),
+    ];
+    let best = -1;
+    for (let side = 0; side < 4; side++) {
+      const k = sides[side];
+      if (k === null) continue;
+      const b = best < 0 ? null : sides[best]!;
+      if (b === null || Math.abs(k) < Math.abs(b) || (Math.abs(k) === Math.abs(b) && k < b)) best = side;
     }
-    if (best) return { x: origin.x + best[0] * step, y: origin.y + best[1] * step };
+    if (best < 0) continue;
+    const k = sides[best]!;
+    const [i, j] = [
+      [k, -ring],
+      [k, ring],
+      [-ring, k],
+      [ring, k],
+    ][best];
+    return { x: origin.x + i * step, y: origin.y + j * step };
   }
   return origin;
+}
+
+/**
+ * On line `line` (a row j of a grid of `radius`, or a column i of its transpose), the free point k
+ * in [-ring, ring] nearest the middle, k < 0 first when two are as near; null when all are blocked.
+ */
+function nearestFree(grid: Uint8Array, line: number, ring: number, radius: number): number | null {
+  const middle = (line + radius) * (2 * radius + 1) + radius;
+  const after = grid.subarray(middle, middle + ring + 1).indexOf(0);
+  const before = grid.subarray(middle - ring, middle + 1).lastIndexOf(0);
+  const down = before < 0 ? null : before - ring; // k ≤ 0
+  if (down !== null && (after < 0 || -down <= after)) return down;
+  return after < 0 ? null : after;
 }
 
 /** Where a new state is meant to go: right of the selected state when there is one, else the middle of the view. */

@@ -88,6 +88,11 @@ describe('validateProgram', () => {
     const renamed = { ...edited, states: edited.states.map((s, i) => (i === 1 ? { ...s, name: 'Reach far' } : s)) };
     expect(target(renamed)).toEqual([{ kind: 'item', stateId: 'rest', itemId: 'rest-elbow' }]);
     expect(target(p)).toEqual([]);
+    // the rest of the program is checked again when one of its fields is a new object
+    const slow = { ...p, transitions: p.transitions.map((t, i) => (i === 0 ? { ...t, blend: -1 } : t)) };
+    expect(target(slow)).toEqual([{ kind: 'transition', transitionId: 't1' }]);
+    expect(target({ ...slow, name: 'renamed' })).toEqual([{ kind: 'transition', transitionId: 't1' }]);
+    expect(target(p)).toEqual([]);
   });
 
   it('flags duplicate transitions, two transitions on one event, and transitions out of Power Off', () => {

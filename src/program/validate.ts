@@ -48,15 +48,29 @@ function targetOf(program: Program, path: readonly PropertyKey[]): IssueTarget {
   return { kind: 'program' };
 }
 
+/**
+ * The last check of the program but its states, with the fields it checked (by identity): an edit
+ * of a state keeps every other field's object, so a large program's 200 transitions are not parsed
+ * again after each edit of a state.
+ */
+let lastShell: { fields: unknown[]; issues: StructureIssue[] } | null = null;
+
+function shellIssues(program: Program): StructureIssue[] {
+  const fields = Object.entries(program).flatMap(([key, value]): unknown[] => [key, key === 'states' ? Array.isArray(value) : value]);
+  if (lastShell?.fields.length === fields.length && lastShell.fields.every((f, i) => f === fields[i])) return lastShell.issues;
+  const shell = programShellSchema.safeParse(program);
+  lastShell = { fields, issues: shell.success ? [] : issuesOf(shell.error) };
+  return lastShell.issues;
+}
+
 /** The schema's problems, as `programSchema` finds them: the rest of the program, each state, the structure. */
 function schemaIssues(program: Program): ProgramIssue[] {
-  const shell = programShellSchema.safeParse(program);
   const states = (Array.isArray(program.states) ? program.states : []).flatMap((s, si) =>
     stateIssues(s).map((i) => ({ ...i, path: ['states', si, ...i.path] })),
   );
   // in the order of the program's fields, as one parse of the whole would list them
   const keys = Object.keys(programShellSchema.shape);
-  const typed = [...(shell.success ? [] : issuesOf(shell.error)), ...states];
+  const typed = [...shellIssues(program), ...states];
   const rank = (i: StructureIssue) => {
     const k = keys.indexOf(String(i.path[0]));
     return k < 0 ? keys.length : k; // an issue of the whole value last
