@@ -3,7 +3,7 @@
 // drives the preview build in Chromium (Playwright's library, the tests' browser and flags) and prints,
 // per preset and example, load to first robot drawn, preset switch time, long tasks (> 50 ms) on the
 // main thread, rendered fps and worker fps during playback. `--program` does the same for a generated
-// 200-state, 2 000-property program (plus compile time, adding a state and undoing). With `--base`,
+// 200-state, 2 000-property program (plus compile time, adding a state and undoing, fitted and at 100 %). With `--base`,
 // the build of that commit is measured in the same run, alternating with this one; medians are printed.
 import { chromium } from '@playwright/test';
 import { readFileSync } from 'node:fs';
@@ -51,7 +51,9 @@ for (let run = 0; run < runs; run++) {
     const { url } = servers[b];
     log(`run ${run + 1}/${runs}: ${builds[b].name}`);
     if (programMode) {
-      add(b, 'program 200×10', await onePage(url, (page) => runProgramMode(page, url, program)));
+      const { fitted, zoomed } = await onePage(url, (page) => runProgramMode(page, url, program));
+      add(b, 'program 200×10', fitted);
+      add(b, 'program 200×10 at 100 %', zoomed);
       continue;
     }
     await onePage(url, async (page) => {

@@ -1,16 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { newProgram } from '../program/newProgram';
 import { addState, renameState } from '../program/stateEdits';
-import {
-  AUTOSAVE_KEY,
-  autosaveText,
-  BROKEN_AUTOSAVE_KEY,
-  deleteFromLibrary,
-  listLibrary,
-  readAutosave,
-  saveToLibrary,
-  writeAutosave,
-} from './programLibrary';
+import { AUTOSAVE_KEY, autosaveText, BROKEN_AUTOSAVE_KEY, deleteFromLibrary, listLibrary, readAutosave, saveToLibrary, writeAutosave } from './programLibrary';
 import { MemoryStorage } from '../../tests/helpers/memoryStorage';
 
 describe('program library', () => {

@@ -124,7 +124,10 @@ export class SolverClient {
   }
 
   private async runLoad(p: { urdf: string; program: CompiledProgram }): Promise<ProgramLoaded> {
-    const msg = await this.expect({ type: 'loadProgram', urdf: p.urdf, programJson: compiledProgramJson(p.program), proximity: this.proximity }, 'programLoaded');
+    const msg = await this.expect(
+      { type: 'loadProgram', urdf: p.urdf, programJson: compiledProgramJson(p.program), proximity: this.proximity },
+      'programLoaded',
+    );
     this.program = p;
     this.needsReload = false;
     return { robot: msg.robot, objectiveNames: msg.objectiveNames, status: msg.status };

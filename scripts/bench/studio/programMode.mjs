@@ -50,7 +50,12 @@ async function clickCost(page, label, idle) {
       const t2 = performance.now();
       await new Promise((r) => setTimeout(r, 1000 - (t2 - t0)));
       const long = window.__bench.longTasks.filter((l) => l.start >= t0 - 1 && l.start <= t0 + 1000);
-      return { sync_ms: Number((t1 - t0).toFixed(1)), to_paint_ms: Number((t2 - t0).toFixed(1)), long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)), long_tasks: long.length };
+      return {
+        sync_ms: Number((t1 - t0).toFixed(1)),
+        to_paint_ms: Number((t2 - t0).toFixed(1)),
+        long_task_ms: Math.round(long.reduce((s, l) => s + l.ms, 0)),
+        long_tasks: long.length,
+      };
     }, label);
   });
   return { ...inPage, work_ms: traced.busy_ms - idle.busy_ms, gpu_wait_ms: traced.gpu_wait_ms - idle.gpu_wait_ms };
@@ -63,7 +68,20 @@ export function programFixture(root) {
   return bigProgram(root);
 }
 
-/** One fresh page with the large program autosaved. */
+/** Adding a state, then undoing it: the main-thread cost of each (after a second left alone). */
+async function addThenUndo(page) {
+  const add = await clickCost(page, 'State block', await idleSecond(page));
+  await page.waitForTimeout(1000); // the autosave of the edit, and a frame or two
+  const undo = await clickCost(page, 'Undo', await idleSecond(page));
+  await page.waitForTimeout(1000);
+  return { add_state: add, undo };
+}
+
+/**
+ * One fresh page with the large program autosaved: load, playback, then adding a state and undoing
+ * as the program opens (fitted: the whole canvas at 20 %, rows drawn as bars) and at 100 % (zoomed
+ * in on the middle: text drawn, most states off screen).
+ */
 export async function runProgramMode(page, url, program) {
   await page.addInitScript(
     (text) => {
@@ -78,8 +96,9 @@ export async function runProgramMode(page, url, program) {
   const load_ms = drawn === null ? 'not drawn in 60 s' : Math.round(drawn);
   const playing = await observe(page, 3);
   const idle = await idleSecond(page);
-  const add = await clickCost(page, 'State block', idle);
-  await page.waitForTimeout(1000); // the autosave of the edit, and a frame or two
-  const undo = await clickCost(page, 'Undo', await idleSecond(page));
-  return { load_ms, ...playing, idle_busy_ms: idle.busy_ms, add_state: add, undo };
+  const fitted = await addThenUndo(page);
+  for (let i = 0; i < 9; i++) await page.getByRole('button', { name: 'Zoom In' }).click(); // 0.2 · 1.2⁹ ≈ 1
+  await page.waitForTimeout(1500);
+  const zoomed = await addThenUndo(page);
+  return { fitted: { load_ms, ...playing, idle_busy_ms: idle.busy_ms, ...fitted }, zoomed };
 }
