@@ -1,6 +1,7 @@
 // Issue 9, point 3: a canvas a designer can read. The examples open fitted with node text at least
 // 11 px on screen at 1440×860, no two transition labels overlap (Idle ⇄ Greeting are bent apart) nor
-// sit on a state, and "Arrange" lays a program out automatically as one undoable edit. Saves the
+// sit on a state, "Arrange" lays a program out automatically as one undoable edit, and zoomed out
+// below 40 % rows and transition labels draw without their text (names kept). Saves the
 // canvases and the studio (the README's) as screenshots: into docs/ with BRIO_DOCS_SCREENSHOTS=1,
 // else test-results/screenshots/.
 import { readFileSync } from 'node:fs';
@@ -120,4 +121,33 @@ test('the studio with the Cobot example (the README screenshot)', async ({ page 
   await studio.waitForFrames(60);
   await editor.settle();
   await page.screenshot({ path: shotPath('screenshot') });
+});
+
+test('zoomed out past legible text, rows and transition labels keep their names and tooltips but draw no text', async ({ page }) => {
+  const editor = new EditorPage(page);
+  await editor.open();
+  await editor.fileMenu('Example: Cobot keyframes (Panda)');
+  await expect(editor.state('Above pick')).toBeVisible();
+  await editor.settle();
+  const canvas = editor.canvas();
+  const row = canvas.getByRole('button', { name: /^Gripper position, Position Match/ }).first();
+  const rowName = row.locator('.item-name');
+  const label = canvas.locator('.edge-label').first();
+  await expect(canvas).not.toHaveClass(/far-out/);
+  await expect(rowName).toBeVisible();
+  for (let i = 0; i < 8 && !(await canvas.getAttribute('class'))?.includes('far-out'); i++) await page.getByRole('button', { name: 'Zoom Out' }).click();
+  await expect(canvas).toHaveClass(/far-out/);
+  const zoom = await page.evaluate(() => new DOMMatrixReadOnly(getComputedStyle(document.querySelector('.react-flow__viewport')!).transform).a);
+  expect(zoom).toBeLessThan(0.4);
+  // the text is not drawn, the row and the label still are, named and titled as before
+  await expect(rowName).toBeHidden();
+  await expect(label.locator('span').first()).toBeHidden();
+  await expect(row).toBeVisible();
+  await expect(row).toHaveAttribute('title', /Gripper position/);
+  await expect(label).toBeVisible();
+  await expect(label).toHaveAccessibleName(/^Transition /);
+  await expect(canvas.getByRole('button', { name: /^Group Gripper pose/ }).first()).toHaveAttribute('title', 'Gripper pose');
+  // back in, the text returns
+  for (let i = 0; i < 8 && (await canvas.getAttribute('class'))?.includes('far-out'); i++) await page.getByRole('button', { name: 'Zoom In' }).click();
+  await expect(rowName).toBeVisible();
 });

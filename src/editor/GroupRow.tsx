@@ -24,6 +24,7 @@ export function GroupRow({ group, stateId, index, weights, selectedItemId }: Pro
         draggable
         aria-pressed={selected}
         aria-label={`Group ${group.name}, ${group.priority} priority${group.muted ? ', muted' : ''}`}
+        title={group.name}
         onDragStart={(e) => (e.stopPropagation(), writeItem(e, group.id))}
         onClick={(e) => (e.stopPropagation(), useSelectionStore.getState().select({ kind: 'item', stateId, itemId: group.id }))}
         onKeyDown={(e) => {
@@ -33,10 +34,7 @@ export function GroupRow({ group, stateId, index, weights, selectedItemId }: Pro
         }}
         {...dropTarget({ stateId, groupId: group.id }, setOverInto)}
       >
-        <span aria-hidden="true">▣</span>{' '}
-        <span className="group-name" title={group.name}>
-          {group.name}
-        </span>{' '}
+        <span aria-hidden="true">▣</span> <span className="group-name">{group.name}</span>{' '}
         <span className={`priority priority-${group.priority}`}>{group.priority}</span>
       </button>
       <ul className="group-items">
