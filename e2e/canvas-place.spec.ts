@@ -27,10 +27,7 @@ async function expectInViewAndApart(editor: EditorPage, name: string) {
 test('states added with the State block (click and Enter) land in view, free of the others', async ({ page }) => {
   test.setTimeout(120_000); // seven additions, each waiting for the view to settle
   const editor = new EditorPage(page);
-  await editor.open();
-  await editor.fileMenu('Example: Kiosk (Pepper)');
-  await expect(editor.state('Greeting')).toBeVisible();
-  await editor.settle();
+  await editor.openExample('Kiosk (Pepper)', 'Greeting');
 
   // a selected state: the new one goes beside it
   await editor.state('Idle').click();
@@ -57,10 +54,7 @@ test('states added with the State block (click and Enter) land in view, free of 
 
 test('after panning far away, a new state is still brought into view', async ({ page }) => {
   const editor = new EditorPage(page);
-  await editor.open();
-  await editor.fileMenu('Example: Kiosk (Pepper)');
-  await expect(editor.state('Idle')).toBeVisible();
-  await editor.settle();
+  await editor.openExample('Kiosk (Pepper)', 'Idle');
   await editor.state('Greeting').click();
   // pan the selected state far off screen
   const pane = editor.canvas().locator('.react-flow__pane');
@@ -77,10 +71,7 @@ test('after panning far away, a new state is still brought into view', async ({ 
 
 test('a behaviour dropped beside a state makes a new state that does not sit on it', async ({ page }) => {
   const editor = new EditorPage(page);
-  await editor.open();
-  await editor.fileMenu('Example: Kiosk (Pepper)');
-  await expect(editor.state('Idle')).toBeVisible();
-  await editor.settle();
+  await editor.openExample('Kiosk (Pepper)', 'Idle');
   const { nodes, pane } = await editor.boxes();
   const idle = nodes.find((n) => n.name.startsWith('Idle ('))!;
   // just right of Idle's border: on the empty canvas, but a new state there would cover Idle
@@ -93,10 +84,7 @@ test('a behaviour dropped beside a state makes a new state that does not sit on 
 
 test('a behaviour dropped on a state’s header goes into that state', async ({ page }) => {
   const editor = new EditorPage(page);
-  await editor.open();
-  await editor.fileMenu('Example: Kiosk (Pepper)');
-  await expect(editor.state('Idle')).toBeVisible();
-  await editor.settle();
+  await editor.openExample('Kiosk (Pepper)', 'Idle');
   await editor.block('Joint Limits').dragTo(editor.state('Idle').locator('.state-header'));
   await expect(editor.state('Idle').getByRole('button', { name: /^Joint Limits/ })).toBeVisible();
   expect(stateNames(await editor.autosaved())).toHaveLength(4);

@@ -32,10 +32,7 @@ const overlapping = (boxes: Box[], others: Box[] = boxes) =>
 for (const example of EXAMPLES) {
   test(`${example.title} opens fitted, node text ≥ 11 px, labels apart`, async ({ page }) => {
     const editor = new EditorPage(page);
-    await editor.open();
-    await editor.fileMenu(`Example: ${example.title}`);
-    await expect(editor.state(example.first)).toBeVisible();
-    await editor.settle();
+    await editor.openExample(example.title, example.first);
 
     // every piece of text in a state, at its on-screen size
     const sizes = await editor
@@ -125,10 +122,7 @@ test('the studio with the Cobot example (the README screenshot)', async ({ page 
 
 test('zoomed out past legible text, rows and transition labels keep their names and tooltips but draw no text', async ({ page }) => {
   const editor = new EditorPage(page);
-  await editor.open();
-  await editor.fileMenu('Example: Cobot keyframes (Panda)');
-  await expect(editor.state('Above pick')).toBeVisible();
-  await editor.settle();
+  await editor.openExample('Cobot keyframes (Panda)', 'Above pick');
   const canvas = editor.canvas();
   const row = canvas.getByRole('button', { name: /^Gripper position, Position Match/ }).first();
   const rowName = row.locator('.item-name');
@@ -137,8 +131,7 @@ test('zoomed out past legible text, rows and transition labels keep their names 
   await expect(rowName).toBeVisible();
   for (let i = 0; i < 8 && !(await canvas.getAttribute('class'))?.includes('far-out'); i++) await page.getByRole('button', { name: 'Zoom Out' }).click();
   await expect(canvas).toHaveClass(/far-out/);
-  const zoom = await page.evaluate(() => new DOMMatrixReadOnly(getComputedStyle(document.querySelector('.react-flow__viewport')!).transform).a);
-  expect(zoom).toBeLessThan(0.4);
+  expect(await editor.zoom()).toBeLessThan(0.4);
   // the text is not drawn, the row and the label still are, named and titled as before
   await expect(rowName).toBeHidden();
   await expect(label.locator('span').first()).toBeHidden();

@@ -15,6 +15,14 @@ export class EditorPage {
     await expect(this.canvas()).toBeVisible();
   }
 
+  /** Opens the studio, then an example from the File menu, and waits until `shows` is on the canvas and the view is still. */
+  async openExample(title: string, shows: string) {
+    await this.open();
+    await this.fileMenu(`Example: ${title}`);
+    await expect(this.state(shows)).toBeVisible();
+    await this.settle();
+  }
+
   canvas(): Locator {
     return this.page.getByRole('region', { name: 'State machine' });
   }

@@ -73,7 +73,7 @@ class SolverLoop {
 
   /**
    * `load` after the current task (an edit's click, a step of a drag): the page paints the edit
-   * before the program is compiled and sent (~35 ms for 2 000 properties), and a burst of edits is
+   * before the program is compiled and sent (a few ms for 2 000 properties), and a burst of edits is
    * sent once. The session previews the selected state again when the new program is in.
    */
   requestLoad() {

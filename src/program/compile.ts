@@ -109,8 +109,9 @@ function compileState(state: ProgramState, fixed: Record<string, number>, fixedK
   const goals: Record<string, Goal> = {};
   for (const property of propertiesOf(state)) {
     if (property.id.startsWith(RESERVED_PREFIX)) throw new CompileError(`property id "${property.id}" starts with the reserved "${RESERVED_PREFIX}"`);
-    objectives.push({ ...property.behavior, name: property.id, weight: 0, ...(property.goal ? { goal: solverGoal(property.goal) } : {}) } as ObjectiveSpec);
-    if (property.goal) goals[property.id] = solverGoal(property.goal);
+    const goal = property.goal ? solverGoal(property.goal) : undefined;
+    objectives.push({ ...property.behavior, name: property.id, weight: 0, ...(goal ? { goal } : {}) } as ObjectiveSpec);
+    if (goal) goals[property.id] = goal;
   }
   const compiled = { id: state.id, name: state.name, kind: state.kind, weights: { ...fixed, ...inferWeights(state.items) }, goals };
   const part = { objectives, compiled, fixedKey };

@@ -18,7 +18,7 @@ export function restoreAutosave(storage: KeyValueStorage): boolean {
   return save !== null || issues.length > 0;
 }
 
-/** Whether an edit is waiting to be written (the top bar says "saving…" meanwhile). */
+/** Whether an edit is waiting to be written (the top bar's `data-autosave` says so). */
 export const useAutosaveStore = create<{ pending: boolean }>()(() => ({ pending: false }));
 
 /** How long after the last change the program is written, and the longest a stream of changes (a drag) waits. */
@@ -27,8 +27,8 @@ const AUTOSAVE_MAX_WAIT_MS = 2000;
 
 /**
  * Writes the program after every change: once the edits pause for `AUTOSAVE_QUIET_MS` (a drag's
- * steps or a burst of edits are written once; writing a large program costs ~15 ms, too much for
- * every click), at the latest `AUTOSAVE_MAX_WAIT_MS` after the first unsaved one, and at once when
+ * steps or a burst of edits are written once; writing a large program costs several ms, too much
+ * for every click), at the latest `AUTOSAVE_MAX_WAIT_MS` after the first unsaved one, and at once when
  * the page is hidden or closed. Returns the stop function (which writes what is pending).
  */
 export function startAutosave(storage: KeyValueStorage, page: EventTarget = window): () => void {

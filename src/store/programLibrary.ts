@@ -1,7 +1,8 @@
 // Programs kept in the browser: the autosave of the open program, and named programs (Save / Save
 // as / Open). Stored as program JSON in localStorage; every read is validated like an import.
 import { parseProgramValue } from '../program/parseProgram';
-import type { Program, ProgramState } from '../program/types';
+import { jsonOnce } from '../program/jsonOnce';
+import type { Program } from '../program/types';
 import type { FileIssue } from '../program/issues';
 
 export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
@@ -14,17 +15,11 @@ export const LIBRARY_KEY = 'brio.library';
 export type Autosave = { program: Program; docName: string | null };
 export type LibraryEntry = { name: string; savedAt: string; program: Program };
 
-/** Each state's JSON, made once: an edit changes a state or two, so the autosave of a large program reuses the others' text. */
-const stateJson = new WeakMap<ProgramState, string>();
 const STATES_PLACEHOLDER = '\u0000brio:states\u0000';
 
 /** `JSON.stringify(save)`, with each unchanged state's text reused. */
 export function autosaveText(save: Autosave): string {
-  const states = save.program.states.map((state) => {
-    let text = stateJson.get(state);
-    if (text === undefined) stateJson.set(state, (text = JSON.stringify(state)));
-    return text;
-  });
+  const states = save.program.states.map(jsonOnce);
   const shell = JSON.stringify({ ...save, program: { ...save.program, states: STATES_PLACEHOLDER } });
   // a key and its value: no string value can hold this text (its quotes would be escaped)
   const slot = `"states":${JSON.stringify(STATES_PLACEHOLDER)}`;

@@ -4,25 +4,18 @@
 // transition is made once: compiling keeps the objects of the states an edit did not touch
 // (`compileProgram`), so after an edit only its own parts are written again. Those objects never
 // change once compiled.
+import { jsonOnce } from '../program/jsonOnce';
 import type { CompiledProgram } from '../program/types';
-
-const texts = new WeakMap<object, string>();
-
-function textOf(o: object): string {
-  let text = texts.get(o);
-  if (text === undefined) texts.set(o, (text = JSON.stringify(o)));
-  return text;
-}
 
 /** `JSON.stringify(program)` (its keys in another order), reusing the text of parts sent before. */
 export function compiledProgramJson(program: CompiledProgram): string {
   const { objectives, states, transitions, ...rest } = program;
   const parts = [
-    `"objectives":[${objectives.map(textOf).join(',')}]`,
+    `"objectives":[${objectives.map(jsonOnce).join(',')}]`,
     `"states":{${Object.entries(states)
-      .map(([id, state]) => `${JSON.stringify(id)}:${textOf(state)}`)
+      .map(([id, state]) => `${JSON.stringify(id)}:${jsonOnce(state)}`)
       .join(',')}}`,
-    `"transitions":[${transitions.map(textOf).join(',')}]`,
+    `"transitions":[${transitions.map(jsonOnce).join(',')}]`,
     ...Object.entries(rest).flatMap(([key, value]) => (value === undefined ? [] : [`${JSON.stringify(key)}:${JSON.stringify(value)}`])),
   ];
   return `{${parts.join(',')}}`;
