@@ -45,7 +45,7 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   await expect(editor.state('Reach').getByRole('button', { name: /on panda_hand/ })).toBeVisible();
   await editor.screenshot('property');
 
-  // transitions dragged between states: Power On → Reach (timed), Reach → Rest (event), Rest → Power Off
+  // transitions dragged between states: Power On → Reach (timed), Reach → Rest (event)
   await editor.connect('Power On', 'Reach');
   await expect(editor.edge('Power On', 'Reach')).toContainText('1 s');
   await editor.connect('Reach', 'Rest'); // a new transition is selected in the inspector
@@ -54,7 +54,15 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   await inspector.getByRole('textbox', { name: 'Event label' }).fill('person approaches');
   await inspector.getByRole('spinbutton', { name: 'Blend' }).fill('0.8');
   await expect(editor.edge('Reach', 'Rest')).toContainText('person approaches');
-  await editor.connect('Rest', 'Power Off');
+  // Rest → Power Off from the state's inspector instead, by keyboard: its chooser lists the states
+  // Rest has no transition to yet, made when the chooser is reached
+  await editor.state('Rest').getByText('Rest', { exact: true }).click();
+  const chooser = inspector.getByRole('combobox', { name: 'New transition to' });
+  await expect(chooser.locator('option')).toHaveCount(1); // "Choose a state…" until reached
+  await chooser.focus();
+  await expect(chooser.locator('option')).toHaveCount(3); // with Reach and Power Off
+  await chooser.selectOption('Power Off');
+  await inspector.getByRole('button', { name: 'Add transition' }).press('Enter');
   await expect(inspector.getByRole('listitem', { name: 'Transition Rest → Power Off' })).toBeVisible();
   await inspector.getByRole('spinbutton', { name: 'After' }).fill('3');
   await expect(editor.edge('Rest', 'Power Off')).toContainText('3 s');

@@ -8,6 +8,10 @@ export function TransitionWidget({ state, program }: { state: ProgramState; prog
   const outgoing = program.transitions.filter((t) => t.from === state.id);
   const targets = program.states.filter((s) => s.id !== state.id && s.kind !== 'powerOn' && !outgoing.some((t) => t.to === s.id));
   const [target, setTarget] = useState('');
+  // The chooser's options are made when it is first reached (focus, pointer): selecting a state of a
+  // 200-state program made 200 options, and their style and layout, for a list seldom opened.
+  const [listed, setListed] = useState(false);
+  const list = () => setListed(true);
   if (state.kind === 'powerOff') return <p className="hint">Power Off is final: no transitions leave it.</p>;
   return (
     <section className="inspector-section" aria-label={`Transitions from ${state.name}`}>
@@ -22,9 +26,9 @@ export function TransitionWidget({ state, program }: { state: ProgramState; prog
         <div className="button-row">
           <label className="field">
             <span className="field-label">New transition to</span>
-            <select value={target} onChange={(e) => setTarget(e.target.value)}>
+            <select value={target} onChange={(e) => setTarget(e.target.value)} onFocus={list} onPointerDown={list}>
               <option value="">Choose a state…</option>
-              {targets.map((s) => (
+              {(listed ? targets : []).map((s) => (
                 <option key={s.id} value={s.id}>
                   {s.name}
                 </option>
