@@ -2,11 +2,13 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { newProgram } from '../program/newProgram';
 import { MemoryStorage } from '../../tests/helpers/memoryStorage';
 import { AUTOSAVE_QUIET_MS, startAutosave, useAutosaveStore } from './autosave';
-import { readAutosave } from './programLibrary';
+import { AUTOSAVE_KEY, readAutosave, STATE_PART_PREFIX } from './autosaveStorage';
 import { useProgramStore } from './programStore';
 
 const rename = (name: string) => useProgramStore.getState().setName(name);
 const savedName = (storage: MemoryStorage) => readAutosave(storage).save?.program.name;
+/** How many times the autosave was written (its head key; the states' parts are written as they change). */
+const saves = (storage: MemoryStorage) => storage.writesOf.get(AUTOSAVE_KEY) ?? 0;
 
 describe('autosave', () => {
   let storage: MemoryStorage;
@@ -28,9 +30,9 @@ describe('autosave', () => {
     vi.advanceTimersByTime(AUTOSAVE_QUIET_MS / 2);
     rename('B');
     expect(useAutosaveStore.getState().pending).toBe(true);
-    expect(storage.writes).toBe(0);
+    expect(saves(storage)).toBe(0);
     vi.advanceTimersByTime(AUTOSAVE_QUIET_MS);
-    expect(storage.writes).toBe(1);
+    expect(saves(storage)).toBe(1);
     expect(savedName(storage)).toBe('B');
     expect(useAutosaveStore.getState().pending).toBe(false);
   });
@@ -40,7 +42,7 @@ describe('autosave', () => {
       rename(`at ${t}`);
       vi.advanceTimersByTime(AUTOSAVE_QUIET_MS / 3);
     }
-    expect(storage.writes).toBe(1);
+    expect(saves(storage)).toBe(1);
   });
 
   it('writes what is pending at once when the page is closed, and when it stops', () => {
@@ -50,12 +52,28 @@ describe('autosave', () => {
     rename('Before stopping');
     stop();
     expect(savedName(storage)).toBe('Before stopping');
-    expect(storage.writes).toBe(2);
+    expect(saves(storage)).toBe(2);
+  });
+
+  it('writes every state again after another tab wrote the autosave (its parts are not ours to trust)', () => {
+    rename('Mine');
+    vi.advanceTimersByTime(AUTOSAVE_QUIET_MS);
+    const parts = () => storage.keys().filter((k) => k.startsWith(STATE_PART_PREFIX));
+    const writtenOnce = parts().map((k) => storage.writesOf.get(k));
+    expect(writtenOnce.length).toBeGreaterThan(0);
+    rename('Mine again');
+    vi.advanceTimersByTime(AUTOSAVE_QUIET_MS);
+    expect(parts().map((k) => storage.writesOf.get(k))).toEqual(writtenOnce); // unchanged states are not rewritten
+    page.dispatchEvent(Object.assign(new Event('storage'), { key: AUTOSAVE_KEY }));
+    rename('After the other tab');
+    vi.advanceTimersByTime(AUTOSAVE_QUIET_MS);
+    expect(parts().map((k) => storage.writesOf.get(k))).toEqual(writtenOnce.map((n) => n! + 1));
+    expect(savedName(storage)).toBe('After the other tab');
   });
 
   it('does not write when nothing changed', () => {
     page.dispatchEvent(new Event('pagehide'));
     vi.advanceTimersByTime(5000);
-    expect(storage.writes).toBe(0);
+    expect(saves(storage)).toBe(0);
   });
 });

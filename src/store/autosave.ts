@@ -1,6 +1,6 @@
 // Never lose work: restore the autosaved program at start-up, then save it after every change.
 import { create } from 'zustand';
-import { readAutosave, writeAutosave, type KeyValueStorage } from './programLibrary';
+import { AUTOSAVE_KEY, forgetStoredParts, readAutosave, STATE_PART_PREFIX, writeAutosave, type KeyValueStorage } from './autosaveStorage';
 import { useProgramStore } from './programStore';
 import { useUiStore } from './uiStore';
 
@@ -29,7 +29,8 @@ const AUTOSAVE_MAX_WAIT_MS = 2000;
  * Writes the program after every change: once the edits pause for `AUTOSAVE_QUIET_MS` (a drag's
  * steps or a burst of edits are written once; writing a large program costs several ms, too much
  * for every click), at the latest `AUTOSAVE_MAX_WAIT_MS` after the first unsaved one, and at once when
- * the page is hidden or closed. Returns the stop function (which writes what is pending).
+ * the page is hidden or closed. Returns the stop function (which writes what is pending). When
+ * another tab writes the autosave, this one stops trusting which state parts are stored.
  */
 export function startAutosave(storage: KeyValueStorage, page: EventTarget = window): () => void {
   let timer: ReturnType<typeof setTimeout> | null = null;
@@ -56,12 +57,18 @@ export function startAutosave(storage: KeyValueStorage, page: EventTarget = wind
   });
   // visibilitychange is fired at the document and bubbles to the window
   const onHide = () => typeof document !== 'undefined' && document.visibilityState === 'hidden' && write();
+  const onOtherTab = (e: Event) => {
+    const key = (e as StorageEvent).key;
+    if (key === null || key === AUTOSAVE_KEY || key.startsWith(STATE_PART_PREFIX)) forgetStoredParts(storage);
+  };
   page.addEventListener('pagehide', write);
   page.addEventListener('visibilitychange', onHide);
+  page.addEventListener('storage', onOtherTab);
   return () => {
     unsubscribe();
     page.removeEventListener('pagehide', write);
     page.removeEventListener('visibilitychange', onHide);
+    page.removeEventListener('storage', onOtherTab);
     write();
   };
 }

@@ -1,54 +1,13 @@
-// Programs kept in the browser: the autosave of the open program, and named programs (Save / Save
-// as / Open). Stored as program JSON in localStorage; every read is validated like an import.
+// Named programs kept in the browser (Save / Save as / Open), as program JSON in localStorage; every
+// read is validated like an import. The open program's autosave is autosaveStorage's.
 import { parseProgramValue } from '../program/parseProgram';
-import { jsonOnce } from '../program/jsonOnce';
 import type { Program } from '../program/types';
 import type { FileIssue } from '../program/issues';
+import type { KeyValueStorage } from './autosaveStorage';
 
-export type KeyValueStorage = Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>;
-
-export const AUTOSAVE_KEY = 'brio.autosave';
-/** Where an autosave that could not be read is kept, so it is never silently thrown away. */
-export const BROKEN_AUTOSAVE_KEY = 'brio.autosave.unreadable';
 export const LIBRARY_KEY = 'brio.library';
 
-export type Autosave = { program: Program; docName: string | null };
 export type LibraryEntry = { name: string; savedAt: string; program: Program };
-
-const STATES_PLACEHOLDER = '\u0000brio:states\u0000';
-
-/** `JSON.stringify(save)`, with each unchanged state's text reused. */
-export function autosaveText(save: Autosave): string {
-  const states = save.program.states.map(jsonOnce);
-  const shell = JSON.stringify({ ...save, program: { ...save.program, states: STATES_PLACEHOLDER } });
-  // a key and its value: no string value can hold this text (its quotes would be escaped)
-  const slot = `"states":${JSON.stringify(STATES_PLACEHOLDER)}`;
-  const at = shell.indexOf(slot);
-  return `${shell.slice(0, at)}"states":[${states.join(',')}]${shell.slice(at + slot.length)}`;
-}
-
-export function writeAutosave(storage: KeyValueStorage, save: Autosave): void {
-  storage.setItem(AUTOSAVE_KEY, autosaveText(save));
-}
-
-/** The autosaved program; an unreadable one is moved aside and reported. */
-export function readAutosave(storage: KeyValueStorage): { save: Autosave | null; issues: FileIssue[] } {
-  const text = storage.getItem(AUTOSAVE_KEY);
-  if (text === null) return { save: null, issues: [] };
-  let raw: { program?: unknown; docName?: unknown };
-  try {
-    raw = JSON.parse(text);
-  } catch (e) {
-    raw = {};
-    void e;
-  }
-  const parsed = parseProgramValue(raw.program);
-  if (!parsed.ok) {
-    storage.setItem(BROKEN_AUTOSAVE_KEY, text);
-    return { save: null, issues: parsed.issues };
-  }
-  return { save: { program: parsed.program, docName: typeof raw.docName === 'string' ? raw.docName : null }, issues: [] };
-}
 
 function readLibraryRaw(storage: KeyValueStorage): Record<string, { savedAt: string; program: unknown }> {
   try {
