@@ -6,7 +6,7 @@ import type { FromSolver, LoopFrame, ToSolver } from '../src/worker/protocol';
 import type { WasmApi } from '../src/solver/types';
 import { greeterProgram, pandaKeyframes } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
-import { compiledProgramJson } from '../src/worker/programJson';
+import { allParts } from '../src/worker/programParts';
 
 let api: WasmApi;
 let handler: ReturnType<typeof createHandler> | null = null;
@@ -28,7 +28,7 @@ const urdf = () => readRobotFile('panda/urdf/panda.urdf');
 describe('the worker solve loop', () => {
   it('solves at a fixed rate after loadProgram, without any solve requests', async () => {
     const { replies, frames, send } = start();
-    send({ type: 'loadProgram', id: 1, urdf: urdf(), programJson: compiledProgramJson(pandaKeyframes()) });
+    send({ type: 'loadProgram', id: 1, urdf: urdf(), program: allParts(pandaKeyframes()) });
     expect(replies[0]).toMatchObject({ type: 'programLoaded', id: 1, status: { mode: 'preview', rate: 60 } });
     await wait(500);
     expect(frames.length).toBeGreaterThan(10); // ~30 at 60 Hz; the machine is shared, so no exact count
@@ -40,7 +40,7 @@ describe('the worker solve loop', () => {
 
   it('plays, takes an event, reports a rejected one, and changes rate on command', async () => {
     const { replies, frames, send } = start();
-    send({ type: 'loadProgram', id: 1, urdf: urdf(), programJson: compiledProgramJson(greeterProgram()) });
+    send({ type: 'loadProgram', id: 1, urdf: urdf(), program: allParts(greeterProgram()) });
     send({ type: 'control', id: 2, command: { type: 'play' } });
     await wait(700); // past Power On's 0.5 s timer
     send({ type: 'control', id: 3, command: { type: 'fire', label: 'person approaches' } });
@@ -62,11 +62,11 @@ describe('the worker solve loop', () => {
 
   it('stops solving the previous program when a new one is refused', async () => {
     const { replies, frames, send } = start();
-    send({ type: 'loadProgram', id: 1, urdf: urdf(), programJson: compiledProgramJson(pandaKeyframes()) });
+    send({ type: 'loadProgram', id: 1, urdf: urdf(), program: allParts(pandaKeyframes()) });
     await wait(200);
     expect(frames.length).toBeGreaterThan(0);
     const bad = { ...pandaKeyframes(), objectives: [{ name: 'x', kind: 'PositionMatch' as const, link: 'no_such_link' }] };
-    send({ type: 'loadProgram', id: 2, urdf: urdf(), programJson: compiledProgramJson(bad) });
+    send({ type: 'loadProgram', id: 2, urdf: urdf(), program: allParts(bad) });
     expect(replies[1]).toMatchObject({ type: 'failed', id: 2, error: { kind: 'unknownLink' } });
     const before = frames.length;
     await wait(200);
@@ -74,7 +74,7 @@ describe('the worker solve loop', () => {
     send({ type: 'control', id: 3, command: { type: 'play' } });
     expect(replies[2]).toMatchObject({ type: 'failed', error: { kind: 'noSolver' } });
     // A good program loads again afterwards.
-    send({ type: 'loadProgram', id: 4, urdf: urdf(), programJson: compiledProgramJson(pandaKeyframes()) });
+    send({ type: 'loadProgram', id: 4, urdf: urdf(), program: allParts(pandaKeyframes()) });
     expect(replies[3]).toMatchObject({ type: 'programLoaded', id: 4 });
   });
 

@@ -10,7 +10,7 @@ import type { LoopClock } from '../src/worker/fixedRateLoop';
 import type { CompiledProgram } from '../src/program/types';
 import { greeterProgram } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
-import { compiledProgramJson } from '../src/worker/programJson';
+import { allParts } from '../src/worker/programParts';
 
 let api: WasmApi;
 beforeAll(async () => {
@@ -49,11 +49,11 @@ describe('session proximity', () => {
 
   it('is off by default and follows the proximity command and the flag of each load', () => {
     const { h, send, stepFrame } = host();
-    send({ type: 'loadProgram', urdf: urdf(), programJson: compiledProgramJson(withObstacle()) });
+    send({ type: 'loadProgram', urdf: urdf(), program: allParts(withObstacle()) });
     expect(stepFrame().proximity).toEqual([]);
     send({ type: 'control', command: { type: 'proximity', on: true } });
     expect(stepFrame().proximity.length).toBeGreaterThan(0); // the Panda's near self pairs
-    send({ type: 'loadProgram', urdf: urdf(), programJson: compiledProgramJson(withObstacle()), proximity: true }); // an edit: the same session
+    send({ type: 'loadProgram', urdf: urdf(), program: allParts(withObstacle()), proximity: true }); // an edit: the same session
     expect(stepFrame().proximity.length).toBeGreaterThan(0);
     send({ type: 'control', command: { type: 'proximity', on: false } });
     expect(stepFrame().proximity).toEqual([]);
@@ -62,7 +62,7 @@ describe('session proximity', () => {
 
   it('takes the setting with the load (a restarted worker gets it back)', () => {
     const { h, send, stepFrame } = host();
-    send({ type: 'loadProgram', urdf: urdf(), programJson: compiledProgramJson(withObstacle()), proximity: true });
+    send({ type: 'loadProgram', urdf: urdf(), program: allParts(withObstacle()), proximity: true });
     expect(stepFrame().proximity.length).toBeGreaterThan(0);
     h.dispose();
   });
@@ -71,7 +71,7 @@ describe('session proximity', () => {
 describe('session frames', () => {
   it('list the costs of the objectives in play only (a large program’s other properties are not sent)', () => {
     const { h, send, stepFrame } = host();
-    send({ type: 'loadProgram', urdf: readRobotFile('panda/urdf/panda_collision.urdf'), programJson: compiledProgramJson(withObstacle()) });
+    send({ type: 'loadProgram', urdf: readRobotFile('panda/urdf/panda_collision.urdf'), program: allParts(withObstacle()) });
     const costs = stepFrame().costs; // Power On: the joint limits and collision avoidance
     expect(costs.map((c) => c.name).sort()).toEqual(['avoid', 'limits']);
     expect(costs.every((c) => c.weight > 0 && Number.isFinite(c.cost))).toBe(true);

@@ -3,7 +3,7 @@
 // null), hands the worker loop's frames to `onFrame`, and turns a dead or crashed worker into a clear
 // error, respawning it (and reloading the program) on the next request.
 import type { CompiledProgram } from '../program/types';
-import { compiledProgramJson } from './programJson';
+import { ProgramPartsWriter } from './programParts';
 import { LatestOnly } from './latestOnly';
 import { SolverRequestError, type FromSolver, type LoopFrame, type PlaybackCommand, type SessionStatus, type SolverErrorData, type ToSolver } from './protocol';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
@@ -21,6 +21,8 @@ export class SolverClient {
   private pending = new Map<number, Pending>();
   private program: { urdf: string; program: CompiledProgram } | null = null;
   private needsReload = false;
+  /** The compiled parts the current worker holds (a new worker holds none). */
+  private parts = new ProgramPartsWriter();
   /** Sent with every program load (a restarted worker gets it again) and on change. */
   private proximity = false;
   private readonly proximities = new LatestOnly((config: SolverConfig) => this.runProximity(config));
@@ -40,6 +42,7 @@ export class SolverClient {
   private ensureWorker(): Worker {
     if (this.worker) return this.worker;
     const w = this.makeWorker();
+    this.parts = new ProgramPartsWriter();
     w.onmessage = (ev: MessageEvent<FromSolver>) => this.receive(ev.data);
     w.onerror = (ev) => {
       ev.preventDefault?.();
@@ -124,10 +127,11 @@ export class SolverClient {
   }
 
   private async runLoad(p: { urdf: string; program: CompiledProgram }): Promise<ProgramLoaded> {
-    const msg = await this.expect(
-      { type: 'loadProgram', urdf: p.urdf, programJson: compiledProgramJson(p.program), proximity: this.proximity },
-      'programLoaded',
-    );
+    const program = this.parts.write(p.program);
+    const msg = await this.expect({ type: 'loadProgram', urdf: p.urdf, program, proximity: this.proximity }, 'programLoaded').catch((e: unknown) => {
+      this.parts = new ProgramPartsWriter(); // what the worker kept of a refused load is unknown: the next one sends every part
+      throw e;
+    });
     this.program = p;
     this.needsReload = false;
     return { robot: msg.robot, objectiveNames: msg.objectiveNames, status: msg.status };

@@ -5,8 +5,9 @@
 import type { EventSource, FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
 import type { SessionMode } from '../playback/session';
 import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
+import type { ProgramParts } from './programParts';
 
-export const SOLVER_PROTOCOL_VERSION = 4;
+export const SOLVER_PROTOCOL_VERSION = 5;
 
 /**
  * The name of the worker that only inspects URDFs (src/worker/urdfInspector.ts): it skips the solver's
@@ -83,8 +84,8 @@ export type ToSolver =
   /** Builds a solver for `config`, solves its first frame with the proximity report and frees it. */
   | { type: 'measureProximity'; id: number; config: SolverConfig }
   /** Builds the playback session (or updates it after an edit) and starts the solve loop. */
-  /** `programJson`: the CompiledProgram as JSON text (`compiledProgramJson`); `proximity`: as the `proximity` command, for the loaded session (default false). */
-  | { type: 'loadProgram'; id: number; urdf: string; programJson: string; proximity?: boolean }
+  /** `program`: the CompiledProgram in parts, each sent to the worker once (`ProgramPartsWriter`); `proximity`: as the `proximity` command, for the loaded session (default false). */
+  | { type: 'loadProgram'; id: number; urdf: string; program: ProgramParts; proximity?: boolean }
   | { type: 'control'; id: number; command: PlaybackCommand };
 
 export type FromSolver =

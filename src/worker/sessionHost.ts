@@ -4,6 +4,7 @@
 import { PlaybackSession } from '../playback/session';
 import type { CompiledProgram } from '../program/types';
 import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
+import { ProgramPartsReader } from './programParts';
 import type { Solver, SolverConfig, SolverState, WasmApi } from '../solver/types';
 import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
 
@@ -37,6 +38,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
   const makeSolver = (config: SolverConfig): Solver => (options.reuseState ? reusingSolver(new api.Solver(config)) : new api.Solver(config));
   let session: PlaybackSession | null = null;
   let post: Post = () => {};
+  const parts = new ProgramPartsReader();
   const loop = new FixedRateLoop((dt, dropped) => tick(dt, dropped), DEFAULT_SOLVE_RATE, clock);
 
   const status = (s: PlaybackSession): SessionStatus => ({
@@ -106,7 +108,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
     if (msg.type === 'loadProgram') {
       let loaded;
       try {
-        const program = parseProgramJson(msg.programJson);
+        const program = parseProgramJson(parts.read(msg.program));
         loaded = session ? session.load(msg.urdf, program) : (session = new PlaybackSession(makeSolver, msg.urdf, program)).robot();
       } catch (e) {
         // The open program is the refused one: stop solving the one before it (the caller reports why).
