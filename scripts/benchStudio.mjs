@@ -51,8 +51,9 @@ for (let run = 0; run < runs; run++) {
     const { url } = servers[b];
     log(`run ${run + 1}/${runs}: ${builds[b].name}`);
     if (programMode) {
-      const { fitted, zoomed } = await onePage(url, (page) => runProgramMode(page, url, program));
+      const { fitted, again, zoomed } = await onePage(url, (page) => runProgramMode(page, url, program));
       add(b, 'program 200×10', fitted);
+      add(b, 'program 200×10, adding again', again);
       add(b, 'program 200×10 at 100 %', zoomed);
       continue;
     }

@@ -2,6 +2,7 @@
 // link, the robot's measured values dashed and each joint's error in the legend.
 import { useState } from 'react';
 import { drawFeedback, formatError, jointErrors } from './feedbackPlot';
+import type { FrameHistory } from '../store/frameHistory';
 import { HISTORY_SECONDS, liveStore } from '../store/liveStore';
 import { seriesColor } from './palette';
 import { useCanvasPainter } from './useCanvasPainter';
@@ -9,6 +10,14 @@ import { useCanvasPainter } from './useCanvasPainter';
 const PAD = { left: 30, right: 6, top: 6, bottom: 14 };
 /** An axis value with two decimals; a tiny negative one reads 0.00, not -0.00. */
 const axisLabel = (v: number) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
+
+/** One joint's line (its own function: the plot's hot loop, kept small enough to be optimised). */
+function strokeSeries(ctx: CanvasRenderingContext2D, joints: FrameHistory, j: number, x: (t: number) => number, y: (v: number) => number) {
+  ctx.beginPath();
+  ctx.moveTo(x(joints.time(0)), y(joints.value(j, 0)));
+  for (let k = 1; k < joints.size; k++) ctx.lineTo(x(joints.time(k)), y(joints.value(j, k)));
+  ctx.stroke();
+}
 
 export function JointPlot() {
   const [names, setNames] = useState<string[]>([]);
@@ -22,17 +31,12 @@ export function JointPlot() {
     if (n < 2) return;
     const tEnd = joints.latestTime();
     const tStart = tEnd - HISTORY_SECONDS;
-    let lo = Infinity;
-    let hi = -Infinity;
-    for (let j = 0; j < joints.width; j++)
-      for (let k = 0; k < n; k++) {
-        const v = joints.value(j, k);
-        lo = Math.min(lo, v);
-        hi = Math.max(hi, v);
-      }
+    let [lo, hi] = joints.range();
     if (hi - lo < 0.1) [lo, hi] = [(lo + hi) / 2 - 0.05, (lo + hi) / 2 + 0.05];
-    const x = (t: number) => PAD.left + ((t - tStart) / HISTORY_SECONDS) * (w - PAD.left - PAD.right);
-    const y = (v: number) => PAD.top + (1 - (v - lo) / (hi - lo)) * (h - PAD.top - PAD.bottom);
+    // whole pixels: a canvas call boxes each fractional number it is given, and the lines' 3 000
+    // points ten times a second were a megabyte of garbage a second (more major GCs everywhere)
+    const x = (t: number) => Math.round(PAD.left + ((t - tStart) / HISTORY_SECONDS) * (w - PAD.left - PAD.right));
+    const y = (v: number) => Math.round(PAD.top + (1 - (v - lo) / (hi - lo)) * (h - PAD.top - PAD.bottom));
     ctx.font = '10px system-ui';
     ctx.fillStyle = '#9ca3af';
     ctx.strokeStyle = '#2d3748';
@@ -48,14 +52,7 @@ export function JointPlot() {
     ctx.lineWidth = 1.5;
     for (let j = 0; j < joints.width; j++) {
       ctx.strokeStyle = seriesColor(j);
-      ctx.beginPath();
-      for (let k = 0; k < n; k++) {
-        const px = x(joints.time(k));
-        const py = y(joints.value(j, k));
-        if (k === 0) ctx.moveTo(px, py);
-        else ctx.lineTo(px, py);
-      }
-      ctx.stroke();
+      strokeSeries(ctx, joints, j, x, y);
     }
     drawFeedback(ctx, x, y, tStart);
   });

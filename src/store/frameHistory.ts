@@ -42,6 +42,18 @@ export class FrameHistory {
     return this.values[series][(this.start + k) % this.capacity];
   }
 
+  /** The smallest and largest value of every series. */
+  range(): [number, number] {
+    let [lo, hi] = [Infinity, -Infinity];
+    for (const series of this.values)
+      for (let k = 0; k < this.count; k++) {
+        const v = series[(this.start + k) % this.capacity];
+        if (v < lo) lo = v;
+        if (v > hi) hi = v;
+      }
+    return [lo, hi];
+  }
+
   latestTime() {
     return this.count ? this.time(this.count - 1) : 0;
   }

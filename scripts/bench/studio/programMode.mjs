@@ -79,8 +79,8 @@ async function addThenUndo(page) {
 
 /**
  * One fresh page with the large program autosaved: load, playback, then adding a state and undoing
- * as the program opens (fitted: the whole canvas at 20 %, rows drawn as bars) and at 100 % (zoomed
- * in on the middle: text drawn, most states off screen).
+ * as the program opens (fitted: the whole canvas at 20 %, rows drawn as bars; the page's first add
+ * and undo, then again) and at 100 % (zoomed in on the middle: text drawn, most states off screen).
  */
 export async function runProgramMode(page, url, program) {
   await page.addInitScript(
@@ -97,8 +97,9 @@ export async function runProgramMode(page, url, program) {
   const playing = await observe(page, 3);
   const idle = await idleSecond(page);
   const fitted = await addThenUndo(page);
+  const again = await addThenUndo(page); // the same edits with their code run once already (compiled, optimised)
   for (let i = 0; i < 9; i++) await page.getByRole('button', { name: 'Zoom In' }).click(); // 0.2 · 1.2⁹ ≈ 1
   await page.waitForTimeout(1500);
   const zoomed = await addThenUndo(page);
-  return { fitted: { load_ms, ...playing, idle_busy_ms: idle.busy_ms, ...fitted }, zoomed };
+  return { fitted: { load_ms, ...playing, idle_busy_ms: idle.busy_ms, ...fitted }, again, zoomed };
 }
