@@ -10,7 +10,7 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from './lib/chromium.mjs';
 import { installProbe } from './bench/studio/probe.mjs';
-import { programFixture, compileMs, runProgramMode } from './bench/studio/programMode.mjs';
+import { AGAIN, programFixture, compileMs, runProgramMode } from './bench/studio/programMode.mjs';
 import { firstLoad, playExample, switchPreset } from './bench/studio/scenarios.mjs';
 import { baseBuild, currentBuild, preview } from './bench/studio/servers.mjs';
 
@@ -53,7 +53,7 @@ for (let run = 0; run < runs; run++) {
     if (programMode) {
       const { fitted, again, zoomed } = await onePage(url, (page) => runProgramMode(page, url, program));
       add(b, 'program 200×10', fitted);
-      add(b, 'program 200×10, adding again', again);
+      add(b, `program 200×10, ${AGAIN} more adds`, again);
       add(b, 'program 200×10 at 100 %', zoomed);
       continue;
     }

@@ -11,7 +11,11 @@ const PAD = { left: 30, right: 6, top: 6, bottom: 14 };
 /** An axis value with two decimals; a tiny negative one reads 0.00, not -0.00. */
 const axisLabel = (v: number) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
 
-/** One joint's line (its own function: the plot's hot loop, kept small enough to be optimised). */
+/**
+ * One joint's line. The plot's hot loops are small functions of their own (this, FrameHistory.range):
+ * inline in the painter they ran unoptimised, boxing every number they read, a megabyte of garbage
+ * a second (it set the pace of the page's major GCs).
+ */
 function strokeSeries(ctx: CanvasRenderingContext2D, joints: FrameHistory, j: number, x: (t: number) => number, y: (v: number) => number) {
   ctx.beginPath();
   ctx.moveTo(x(joints.time(0)), y(joints.value(j, 0)));
@@ -33,10 +37,8 @@ export function JointPlot() {
     const tStart = tEnd - HISTORY_SECONDS;
     let [lo, hi] = joints.range();
     if (hi - lo < 0.1) [lo, hi] = [(lo + hi) / 2 - 0.05, (lo + hi) / 2 + 0.05];
-    // whole pixels: a canvas call boxes each fractional number it is given, and the lines' 3 000
-    // points ten times a second were a megabyte of garbage a second (more major GCs everywhere)
-    const x = (t: number) => Math.round(PAD.left + ((t - tStart) / HISTORY_SECONDS) * (w - PAD.left - PAD.right));
-    const y = (v: number) => Math.round(PAD.top + (1 - (v - lo) / (hi - lo)) * (h - PAD.top - PAD.bottom));
+    const x = (t: number) => PAD.left + ((t - tStart) / HISTORY_SECONDS) * (w - PAD.left - PAD.right);
+    const y = (v: number) => PAD.top + (1 - (v - lo) / (hi - lo)) * (h - PAD.top - PAD.bottom);
     ctx.font = '10px system-ui';
     ctx.fillStyle = '#9ca3af';
     ctx.strokeStyle = '#2d3748';

@@ -36,7 +36,8 @@ export async function compileMs(root, program, runs = 7) {
  * Clicks the button labelled `label` inside the page: ms of the click itself (React renders after it,
  * in a microtask), until the next frame is painted, and of main-thread work in the second after it:
  * long tasks, and every task (from a trace) less the same second measured idle just before
- * (`work_ms`; `gpu_wait_ms` of it the commit waiting for software WebGL's draw of the robot view).
+ * (`work_ms`; `gpu_wait_ms` of it the commit waiting for software WebGL's draw of the robot view,
+ * `gc_ms` of it collecting garbage).
  */
 async function clickCost(page, label, idle) {
   let inPage;
@@ -58,10 +59,13 @@ async function clickCost(page, label, idle) {
       };
     }, label);
   });
-  return { ...inPage, work_ms: traced.busy_ms - idle.busy_ms, gpu_wait_ms: traced.gpu_wait_ms - idle.gpu_wait_ms };
+  return { ...inPage, work_ms: traced.busy_ms - idle.busy_ms, gpu_wait_ms: traced.gpu_wait_ms - idle.gpu_wait_ms, gc_ms: traced.gc_ms - idle.gc_ms };
 }
 
 /** The main thread's time over one second of the page left alone. */
+/** How many more times the fitted page adds a state and undoes, after its first add and undo. */
+export const AGAIN = 6;
+
 const idleSecond = (page) => tracedMainThread(page, () => page.waitForTimeout(1000));
 
 export function programFixture(root) {
@@ -77,10 +81,32 @@ async function addThenUndo(page) {
   return { add_state: add, undo };
 }
 
+const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+
+/** Each figure's median over `samples`, and the work's mean (which carries the major GCs that the edits bring on now and then). */
+function typical(samples) {
+  const out = Object.fromEntries(Object.keys(samples[0]).map((k) => [k, median(samples.map((x) => x[k]))]));
+  return { ...out, work_mean_ms: Math.round(samples.reduce((sum, x) => sum + x.work_ms, 0) / samples.length) };
+}
+
+/** Adding a state and undoing, `times` over (each against one idle second): typical figures of an add and an undo whose code has run before. */
+async function addThenUndoRepeated(page, times) {
+  const idle = await idleSecond(page);
+  const [adds, undos] = [[], []];
+  for (let i = 0; i < times; i++) {
+    adds.push(await clickCost(page, 'State block', idle));
+    await page.waitForTimeout(1000);
+    undos.push(await clickCost(page, 'Undo', idle));
+    await page.waitForTimeout(1000);
+  }
+  return { add_state: typical(adds), undo: typical(undos) };
+}
+
 /**
  * One fresh page with the large program autosaved: load, playback, then adding a state and undoing
  * as the program opens (fitted: the whole canvas at 20 %, rows drawn as bars; the page's first add
- * and undo, then again) and at 100 % (zoomed in on the middle: text drawn, most states off screen).
+ * and undo, then `AGAIN` more: their medians, and the mean of their work) and at 100 % (zoomed in
+ * on the middle: text drawn, most states off screen).
  */
 export async function runProgramMode(page, url, program) {
   await page.addInitScript(
@@ -97,7 +123,7 @@ export async function runProgramMode(page, url, program) {
   const playing = await observe(page, 3);
   const idle = await idleSecond(page);
   const fitted = await addThenUndo(page);
-  const again = await addThenUndo(page); // the same edits with their code run once already (compiled, optimised)
+  const again = await addThenUndoRepeated(page, AGAIN); // the same edits, their code run before (compiled, optimised)
   for (let i = 0; i < 9; i++) await page.getByRole('button', { name: 'Zoom In' }).click(); // 0.2 · 1.2⁹ ≈ 1
   await page.waitForTimeout(1500);
   const zoomed = await addThenUndo(page);
