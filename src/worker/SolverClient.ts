@@ -127,6 +127,7 @@ export class SolverClient {
   }
 
   private async runLoad(p: { urdf: string; program: CompiledProgram }): Promise<ProgramLoaded> {
+    this.ensureWorker(); // a new worker (after a crash) comes with a writer holding no parts
     const program = this.parts.write(p.program);
     const msg = await this.expect({ type: 'loadProgram', urdf: p.urdf, program, proximity: this.proximity }, 'programLoaded').catch((e: unknown) => {
       this.parts = new ProgramPartsWriter(); // what the worker kept of a refused load is unknown: the next one sends every part
