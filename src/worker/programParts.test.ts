@@ -1,8 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import { compileProgram } from '../program/compile';
 import { twoStateProgram } from '../program/testPrograms';
-import type { Program } from '../program/types';
-import { compiledProgramJson, ProgramPartsReader, ProgramPartsWriter } from './programParts';
+import type { CompiledProgram, Program } from '../program/types';
+import { allParts, ProgramPartsReader, ProgramPartsWriter } from './programParts';
+
+/** `JSON.stringify(program)` (keys in another order), as a worker holding no parts rebuilds it. */
+const compiledProgramJson = (program: CompiledProgram): string => new ProgramPartsReader().read(allParts(program));
 
 const compile = (p: Program) => compileProgram(p, { robotHasCollision: true });
 const renamed = (program: Program, name: string): Program => {

@@ -75,6 +75,3 @@ export class ProgramPartsReader {
 
 /** Every part of `program`: a load for a worker holding none. */
 export const allParts = (program: CompiledProgram): ProgramParts => new ProgramPartsWriter().write(program);
-
-/** `JSON.stringify(program)` (keys in another order), as a worker holding no parts rebuilds it. */
-export const compiledProgramJson = (program: CompiledProgram): string => new ProgramPartsReader().read(allParts(program));
