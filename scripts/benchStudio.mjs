@@ -3,14 +3,15 @@
 // drives the preview build in Chromium (Playwright's library, the tests' browser and flags) and prints,
 // per preset and example, load to first robot drawn, preset switch time, long tasks (> 50 ms) on the
 // main thread, rendered fps and worker fps during playback. `--program` does the same for a generated
-// 200-state, 2 000-property program (plus compile time, adding a state and undoing, fitted and at 100 %). With `--base`,
-// the build of that commit is measured in the same run, alternating with this one; medians are printed.
+// 200-state, 2 000-property program (plus compile time, adding a state and undoing: the page's first,
+// AGAIN more, and at 100 %). With `--base`, the build of that commit is measured in the same run,
+// alternating with this one; medians are printed.
 import { chromium } from '@playwright/test';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from './lib/chromium.mjs';
 import { installProbe } from './bench/studio/probe.mjs';
-import { AGAIN, programFixture, compileMs, runProgramMode } from './bench/studio/programMode.mjs';
+import { AGAIN, median, programFixture, compileMs, runProgramMode } from './bench/studio/programMode.mjs';
 import { firstLoad, playExample, switchPreset } from './bench/studio/scenarios.mjs';
 import { baseBuild, currentBuild, preview } from './bench/studio/servers.mjs';
 
@@ -79,7 +80,6 @@ for (let run = 0; run < runs; run++) {
 await browser.close();
 servers.forEach((s) => s.stop());
 
-const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 function summarise(list) {
   const out = {};
   for (const key of Object.keys(list[0])) {

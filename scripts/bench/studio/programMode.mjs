@@ -6,6 +6,9 @@ import { bigProgram } from './bigProgram.mjs';
 import { tracedMainThread } from './mainThread.mjs';
 import { observe } from './scenarios.mjs';
 
+/** The middle value of `xs` (the upper one of an even count). */
+export const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
+
 /**
  * The app's own compile of `program`, timed in Node (medians of `runs`): of a program never compiled
  * before (fresh objects each run: what opening it costs), and again after an edit of one state
@@ -14,7 +17,6 @@ import { observe } from './scenarios.mjs';
 export async function compileMs(root, program, runs = 7) {
   const { runnerImport } = await import('vite');
   const { module } = await runnerImport(pathToFileURL(join(root, 'src', 'program', 'compile.ts')).href, { configFile: false, logLevel: 'error' });
-  const median = (xs) => xs.sort((a, b) => a - b)[xs.length >> 1];
   const time = (p) => {
     const t0 = performance.now();
     module.compileProgram(p, { robotHasCollision: true });
@@ -62,10 +64,10 @@ async function clickCost(page, label, idle) {
   return { ...inPage, work_ms: traced.busy_ms - idle.busy_ms, gpu_wait_ms: traced.gpu_wait_ms - idle.gpu_wait_ms, gc_ms: traced.gc_ms - idle.gc_ms };
 }
 
-/** The main thread's time over one second of the page left alone. */
 /** How many more times the fitted page adds a state and undoes, after its first add and undo. */
 export const AGAIN = 6;
 
+/** The main thread's time over one second of the page left alone. */
 const idleSecond = (page) => tracedMainThread(page, () => page.waitForTimeout(1000));
 
 export function programFixture(root) {
@@ -80,8 +82,6 @@ async function addThenUndo(page) {
   await page.waitForTimeout(1000);
   return { add_state: add, undo };
 }
-
-const median = (xs) => [...xs].sort((a, b) => a - b)[xs.length >> 1];
 
 /** Each figure's median over `samples`, and the work's mean (which carries the major GCs that the edits bring on now and then). */
 function typical(samples) {
