@@ -7,9 +7,9 @@ import { useSelectionStore } from '../store/selectionStore';
 import { dropTarget, writeItem } from './itemDrag';
 import { ItemRow } from './ItemRow';
 
-type Props = { group: GroupItem; stateId: string; index: number; weights: Record<string, number>; selectedItemId: string | null };
+type Props = { group: GroupItem; stateId: string; index: number; weights: Record<string, number>; selectedItemId: string | null; withText: boolean };
 
-export function GroupRow({ group, stateId, index, weights, selectedItemId }: Props) {
+export function GroupRow({ group, stateId, index, weights, selectedItemId, withText }: Props) {
   const selected = selectedItemId === group.id;
   const [overBefore, setOverBefore] = useState(false);
   const [overInto, setOverInto] = useState(false);
@@ -40,7 +40,16 @@ export function GroupRow({ group, stateId, index, weights, selectedItemId }: Pro
       <ul className="group-items">
         {group.items.length === 0 && <li className="hint drop-hint">Drop properties here</li>}
         {group.items.map((p, j) => (
-          <ItemRow key={p.id} property={p} stateId={stateId} groupId={group.id} index={j} weight={weights[p.id] ?? 0} selected={selectedItemId === p.id} />
+          <ItemRow
+            key={p.id}
+            property={p}
+            stateId={stateId}
+            groupId={group.id}
+            index={j}
+            weight={weights[p.id] ?? 0}
+            selected={selectedItemId === p.id}
+            withText={withText}
+          />
         ))}
       </ul>
     </li>

@@ -8,7 +8,8 @@ import { nudgeSelectedItem } from '../store/programActions';
 import { useSelectionStore } from '../store/selectionStore';
 import { dropTarget, writeItem } from './itemDrag';
 
-type Props = { property: PropertyItem; stateId: string; groupId: string | null; index: number; weight: number; selected: boolean };
+/** `withText` false (zoomed out, RowTextContext): the row is its colour bar alone, named as before. */
+type Props = { property: PropertyItem; stateId: string; groupId: string | null; index: number; weight: number; selected: boolean; withText: boolean };
 
 function target(p: PropertyItem): string {
   const b = p.behavior as unknown as Record<string, unknown>;
@@ -24,7 +25,7 @@ function weightText(p: { muted?: boolean; weightOverride?: number | null }, weig
  * A row re-renders when its own props change (not for every edit of its state). Whether it is
  * selected comes from its state node: one selection subscription per state, not per row.
  */
-export const ItemRow = memo(function ItemRow({ property, stateId, groupId, index, weight, selected }: Props) {
+export const ItemRow = memo(function ItemRow({ property, stateId, groupId, index, weight, selected, withText }: Props) {
   const [over, setOver] = useState(false);
   const style = CATEGORY_STYLE[BEHAVIORS[property.behavior.kind].category];
   const on = target(property);
@@ -48,16 +49,20 @@ export const ItemRow = memo(function ItemRow({ property, stateId, groupId, index
           }
         }}
       >
-        <span className="item-icon" aria-hidden="true">
-          {style.icon}
-        </span>
-        <span className="item-name">
-          {property.name}
-          {on && <span className="item-target"> · {on}</span>}
-        </span>
-        <span className="item-weight" aria-hidden="true">
-          {weightText(property, weight)}
-        </span>
+        {withText && (
+          <>
+            <span className="item-icon" aria-hidden="true">
+              {style.icon}
+            </span>
+            <span className="item-name">
+              {property.name}
+              {on && <span className="item-target"> · {on}</span>}
+            </span>
+            <span className="item-weight" aria-hidden="true">
+              {weightText(property, weight)}
+            </span>
+          </>
+        )}
       </button>
     </li>
   );

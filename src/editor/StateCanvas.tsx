@@ -2,7 +2,7 @@
 // as edges. Drag between handles to connect, drop blocks from the picker, move states.
 import { Background, Controls, MarkerType, ReactFlow, useReactFlow, useStore, type Connection, type FitViewOptions, type NodeChange } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
-import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { useCallback, useDeferredValue, useEffect, useMemo, useRef, useState } from 'react';
 import { transitionLabel } from '../program/layout';
 import { KIND_LABEL } from '../program/stateEdits';
 import type { ProgramState, Transition } from '../program/types';
@@ -16,6 +16,7 @@ import { addBehaviorStateInView, addStateInView, registerCanvasView } from './ca
 import { edgeLanes } from './edgeRoute';
 import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
+import { RowTextContext } from './rowText';
 import { stableArray, stableItem, type ItemMemo } from './stableItem';
 import { StateNode, type StateNodeType } from './StateNode';
 import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
@@ -48,14 +49,35 @@ const onConnect = (c: Connection) => void (c.source && c.target && connect(c.sou
  */
 export const LEGIBLE_ZOOM = 0.4;
 
+let lastEndpointNames: Record<string, string> = {};
+
+/**
+ * The names of the states the transitions join, by id: the object of the last call while those
+ * names are the same, so that an edit that renames none of them (adding a state, editing one's
+ * properties) leaves the 200 edges of a large program unvisited.
+ */
+function endpointNamesOf(transitions: Transition[], states: ProgramState[]): Record<string, string> {
+  const byId = new Map(states.map((s) => [s.id, s.name]));
+  const names: Record<string, string> = {};
+  for (const t of transitions) for (const id of [t.from, t.to]) names[id] = byId.get(id) ?? id;
+  const [keys, last] = [Object.keys(names), lastEndpointNames];
+  if (keys.length === Object.keys(last).length && keys.every((k) => last[k] === names[k])) return last;
+  return (lastEndpointNames = names);
+}
+
 export function StateCanvas() {
   const program = useProgramStore((s) => s.program);
-  const selection = useSelectionStore((s) => s.selection);
+  // what the nodes and edges show of the selection (selecting another state leaves the edges alone)
+  const selectedStateId = useSelectionStore((s) => (s.selection?.kind === 'transition' ? null : (s.selection?.stateId ?? null)));
+  const selectedTransitionId = useSelectionStore((s) => (s.selection?.kind === 'transition' ? s.selection.transitionId : null));
   const [dragging, setDragging] = useState<Record<string, { x: number; y: number }>>({});
   const flow = useReactFlow();
   const loads = useProgramStore((s) => s.loads);
   const [paneWidth, paneHeight] = [useStore((s) => s.width), useStore((s) => s.height)];
   const farOut = useStore((s) => s.transform[2] < LEGIBLE_ZOOM);
+  // the rows' text spans come and go in a background render (crossing the zoom re-renders every
+  // row); until then `.far-out` hides them, or they are missing for a few frames
+  const rowText = useDeferredValue(!farOut);
   useEffect(() => {
     // a newly opened program: fit it once React Flow has measured the new nodes
     const t = setTimeout(() => void flow.fitView(FIT), 60);
@@ -79,7 +101,7 @@ export function StateCanvas() {
   const nodes: StateNodeType[] = useMemo(
     () =>
       program.states.map((state) => {
-        const selected = selection?.kind !== 'transition' && selection?.stateId === state.id;
+        const selected = selectedStateId === state.id;
         const position = dragging[state.id] ?? state.position;
         return stableItem(nodeMemo, state, [position, selected], () => ({
           id: state.id,
@@ -92,17 +114,17 @@ export function StateCanvas() {
           selected,
         }));
       }),
-    [program.states, dragging, selection],
+    [program.states, dragging, selectedStateId],
   );
-  const names = useMemo(() => Object.fromEntries(program.states.map((s) => [s.id, s.name])), [program.states]);
+  const names = useMemo(() => endpointNamesOf(program.transitions, program.states), [program.transitions, program.states]);
+  const lanes = useMemo(() => edgeLanes(program.transitions, transitionLabel), [program.transitions]);
   const edges: TransitionEdgeType[] = useMemo(() => {
-    const lanes = edgeLanes(program.transitions, transitionLabel);
     return stableArray(
       edgeArrays,
       program.transitions,
       program.transitions.map((t) => {
-        const selected = selection?.kind === 'transition' && selection.transitionId === t.id;
-        const [fromName, toName, lane] = [names[t.from] ?? t.from, names[t.to] ?? t.to, lanes[t.id]];
+        const selected = selectedTransitionId === t.id;
+        const [fromName, toName, lane] = [names[t.from], names[t.to], lanes[t.id]];
         return stableItem(edgeMemo, t, [selected, fromName, toName, lane.index, lane.count, lane.forward, lane.widestLabel], () => ({
           id: t.id,
           source: t.from,
@@ -115,7 +137,7 @@ export function StateCanvas() {
         }));
       }),
     );
-  }, [program.transitions, selection, names]);
+  }, [program.transitions, selectedTransitionId, names, lanes]);
 
   // the drag positions as of the last render, for a drag's end (onNodesChange keeps one identity:
   // React Flow puts it in its store, and a new one each render notified every node and edge)
@@ -172,31 +194,33 @@ export function StateCanvas() {
       onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))}
       onDrop={onDrop}
     >
-      <ReactFlow<StateNodeType, TransitionEdgeType>
-        nodes={nodes}
-        edges={edges}
-        nodeTypes={nodeTypes}
-        edgeTypes={edgeTypes}
-        onNodesChange={onNodesChange}
-        onConnect={onConnect}
-        onNodeClick={onNodeClick}
-        onEdgeClick={onEdgeClick}
-        onPaneClick={onPaneClick}
-        deleteKeyCode={null}
-        zoomOnDoubleClick={false}
-        autoPanOnNodeFocus={false}
-        fitView
-        fitViewOptions={FIT}
-        minZoom={0.2}
-        proOptions={{ hideAttribution: true }}
-        colorMode="dark"
-      >
-        <Background gap={24} />
-        <OverviewMap />
-        <Controls aria-label="Zoom and fit controls" orientation="horizontal" fitViewOptions={FIT}>
-          <ArrangeButton />
-        </Controls>
-      </ReactFlow>
+      <RowTextContext.Provider value={rowText}>
+        <ReactFlow<StateNodeType, TransitionEdgeType>
+          nodes={nodes}
+          edges={edges}
+          nodeTypes={nodeTypes}
+          edgeTypes={edgeTypes}
+          onNodesChange={onNodesChange}
+          onConnect={onConnect}
+          onNodeClick={onNodeClick}
+          onEdgeClick={onEdgeClick}
+          onPaneClick={onPaneClick}
+          deleteKeyCode={null}
+          zoomOnDoubleClick={false}
+          autoPanOnNodeFocus={false}
+          fitView
+          fitViewOptions={FIT}
+          minZoom={0.2}
+          proOptions={{ hideAttribution: true }}
+          colorMode="dark"
+        >
+          <Background gap={24} />
+          <OverviewMap />
+          <Controls aria-label="Zoom and fit controls" orientation="horizontal" fitViewOptions={FIT}>
+            <ArrangeButton />
+          </Controls>
+        </ReactFlow>
+      </RowTextContext.Provider>
     </div>
   );
 }

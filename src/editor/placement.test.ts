@@ -18,6 +18,17 @@ describe('freeSpot', () => {
     expect(Math.hypot(at.x - 400, at.y - 260)).toBeLessThan(400);
   });
 
+  it('looks past a crowded neighbourhood when no spot is free near the wanted point', () => {
+    // one state 2 000 px across over the wanted point: the nearest free spot is 50+ grid steps out
+    const big = { x: -1000, y: -1000, width: 2000, height: 2000 };
+    const at = freeSpot([big], size, { x: 0, y: 0 }, 40);
+    expect(overlaps({ ...at, ...size }, big, 40)).toBe(false);
+    // right against one of its sides, the nearest the grid allows
+    const clearance = Math.max(-1040 - (at.x + 200), at.x - 1040, -1040 - (at.y + 80), at.y - 1040);
+    expect(clearance).toBeGreaterThanOrEqual(0);
+    expect(clearance).toBeLessThan(20);
+  });
+
   it('finds room among many states, never on one of them', () => {
     const row = Array.from({ length: 12 }, (_, i) => ({ x: i * 260, y: 0, width: 240, height: 200 }));
     for (let i = 0; i < 10; i++) {

@@ -29,15 +29,31 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
     blocks.push([i0, i1, j0, j1]);
     extent = Math.max(extent, -i0, i1, -j0, j1);
   }
-  const radius = Math.min(MAX_RING, extent + 1);
+  // most spots are a few rings out: search a small window of the grid first, all of it only when
+  // that is full (the same answer: a ring's points are marked alike in both)
+  const reach = Math.min(MAX_RING, extent + 1);
+  for (const radius of new Set([Math.min(FIRST_WINDOW, reach), reach])) {
+    const found = nearestFreePoint(blocks, radius);
+    if (found) return { x: origin.x + found[0] * step, y: origin.y + found[1] * step };
+  }
+  return origin;
+}
+
+/** The rings searched before the whole reach of the occupied rectangles. */
+const FIRST_WINDOW = 24;
+
+/** The grid point (i, j) nearest (0, 0) within `radius` rings that no block covers, or null. */
+function nearestFreePoint(blocks: [number, number, number, number][], radius: number): [number, number] | null {
   const span = 2 * radius + 1;
   const [rows, columns] = [new Uint8Array(span * span), new Uint8Array(span * span)];
   const at = (line: number, k: number) => (line + radius) * span + k + radius;
   for (const [i0, i1, j0, j1] of blocks) {
-    for (let j = j0; j <= j1; j++) rows.fill(1, at(j, i0), at(j, i1) + 1);
-    for (let i = i0; i <= i1; i++) columns.fill(1, at(i, j0), at(i, j1) + 1);
+    const [ia, ib, ja, jb] = [Math.max(i0, -radius), Math.min(i1, radius), Math.max(j0, -radius), Math.min(j1, radius)];
+    if (ia > ib || ja > jb) continue;
+    for (let j = ja; j <= jb; j++) rows.fill(1, at(j, ia), at(j, ib) + 1);
+    for (let i = ia; i <= ib; i++) columns.fill(1, at(i, ja), at(i, jb) + 1);
   }
-  if (rows[at(0, 0)] === 0) return origin;
+  if (rows[at(0, 0)] === 0) return [0, 0];
   // The nearest free point of the first ring that has one; of equally near ones the first in the
   // order (k, -ring), (k, ring), (-ring, k), (ring, k) for k rising.
   for (let ring = 1; ring <= radius; ring++) {
@@ -56,15 +72,15 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
     }
     if (best < 0) continue;
     const k = sides[best]!;
-    const [i, j] = [
+    const points: [number, number][] = [
       [k, -ring],
       [k, ring],
       [-ring, k],
       [ring, k],
-    ][best];
-    return { x: origin.x + i * step, y: origin.y + j * step };
+    ];
+    return points[best];
   }
-  return origin;
+  return null;
 }
 
 /**
