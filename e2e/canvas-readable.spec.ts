@@ -120,7 +120,7 @@ test('the studio with the Cobot example (the README screenshot)', async ({ page 
   await page.screenshot({ path: shotPath('screenshot') });
 });
 
-test('zoomed out past legible text, rows and transition labels keep their names and tooltips but draw no text', async ({ page }) => {
+test('zoomed out past legible text, rows and transition labels keep their names and tooltips but draw no text, states keep their size', async ({ page }) => {
   const editor = new EditorPage(page);
   await editor.openExample('Cobot keyframes (Panda)', 'Above pick');
   const canvas = editor.canvas();
@@ -129,11 +129,20 @@ test('zoomed out past legible text, rows and transition labels keep their names 
   const label = canvas.locator('.edge-label').first();
   await expect(canvas).not.toHaveClass(/far-out/);
   await expect(rowName).toBeVisible();
+  // a state's size in canvas units (its rows' text decides its width)
+  const stateSize = async () => {
+    const [box, zoom] = [await editor.state('Above pick').boundingBox(), await editor.zoom()];
+    return { width: Math.round(box!.width / zoom), height: Math.round(box!.height / zoom) };
+  };
+  const size = await stateSize();
   for (let i = 0; i < 8 && !(await canvas.getAttribute('class'))?.includes('far-out'); i++) await page.getByRole('button', { name: 'Zoom Out' }).click();
   await expect(canvas).toHaveClass(/far-out/);
   expect(await editor.zoom()).toBeLessThan(0.4);
-  // the text is not drawn, the row and the label still are, named and titled as before
-  await expect(rowName).toBeHidden();
+  // the text is not drawn (its spans are not even made), the row and the label still are, named and
+  // titled as before, and the state keeps its size
+  await expect(rowName).toHaveCount(0);
+  await expect(canvas.locator('.item-name')).toHaveCount(0);
+  expect(await stateSize()).toEqual(size);
   await expect(label.locator('span').first()).toBeHidden();
   await expect(row).toBeVisible();
   await expect(row).toHaveAttribute('title', /Gripper position/);
