@@ -8,7 +8,7 @@ import { nudgeSelectedItem } from '../store/programActions';
 import { useSelectionStore } from '../store/selectionStore';
 import { dropTarget, writeItem } from './itemDrag';
 
-/** `withText` false (zoomed out, RowTextContext): the row is its colour bar alone, named as before. */
+/** `withText` false (zoomed out, or its state far from the view: rowText.ts): the row is its colour bar alone, named as before. */
 type Props = { property: PropertyItem; stateId: string; groupId: string | null; index: number; weight: number; selected: boolean; withText: boolean };
 
 function target(p: PropertyItem): string {

@@ -1,8 +1,20 @@
 // The state-machine canvas (React Flow), driven by the program store: states as nodes, transitions
 // as edges. Drag between handles to connect, drop blocks from the picker, move states.
-import { Background, Controls, MarkerType, ReactFlow, useReactFlow, useStore, type Connection, type FitViewOptions, type NodeChange } from '@xyflow/react';
+import {
+  Background,
+  Controls,
+  MarkerType,
+  ReactFlow,
+  useReactFlow,
+  useStore,
+  useStoreApi,
+  type Connection,
+  type FitViewOptions,
+  type NodeChange,
+  type ReactFlowState,
+} from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
-import { useCallback, useDeferredValue, useEffect, useMemo, useRef, useState } from 'react';
+import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { transitionLabel } from '../program/layout';
 import { KIND_LABEL } from '../program/stateEdits';
 import type { ProgramState, Transition } from '../program/types';
@@ -16,7 +28,7 @@ import { addBehaviorStateInView, addStateInView, registerCanvasView } from './ca
 import { edgeLanes } from './edgeRoute';
 import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
-import { RowTextContext } from './rowText';
+import { showTextFor, statesInReach } from './rowText';
 import { stableArray, stableItem, type ItemMemo } from './stableItem';
 import { StateNode, type StateNodeType } from './StateNode';
 import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
@@ -45,7 +57,8 @@ const onPaneClick = () => select(null);
 const onConnect = (c: Connection) => void (c.source && c.target && connect(c.source, c.target));
 /**
  * Below this zoom a row's 12 px text is under 5 px, not legible: the rows show as their colour bars
- * (`.far-out` in editor.css), which spares the browser thousands of text runs on every repaint.
+ * (rowText.ts; `.far-out` in editor.css for the groups' and transitions' labels), which spares the
+ * browser thousands of text runs on every repaint.
  */
 export const LEGIBLE_ZOOM = 0.4;
 
@@ -75,9 +88,13 @@ export function StateCanvas() {
   const loads = useProgramStore((s) => s.loads);
   const [paneWidth, paneHeight] = [useStore((s) => s.width), useStore((s) => s.height)];
   const farOut = useStore((s) => s.transform[2] < LEGIBLE_ZOOM);
-  // the rows' text spans come and go in a background render (crossing the zoom re-renders every
-  // row); until then `.far-out` hides them, or they are missing for a few frames
-  const rowText = useDeferredValue(!farOut);
+  const store = useStoreApi();
+  useEffect(() => {
+    // the states whose rows carry their text follow the view (rowText.ts)
+    const follow = (s: ReactFlowState) => showTextFor(statesInReach(s, LEGIBLE_ZOOM));
+    follow(store.getState());
+    return store.subscribe(follow);
+  }, [store]);
   useEffect(() => {
     // a newly opened program: fit it once React Flow has measured the new nodes
     const t = setTimeout(() => void flow.fitView(FIT), 60);
@@ -194,33 +211,31 @@ export function StateCanvas() {
       onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))}
       onDrop={onDrop}
     >
-      <RowTextContext.Provider value={rowText}>
-        <ReactFlow<StateNodeType, TransitionEdgeType>
-          nodes={nodes}
-          edges={edges}
-          nodeTypes={nodeTypes}
-          edgeTypes={edgeTypes}
-          onNodesChange={onNodesChange}
-          onConnect={onConnect}
-          onNodeClick={onNodeClick}
-          onEdgeClick={onEdgeClick}
-          onPaneClick={onPaneClick}
-          deleteKeyCode={null}
-          zoomOnDoubleClick={false}
-          autoPanOnNodeFocus={false}
-          fitView
-          fitViewOptions={FIT}
-          minZoom={0.2}
-          proOptions={{ hideAttribution: true }}
-          colorMode="dark"
-        >
-          <Background gap={24} />
-          <OverviewMap />
-          <Controls aria-label="Zoom and fit controls" orientation="horizontal" fitViewOptions={FIT}>
-            <ArrangeButton />
-          </Controls>
-        </ReactFlow>
-      </RowTextContext.Provider>
+      <ReactFlow<StateNodeType, TransitionEdgeType>
+        nodes={nodes}
+        edges={edges}
+        nodeTypes={nodeTypes}
+        edgeTypes={edgeTypes}
+        onNodesChange={onNodesChange}
+        onConnect={onConnect}
+        onNodeClick={onNodeClick}
+        onEdgeClick={onEdgeClick}
+        onPaneClick={onPaneClick}
+        deleteKeyCode={null}
+        zoomOnDoubleClick={false}
+        autoPanOnNodeFocus={false}
+        fitView
+        fitViewOptions={FIT}
+        minZoom={0.2}
+        proOptions={{ hideAttribution: true }}
+        colorMode="dark"
+      >
+        <Background gap={24} />
+        <OverviewMap />
+        <Controls aria-label="Zoom and fit controls" orientation="horizontal" fitViewOptions={FIT}>
+          <ArrangeButton />
+        </Controls>
+      </ReactFlow>
     </div>
   );
 }

@@ -1,7 +1,7 @@
 // A state on the canvas: header with inline rename and collapse, then its ordered items with their
 // weights. Power On has only an outgoing handle, Power Off only an incoming one.
-import { Handle, Position, useStoreApi, type NodeProps, type Node } from '@xyflow/react';
-import { memo, useContext, useMemo, useState } from 'react';
+import { Handle, Position, type NodeProps, type Node } from '@xyflow/react';
+import { memo, useMemo, useState } from 'react';
 import { KIND_LABEL } from '../program/stateEdits';
 import type { ProgramState } from '../program/types';
 import { inferWeights } from '../program/weights';
@@ -11,7 +11,7 @@ import { useSelectionStore } from '../store/selectionStore';
 import { GroupRow } from './GroupRow';
 import { dropTarget } from './itemDrag';
 import { ItemRow } from './ItemRow';
-import { RowTextContext } from './rowText';
+import { useRowText } from './rowText';
 
 export type StateNodeType = Node<{ state: ProgramState }, 'brioState'>;
 
@@ -61,24 +61,12 @@ function InlineName({ state }: { state: ProgramState }) {
  */
 export const StateNode = memo(StateNodeView, (a, b) => a.data.state === b.data.state && a.selected === b.selected);
 
-/**
- * The width the state had with its rows' text, kept while they have none (zoomed out): its rows'
- * names decide it, and a state that narrowed as the canvas zoomed out would re-route its transitions.
- * Read as the text goes (React Flow measured the state with it), not subscribed: a store
- * subscription per state would run on each of React Flow's store updates.
- */
-function useWidthWithText(id: string, withText: boolean): number | undefined {
-  const store = useStoreApi();
-  return useMemo(() => (withText ? undefined : store.getState().nodeLookup.get(id)?.measured.width), [withText, id, store]);
-}
-
 function StateNodeView({ id, data, selected }: NodeProps<StateNodeType>) {
   const { state } = data;
   const weights = useMemo(() => inferWeights(state.items), [state.items]);
   const [overEnd, setOverEnd] = useState(false);
   const count = state.items.length;
-  const withText = useContext(RowTextContext);
-  const width = useWidthWithText(id, withText);
+  const withText = useRowText(id);
   const active = usePlaybackStore((s) => s.activeStateId === state.id);
   const selectedItemId = useSelectionStore((s) => (s.selection?.kind === 'item' && s.selection.stateId === state.id ? s.selection.itemId : null));
   return (
@@ -87,7 +75,6 @@ function StateNodeView({ id, data, selected }: NodeProps<StateNodeType>) {
       role="group"
       aria-label={`${KIND_LABEL[state.kind]} ${state.name}`}
       aria-current={active ? 'step' : undefined}
-      style={width ? { width } : undefined}
     >
       {state.kind !== 'powerOn' && <Handle type="target" position={Position.Left} aria-label={`Into ${state.name}`} />}
       <header className="state-header">
@@ -113,9 +100,7 @@ function StateNodeView({ id, data, selected }: NodeProps<StateNodeType>) {
             {count} item{count === 1 ? '' : 's'}
           </p>
         ) : (
-          // made anew when the rows gain or lose their text: re-rendering them would keep both versions
-          // of every row (React's fibre pairs), megabytes in a large program
-          <ul key={withText ? 'rows' : 'bars'} className="state-items" aria-label={`Properties of ${state.name}`}>
+          <ul className="state-items" aria-label={`Properties of ${state.name}`}>
             {state.items.map((item, i) =>
               item.type === 'property' ? (
                 <ItemRow
