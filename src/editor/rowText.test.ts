@@ -1,6 +1,6 @@
 import type { ReactFlowState } from '@xyflow/react';
-import { describe, expect, it } from 'vitest';
-import { statesInReach } from './rowText';
+import { describe, expect, it, vi } from 'vitest';
+import { hasRowText, showTextFor, statesInReach, subscribeRowText } from './rowText';
 
 /** Just what statesInReach reads of React Flow's store: the view and each state's place and size. */
 function flowState(transform: [number, number, number], nodes: { id: string; x: number; y: number; width?: number; height?: number }[]): ReactFlowState {
@@ -30,5 +30,41 @@ describe('statesInReach', () => {
     expect(panned.has('s0')).toBe(false);
     expect(panned.has('s26')).toBe(true); // x 2400, y 600: the view's top-left corner
     expect(panned.has('new')).toBe(true);
+  });
+});
+
+describe('showTextFor', () => {
+  it('takes text away at once, gives it 16 states a frame, and tells only the states that change', () => {
+    const frames: (() => void)[] = [];
+    vi.stubGlobal('requestAnimationFrame', (f: () => void) => frames.push(f));
+    const told = new Map<string, number>();
+    const ids = Array.from({ length: 40 }, (_, i) => `t${i}`);
+    const unsubscribe = ids.map((id) => subscribeRowText(id, () => told.set(id, (told.get(id) ?? 0) + 1)));
+
+    showTextFor(new Set(ids.slice(0, 3)));
+    expect(ids.filter(hasRowText)).toEqual(['t0', 't1', 't2']);
+    expect([...told.keys()]).toEqual(['t0', 't1', 't2']);
+
+    // 37 more wanted, t0 no longer: t0 goes now, the rest come 16 a frame
+    told.clear();
+    showTextFor(new Set(ids.slice(1)));
+    expect(hasRowText('t0')).toBe(false);
+    expect(ids.filter(hasRowText)).toHaveLength(2 + 16);
+    expect(told.size).toBe(1 + 16);
+    expect(frames).toHaveLength(1);
+    frames.shift()!();
+    expect(ids.filter(hasRowText)).toHaveLength(2 + 32);
+    frames.shift()!();
+    expect(ids.filter(hasRowText)).toEqual(ids.slice(1));
+    expect(frames).toHaveLength(0);
+    expect(told.get('t5')).toBe(1);
+
+    // the same set again changes nothing
+    told.clear();
+    showTextFor(new Set(ids.slice(1)));
+    expect(told.size).toBe(0);
+    showTextFor(new Set());
+    unsubscribe.forEach((u) => u());
+    vi.unstubAllGlobals();
   });
 });

@@ -2,8 +2,8 @@
 // legible (StateCanvas's LEGIBLE_ZOOM). Elsewhere a property row is only its colour bar, with its
 // name, target and weight in its accessible name and tooltip: in a 200-state program that spares
 // the page some 14 000 DOM nodes to lay out, style and collect on every edit, and zooming in makes
-// text for the states in view, not for all. A state's size does not depend on it (a fixed width,
-// rows of one height), so nothing moves when its text comes or goes.
+// text for the states in view, not for all, a few states a frame. A state's size does not depend
+// on it (a fixed width, rows of one height), so nothing moves when its text comes or goes.
 import { useCallback, useSyncExternalStore } from 'react';
 import type { ReactFlowState } from '@xyflow/react';
 
@@ -29,23 +29,46 @@ export function statesInReach(s: ReactFlowState, legible: number): Set<string> {
   return next;
 }
 
-/** Gives text to the states of `ids` and takes it from the others; re-renders only the states that change. */
+/** The most states given their text in one frame: zooming in on a large program spreads it over a few. */
+const ADDED_PER_FRAME = 16;
+
+let wanted = withText;
+let stepping = false;
+
+/**
+ * Gives text to the states of `ids` and takes it from the others, re-rendering only the states that
+ * change: those leaving at once, those coming ADDED_PER_FRAME a frame.
+ */
 export function showTextFor(ids: Set<string>): void {
-  const was = withText;
-  if (ids.size === was.size && [...ids].every((id) => was.has(id))) return;
-  withText = ids;
-  for (const id of new Set([...ids, ...was])) if (ids.has(id) !== was.has(id)) listeners.get(id)?.forEach((l) => l());
+  wanted = ids;
+  step();
 }
+
+function step() {
+  const changed: string[] = [];
+  for (const id of withText) if (!wanted.has(id)) changed.push(id);
+  let added = 0;
+  for (const id of wanted) if (!withText.has(id) && added++ < ADDED_PER_FRAME) changed.push(id);
+  if (changed.length === 0) return;
+  withText = new Set([...withText].filter((id) => wanted.has(id)).concat(changed.filter((id) => wanted.has(id))));
+  for (const id of changed) listeners.get(id)?.forEach((l) => l());
+  if (added > ADDED_PER_FRAME && !stepping) {
+    stepping = true;
+    requestAnimationFrame(() => ((stepping = false), step()));
+  }
+}
+
+/** Calls `listener` when the state's rows gain or lose their text; returns the unsubscribe. */
+export function subscribeRowText(stateId: string, listener: () => void): () => void {
+  const set = listeners.get(stateId) ?? new Set();
+  listeners.set(stateId, set.add(listener));
+  return () => void (set.delete(listener), set.size === 0 && listeners.delete(stateId));
+}
+
+export const hasRowText = (stateId: string): boolean => withText.has(stateId);
 
 /** Whether the state's rows carry their text. */
 export function useRowText(stateId: string): boolean {
-  const subscribe = useCallback(
-    (listener: () => void) => {
-      const set = listeners.get(stateId) ?? new Set();
-      listeners.set(stateId, set.add(listener));
-      return () => void (set.delete(listener), set.size === 0 && listeners.delete(stateId));
-    },
-    [stateId],
-  );
-  return useSyncExternalStore(subscribe, () => withText.has(stateId));
+  const subscribe = useCallback((listener: () => void) => subscribeRowText(stateId, listener), [stateId]);
+  return useSyncExternalStore(subscribe, () => hasRowText(stateId));
 }

@@ -22,11 +22,11 @@ export function triggerLabel(t: Transition): string {
 /** The whole text of a transition's label on the canvas: its trigger and blend. */
 export const transitionLabel = (t: Transition): string => `${triggerLabel(t)} · ${t.blend} s`;
 
-/** A state's size before the canvas has measured it: header plus one row per item. */
+/** A state's size before the canvas has measured it: its width (editor.css), header plus one row per item. */
 export function estimateStateSize(state: ProgramState): Size {
   if (state.kind !== 'state') return { width: 130, height: 40 };
   const rows = state.collapsed ? 1 : state.items.length + 1;
-  return { width: 230, height: 42 + rows * 26 };
+  return { width: 250, height: 42 + rows * 26 };
 }
 
 const sizeOf = (state: ProgramState, sizes: Record<string, Size>): Size => sizes[state.id] ?? estimateStateSize(state);
