@@ -61,12 +61,12 @@ function InlineName({ state }: { state: ProgramState }) {
  */
 export const StateNode = memo(StateNodeView, (a, b) => a.data.state === b.data.state && a.selected === b.selected);
 
-function StateNodeView({ id, data, selected }: NodeProps<StateNodeType>) {
+function StateNodeView({ data, selected }: NodeProps<StateNodeType>) {
   const { state } = data;
   const weights = useMemo(() => inferWeights(state.items), [state.items]);
   const [overEnd, setOverEnd] = useState(false);
   const count = state.items.length;
-  const withText = useRowText(id);
+  const withText = useRowText(state.id);
   const active = usePlaybackStore((s) => s.activeStateId === state.id);
   const selectedItemId = useSelectionStore((s) => (s.selection?.kind === 'item' && s.selection.stateId === state.id ? s.selection.itemId : null));
   return (

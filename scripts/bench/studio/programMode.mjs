@@ -36,12 +36,11 @@ export async function compileMs(root, program, runs = 7) {
 
 /**
  * Clicks the button labelled `label` inside the page: ms of the click itself (React renders after it,
- * in a microtask), until the next frame is painted, and of main-thread work in the second after it:
- * long tasks, and every task (from a trace) less the same second measured idle just before
- * (`work_ms`; `gpu_wait_ms` of it the commit waiting for software WebGL's draw of the robot view,
- * `gc_ms` of it collecting garbage).
+ * in a microtask), until the next frame is painted, long tasks, and the main thread's time over the
+ * second after it (`traced`, from a trace: every task, of it the commit waiting for software WebGL's
+ * draw of the robot view and garbage collection), which `lessIdle` turns into the click's work.
  */
-async function clickCost(page, label, idle) {
+async function clickCost(page, label) {
   let inPage;
   const traced = await tracedMainThread(page, async () => {
     inPage = await page.evaluate(async (name) => {
@@ -61,7 +60,7 @@ async function clickCost(page, label, idle) {
       };
     }, label);
   });
-  return { ...inPage, work_ms: traced.busy_ms - idle.busy_ms, gpu_wait_ms: traced.gpu_wait_ms - idle.gpu_wait_ms, gc_ms: traced.gc_ms - idle.gc_ms };
+  return { ...inPage, traced };
 }
 
 /** How many more times the fitted page adds a state and undoes, after its first add and undo. */
@@ -70,15 +69,33 @@ export const AGAIN = 6;
 /** The main thread's time over one second of the page left alone. */
 const idleSecond = (page) => tracedMainThread(page, () => page.waitForTimeout(1000));
 
+/**
+ * Each click's work: its second's main-thread time less the median of the page's idle seconds taken
+ * between the clicks (`work_ms`, `gpu_wait_ms`, `gc_ms`). One idle second varies by ±20 ms (the
+ * status bar, the worker's frames, the plots, a collection now and then); the median of many does not.
+ */
+function lessIdle(idles) {
+  const base = Object.fromEntries(['busy_ms', 'gpu_wait_ms', 'gc_ms'].map((k) => [k, median(idles.map((i) => i[k]))]));
+  const work = ({ traced, ...click }) => ({
+    ...click,
+    work_ms: traced.busy_ms - base.busy_ms,
+    gpu_wait_ms: traced.gpu_wait_ms - base.gpu_wait_ms,
+    gc_ms: traced.gc_ms - base.gc_ms,
+  });
+  return { base, pair: ({ add_state, undo }) => ({ add_state: work(add_state), undo: work(undo) }) };
+}
+
 export function programFixture(root) {
   return bigProgram(root);
 }
 
-/** Adding a state, then undoing it: the main-thread cost of each (after a second left alone). */
-async function addThenUndo(page) {
-  const add = await clickCost(page, 'State block', await idleSecond(page));
+/** Adding a state, then undoing it, each after a second left alone (pushed to `idles`). */
+async function addThenUndo(page, idles) {
+  idles.push(await idleSecond(page));
+  const add = await clickCost(page, 'State block');
   await page.waitForTimeout(1000); // the autosave of the edit, and a frame or two
-  const undo = await clickCost(page, 'Undo', await idleSecond(page));
+  idles.push(await idleSecond(page));
+  const undo = await clickCost(page, 'Undo');
   await page.waitForTimeout(1000);
   return { add_state: add, undo };
 }
@@ -87,19 +104,6 @@ async function addThenUndo(page) {
 function typical(samples) {
   const out = Object.fromEntries(Object.keys(samples[0]).map((k) => [k, median(samples.map((x) => x[k]))]));
   return { ...out, work_mean_ms: Math.round(samples.reduce((sum, x) => sum + x.work_ms, 0) / samples.length) };
-}
-
-/** Adding a state and undoing, `times` over (each against one idle second): typical figures of an add and an undo whose code has run before. */
-async function addThenUndoRepeated(page, times) {
-  const idle = await idleSecond(page);
-  const [adds, undos] = [[], []];
-  for (let i = 0; i < times; i++) {
-    adds.push(await clickCost(page, 'State block', idle));
-    await page.waitForTimeout(1000);
-    undos.push(await clickCost(page, 'Undo', idle));
-    await page.waitForTimeout(1000);
-  }
-  return { add_state: typical(adds), undo: typical(undos) };
 }
 
 /**
@@ -121,11 +125,20 @@ export async function runProgramMode(page, url, program) {
   const drawn = await page.evaluate(() => window.__benchFirstDrawn);
   const load_ms = drawn === null ? 'not drawn in 60 s' : Math.round(drawn);
   const playing = await observe(page, 3);
-  const idle = await idleSecond(page);
-  const fitted = await addThenUndo(page);
-  const again = await addThenUndoRepeated(page, AGAIN); // the same edits, their code run before (compiled, optimised)
+  const idles = [];
+  const first = await addThenUndo(page, idles);
+  const more = [];
+  for (let i = 0; i < AGAIN; i++) more.push(await addThenUndo(page, idles)); // the same edits, their code run before (compiled, optimised)
+  const fitted = lessIdle(idles);
+  const again = more.map(fitted.pair);
   for (let i = 0; i < 9; i++) await page.getByRole('button', { name: 'Zoom In' }).click(); // 0.2 · 1.2⁹ ≈ 1
   await page.waitForTimeout(1500);
-  const zoomed = await addThenUndo(page);
-  return { fitted: { load_ms, ...playing, idle_busy_ms: idle.busy_ms, ...fitted }, again, zoomed };
+  const zoomIdles = [];
+  const zoomedClicks = await addThenUndo(page, zoomIdles);
+  const zoomed = lessIdle(zoomIdles).pair(zoomedClicks);
+  return {
+    fitted: { load_ms, ...playing, idle_busy_ms: fitted.base.busy_ms, ...fitted.pair(first) },
+    again: { add_state: typical(again.map((a) => a.add_state)), undo: typical(again.map((a) => a.undo)) },
+    zoomed,
+  };
 }
