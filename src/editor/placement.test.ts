@@ -18,13 +18,14 @@ describe('freeSpot', () => {
     expect(Math.hypot(at.x - 400, at.y - 260)).toBeLessThan(400);
   });
 
-  it('looks past a crowded neighbourhood when no spot is free near the wanted point', () => {
-    // one state 2 000 px across over the wanted point: the nearest free spot is 50+ grid steps out
-    const big = { x: -1000, y: -1000, width: 2000, height: 2000 };
+  it.each([2000, 5000])('looks past a crowded neighbourhood: a state %i px across over the wanted point', (across) => {
+    // the nearest free spot is 50+ (or 125+) grid steps out: past the first window (or all of them)
+    const big = { x: -across / 2, y: -across / 2, width: across, height: across };
     const at = freeSpot([big], size, { x: 0, y: 0 }, 40);
     expect(overlaps({ ...at, ...size }, big, 40)).toBe(false);
     // right against one of its sides, the nearest the grid allows
-    const clearance = Math.max(-1040 - (at.x + 200), at.x - 1040, -1040 - (at.y + 80), at.y - 1040);
+    const edge = across / 2 + 40;
+    const clearance = Math.max(-edge - (at.x + 200), at.x - edge, -edge - (at.y + 80), at.y - edge);
     expect(clearance).toBeGreaterThanOrEqual(0);
     expect(clearance).toBeLessThan(20);
   });

@@ -29,18 +29,18 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
     blocks.push([i0, i1, j0, j1]);
     extent = Math.max(extent, -i0, i1, -j0, j1);
   }
-  // most spots are a few rings out: search a small window of the grid first, all of it only when
-  // that is full (the same answer: a ring's points are marked alike in both)
+  // most spots are a few rings out: search small windows of the grid first, all of it only when
+  // they are full (the same answer: a ring's points are marked alike in each)
   const reach = Math.min(MAX_RING, extent + 1);
-  for (const radius of new Set([Math.min(FIRST_WINDOW, reach), reach])) {
+  for (const radius of new Set([...WINDOWS.map((r) => Math.min(r, reach)), reach])) {
     const found = nearestFreePoint(blocks, radius);
     if (found) return { x: origin.x + found[0] * step, y: origin.y + found[1] * step };
   }
   return origin;
 }
 
-/** The rings searched before the whole reach of the occupied rectangles. */
-const FIRST_WINDOW = 24;
+/** The rings searched, window after window, before the whole reach of the occupied rectangles. */
+const WINDOWS = [24, 96];
 
 /** The grid point (i, j) nearest (0, 0) within `radius` rings that no block covers, or null. */
 function nearestFreePoint(blocks: [number, number, number, number][], radius: number): [number, number] | null {
