@@ -1,7 +1,8 @@
 // Issue 9, point 3: a canvas a designer can read. The examples open fitted with node text at least
 // 11 px on screen at 1440×860, no two transition labels overlap (Idle ⇄ Greeting are bent apart) nor
 // sit on a state, "Arrange" lays a program out automatically as one undoable edit, and zoomed out
-// below 40 % rows and transition labels draw without their text (names kept). Saves the
+// below 40 % rows and transition labels draw without their text (names kept), the minimap moves the
+// view. Saves the
 // canvases and the studio (the README's) as screenshots: into docs/ with BRIO_DOCS_SCREENSHOTS=1,
 // else test-results/screenshots/.
 import { readFileSync } from 'node:fs';
@@ -152,4 +153,29 @@ test('zoomed out past legible text, rows and transition labels keep their names 
   // back in, the text returns
   for (let i = 0; i < 8 && (await canvas.getAttribute('class'))?.includes('far-out'); i++) await page.getByRole('button', { name: 'Zoom In' }).click();
   await expect(rowName).toBeVisible();
+});
+
+test('the minimap shows while a state is off screen, and a click on it moves the view there', async ({ page }) => {
+  const editor = new EditorPage(page);
+  await editor.openExample('Cobot keyframes (Panda)', 'Above pick');
+  const map = page.getByRole('img', { name: 'State machine minimap' });
+  await expect(map).toBeHidden(); // fitted: every state in view
+  for (let i = 0; i < 4; i++) await page.getByRole('button', { name: 'Zoom In' }).click();
+  await editor.settle();
+  await expect(map).toBeVisible();
+  // one path per kind of state drawn, and the view's mask
+  expect(await map.locator('path').count()).toBeGreaterThanOrEqual(3);
+  // the view's left edge in canvas units: a click on the map's left side moves the view left
+  const viewLeft = () =>
+    editor
+      .canvas()
+      .locator('.react-flow__viewport')
+      .evaluate((el) => {
+        const m = new DOMMatrixReadOnly(getComputedStyle(el).transform);
+        return -m.e / m.a;
+      });
+  const before = await viewLeft();
+  const box = (await map.boundingBox())!;
+  await page.mouse.click(box.x + box.width * 0.1, box.y + box.height * 0.5);
+  await expect.poll(viewLeft).toBeLessThan(before - 50);
 });
