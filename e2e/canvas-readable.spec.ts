@@ -1,10 +1,9 @@
 // Issue 9, point 3: a canvas a designer can read. The examples open fitted with node text at least
 // 11 px on screen at 1440×860, no two transition labels overlap (Idle ⇄ Greeting are bent apart) nor
-// sit on a state, "Arrange" lays a program out automatically as one undoable edit, and zoomed out
-// below 40 % rows and transition labels draw without their text (names kept), the minimap moves the
-// view. Saves the
-// canvases and the studio (the README's) as screenshots: into docs/ with BRIO_DOCS_SCREENSHOTS=1,
-// else test-results/screenshots/.
+// sit on a state, "Arrange" lays a program out automatically as one undoable edit, zoomed out below
+// 40 % rows and transition labels draw without their text (names kept), and the minimap moves the
+// view. Saves the canvases and the studio (the README's) as screenshots: into docs/ with
+// BRIO_DOCS_SCREENSHOTS=1, else test-results/screenshots/.
 import { readFileSync } from 'node:fs';
 import type { Page } from '@playwright/test';
 import { expect, test } from './test';
