@@ -154,7 +154,7 @@ test('zoomed out past legible text, rows and transition labels keep their names 
   await expect(rowName).toBeVisible();
 });
 
-test('the minimap shows while a state is off screen, and a click on it moves the view there', async ({ page }) => {
+test('the minimap shows while a state is off screen, a click on it moves the view there and the wheel zooms', async ({ page }) => {
   const editor = new EditorPage(page);
   await editor.openExample('Cobot keyframes (Panda)', 'Above pick');
   const map = page.getByRole('img', { name: 'State machine minimap' });
@@ -177,4 +177,8 @@ test('the minimap shows while a state is off screen, and a click on it moves the
   const box = (await map.boundingBox())!;
   await page.mouse.click(box.x + box.width * 0.1, box.y + box.height * 0.5);
   await expect.poll(viewLeft).toBeLessThan(before - 50);
+  // the wheel over it zooms, as over the canvas (out here: four Zoom Ins reached the most)
+  const zoom = await editor.zoom();
+  await page.mouse.wheel(0, 250);
+  await expect.poll(() => editor.zoom()).toBeLessThan(zoom / 1.2);
 });

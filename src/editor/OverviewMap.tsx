@@ -3,7 +3,7 @@
 // once per state and re-renders its whole map when the program's bounds change, several ms per edit
 // of a 200-state program. Here one subscription reads every state's rectangle as numbers, and the
 // map is three paths (one per kind of state) and the view's mask. Click or drag on it to move the
-// view there; the wheel zooms.
+// view there; the wheel zooms (as much as it does over the canvas).
 import { Panel, useReactFlow, useStore, type ReactFlowState } from '@xyflow/react';
 import { useMemo, useRef } from 'react';
 import type { StateNodeType } from './StateNode';
@@ -86,7 +86,7 @@ function Minimap({ rects, view }: { rects: number[]; view: number[] }) {
         aria-label="State machine minimap"
         onPointerDown={(e) => (e.currentTarget.setPointerCapture(e.pointerId), moveTo(e))}
         onPointerMove={(e) => e.buttons === 1 && moveTo(e)}
-        onWheel={(e) => void (e.deltaY < 0 ? flow.zoomIn() : flow.zoomOut())}
+        onWheel={(e) => void flow.zoomTo(flow.getZoom() * 2 ** (-e.deltaY / 500))}
       >
         {paths.map((d, k) => d && <path key={KINDS[k]} d={d} fill={COLOR[KINDS[k]]} />)}
         <path

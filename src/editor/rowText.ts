@@ -13,7 +13,7 @@ const REACH = 0.1;
 let withText = new Set<string>();
 const listeners = new Map<string, Set<() => void>>();
 
-/** The states in reach of React Flow's view `s` at a zoom of at least `legible`; the last set when unchanged. */
+/** The states in reach of React Flow's view `s` at a zoom of at least `legible` (none below it). */
 export function statesInReach(s: ReactFlowState, legible: number): Set<string> {
   const [tx, ty, zoom] = s.transform;
   const next = new Set<string>();
