@@ -7,7 +7,9 @@
 import { Panel, useReactFlow, useStore, type ReactFlowState } from '@xyflow/react';
 import { useMemo, useRef } from 'react';
 import type { StateNodeType } from './StateNode';
+import { viewRect } from './canvasView';
 import { sameNumbers } from './edgeGeometry';
+import { contains } from './placement';
 
 const [WIDTH, HEIGHT] = [150, 96];
 const KINDS = ['state', 'powerOn', 'powerOff'] as const;
@@ -25,23 +27,21 @@ function stateRects(s: ReactFlowState): number[] {
 }
 
 /** The view in canvas coordinates: x, y, width, height. */
-const viewRect = (s: ReactFlowState): number[] => {
-  const [tx, ty, zoom] = s.transform;
-  return [-tx / zoom, -ty / zoom, s.width / zoom, s.height / zoom];
+const viewNumbers = (s: ReactFlowState): number[] => {
+  const { x, y, width, height } = viewRect(s);
+  return [x, y, width, height];
 };
 
 /** Whether some state lies (partly) outside the view `v`. */
 function someOffScreen(rects: number[], v: number[]): boolean {
-  for (let i = 0; i < rects.length; i += 5) {
-    const [x, y, w, h] = [rects[i], rects[i + 1], rects[i + 2], rects[i + 3]];
-    if (x < v[0] || y < v[1] || x + w > v[0] + v[2] || y + h > v[1] + v[3]) return true;
-  }
+  const view = { x: v[0], y: v[1], width: v[2], height: v[3] };
+  for (let i = 0; i < rects.length; i += 5) if (!contains(view, { x: rects[i], y: rects[i + 1], width: rects[i + 2], height: rects[i + 3] })) return true;
   return false;
 }
 
 export function OverviewMap() {
   const rects = useStore(stateRects, sameNumbers);
-  const view = useStore(viewRect, sameNumbers);
+  const view = useStore(viewNumbers, sameNumbers);
   if (rects.length === 0 || view[2] <= 0 || !someOffScreen(rects, view)) return null;
   return <Minimap rects={rects} view={view} />;
 }

@@ -24,7 +24,7 @@ import { useSelectionStore, type Selection } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 import { hasBlock, readBlock } from './blockDrag';
 import { ArrangeButton } from './ArrangeButton';
-import { addBehaviorStateInView, addStateInView, registerCanvasView } from './canvasView';
+import { addBehaviorStateInView, addStateInView, registerCanvasView, viewRect } from './canvasView';
 import { edgeLanes } from './edgeRoute';
 import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
@@ -86,7 +86,6 @@ export function StateCanvas() {
   const [dragging, setDragging] = useState<Record<string, { x: number; y: number }>>({});
   const flow = useReactFlow();
   const loads = useProgramStore((s) => s.loads);
-  const [paneWidth, paneHeight] = [useStore((s) => s.width), useStore((s) => s.height)];
   const farOut = useStore((s) => s.transform[2] < LEGIBLE_ZOOM);
   const store = useStoreApi();
   useEffect(() => {
@@ -103,15 +102,12 @@ export function StateCanvas() {
   useEffect(
     () =>
       registerCanvasView({
-        visible: () => {
-          const { x, y, zoom } = flow.getViewport();
-          return { x: -x / zoom, y: -y / zoom, width: paneWidth / zoom, height: paneHeight / zoom };
-        },
+        visible: () => viewRect(store.getState()),
         sizes: () => Object.fromEntries(measuredSizes),
         center: (r) => void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: flow.getZoom(), duration: 200 }),
         fit: () => void flow.fitView({ ...FIT, duration: 200 }),
       }),
-    [flow, paneWidth, paneHeight],
+    [flow, store],
   );
 
   // an unchanged state or transition keeps its object (stableItem), so React Flow re-renders only what an edit touched

@@ -6,6 +6,7 @@ import type { ProgramState, StateKind } from '../program/types';
 import { addStateAt, addStateWithBehavior, placeStatesAt } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
+import type { ReactFlowState } from '@xyflow/react';
 import type { ObjectiveKindName } from '../solver/types';
 import type { Rect } from './edgeRoute';
 import { contains, freeSpot, preferredCenter } from './placement';
@@ -19,6 +20,12 @@ export type CanvasView = {
   center: (rect: Rect) => void;
   fit: () => void;
 };
+
+/** The part of the canvas on screen, in canvas coordinates, from React Flow's store. */
+export function viewRect(s: ReactFlowState): Rect {
+  const [tx, ty, zoom] = s.transform;
+  return { x: -tx / zoom, y: -ty / zoom, width: s.width / zoom, height: s.height / zoom };
+}
 
 let view: CanvasView | null = null;
 

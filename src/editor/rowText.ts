@@ -6,6 +6,8 @@
 // on it (a fixed width, rows of one height), so nothing moves when its text comes or goes.
 import { useCallback, useSyncExternalStore } from 'react';
 import type { ReactFlowState } from '@xyflow/react';
+import { viewRect } from './canvasView';
+import { overlaps } from './edgeRoute';
 
 /** How far beyond the view (in views) a state still has its text: it is there before it is panned in. */
 const REACH = 0.1;
@@ -15,16 +17,13 @@ const listeners = new Map<string, Set<() => void>>();
 
 /** The states in reach of React Flow's view `s` at a zoom of at least `legible` (none below it). */
 export function statesInReach(s: ReactFlowState, legible: number): Set<string> {
-  const [tx, ty, zoom] = s.transform;
   const next = new Set<string>();
-  if (zoom >= legible && s.width > 0 && s.height > 0) {
-    const [w, h] = [s.width / zoom, s.height / zoom];
-    const view = { left: -tx / zoom - REACH * w, top: -ty / zoom - REACH * h, right: -tx / zoom + (1 + REACH) * w, bottom: -ty / zoom + (1 + REACH) * h };
-    for (const n of s.nodeLookup.values()) {
-      const { x, y } = n.internals.positionAbsolute;
-      const [nw, nh] = [n.measured.width ?? 0, n.measured.height ?? 0];
-      if (x <= view.right && x + nw >= view.left && y <= view.bottom && y + nh >= view.top) next.add(n.id);
-    }
+  if (s.transform[2] < legible || s.width <= 0 || s.height <= 0) return next;
+  const view = viewRect(s);
+  const reach = { x: view.x - REACH * view.width, y: view.y - REACH * view.height, width: (1 + 2 * REACH) * view.width, height: (1 + 2 * REACH) * view.height };
+  for (const n of s.nodeLookup.values()) {
+    const { x, y } = n.internals.positionAbsolute;
+    if (overlaps(reach, { x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 })) next.add(n.id);
   }
   return next;
 }
