@@ -79,6 +79,12 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   await page.keyboard.press('Control+Shift+z');
   await expect(editor.edge('Rest', 'Power Off')).toContainText('3 s');
 
+  // a click on a transition's arrow selects it as its label does
+  await editor.clickTransitionArrow('Power On', 'Reach');
+  await expect(inspector.getByRole('region', { name: 'Transition' })).toBeVisible();
+  await expect(inspector.getByRole('spinbutton', { name: 'After' })).toHaveValue('1');
+  await expect(editor.edge('Power On', 'Reach')).toHaveClass(/selected/);
+
   const built = await editor.autosaved();
   const exported = await editor.exportToFile();
   expect(exported.name).toMatch(/\.brio\.json$/);

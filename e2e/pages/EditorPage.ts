@@ -126,6 +126,19 @@ export class EditorPage {
     return this.canvas().getByRole('button', { name: new RegExp(`^Transition ${from} to ${to}:`) });
   }
 
+  /** Clicks a transition's arrow a quarter of the way along it (away from its label, which sits at the middle). */
+  async clickTransitionArrow(from: string, to: string) {
+    const id = await this.edge(from, to).getAttribute('data-transition-id');
+    const at = await this.canvas()
+      .locator(`.transition[data-transition-id="${id}"] .transition-hit`)
+      .evaluate((path: SVGPathElement) => {
+        const p = path.getPointAtLength(path.getTotalLength() / 4);
+        const m = path.getScreenCTM()!;
+        return { x: p.x * m.a + p.y * m.c + m.e, y: p.x * m.b + p.y * m.d + m.f };
+      });
+    await this.page.mouse.click(at.x, at.y);
+  }
+
   async fileMenu(item: string) {
     await this.page.getByRole('button', { name: 'File ▾' }).click();
     await this.page.getByRole('menuitem', { name: item }).click();

@@ -1,9 +1,9 @@
 // The state-machine canvas (React Flow), driven by the program store: states as nodes, transitions
-// as edges. Drag between handles to connect, drop blocks from the picker, move states.
+// drawn by our own layer in its view (TransitionLayer). Drag between handles to connect, drop
+// blocks from the picker, move states.
 import {
   Background,
   Controls,
-  MarkerType,
   ReactFlow,
   useReactFlow,
   useStore,
@@ -29,30 +29,25 @@ import { edgeLanes } from './edgeRoute';
 import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
 import { showTextFor, statesInReach } from './rowText';
-import { stableArray, stableItem, type ItemMemo } from './stableItem';
+import { stableItem, type ItemMemo } from './stableItem';
 import { StateNode, type StateNodeType } from './StateNode';
-import { TransitionEdge, type TransitionEdgeType } from './TransitionEdge';
+import { TransitionLayer } from './TransitionLayer';
 
 const nodeTypes = { brioState: StateNode };
 /** Fitting never zooms past 100 % (node text at its own size) and keeps clear of the zoom bar at the bottom. */
 const FIT: FitViewOptions = { padding: { top: '16px', left: '16px', right: '16px', bottom: '52px' }, maxZoom: 1 };
-const edgeTypes = { transition: TransitionEdge };
 const nodeMemo: ItemMemo<ProgramState, StateNodeType> = new WeakMap();
-const edgeMemo: ItemMemo<Transition, TransitionEdgeType> = new WeakMap();
 /**
  * Each state's measured size, given to its next node object so React Flow never hides the node to
  * re-measure it. Not React state: a measurement alone re-renders nothing (React Flow has it already).
  */
 const measuredSizes = new Map<string, { width: number; height: number }>();
-/** The edge array last given to React Flow for a transition list (`stableArray`). */
-const edgeArrays = new WeakMap<Transition[], TransitionEdgeType[]>();
 
-// React Flow hands its click handlers to every node and edge wrapper as props: a new function on
-// each render of the canvas re-rendered all of them (400 components in a 200-state program) on
-// every edit. These never change.
+// React Flow hands its click handlers to every node wrapper as props: a new function on each
+// render of the canvas re-rendered all of them (200 in a 200-state program) on every edit. These
+// never change.
 const select = (s: Selection) => useSelectionStore.getState().select(s);
 const onNodeClick = (_: unknown, node: StateNodeType) => select({ kind: 'state', stateId: node.id });
-const onEdgeClick = (_: unknown, edge: TransitionEdgeType) => select({ kind: 'transition', transitionId: edge.id });
 const onPaneClick = () => select(null);
 const onConnect = (c: Connection) => void (c.source && c.target && connect(c.source, c.target));
 /**
@@ -131,26 +126,6 @@ export function StateCanvas() {
   );
   const names = useMemo(() => endpointNamesOf(program.transitions, program.states), [program.transitions, program.states]);
   const lanes = useMemo(() => edgeLanes(program.transitions, transitionLabel), [program.transitions]);
-  const edges: TransitionEdgeType[] = useMemo(() => {
-    return stableArray(
-      edgeArrays,
-      program.transitions,
-      program.transitions.map((t) => {
-        const selected = selectedTransitionId === t.id;
-        const [fromName, toName, lane] = [names[t.from], names[t.to], lanes[t.id]];
-        return stableItem(edgeMemo, t, [selected, fromName, toName, lane.index, lane.count, lane.forward, lane.widestLabel], () => ({
-          id: t.id,
-          source: t.from,
-          target: t.to,
-          type: 'transition' as const,
-          markerEnd: { type: MarkerType.ArrowClosed, width: 18, height: 18 },
-          focusable: false, // its label button is the keyboard stop (and names the states, not their ids)
-          selected,
-          data: { transition: t, fromName, toName, lane },
-        }));
-      }),
-    );
-  }, [program.transitions, selectedTransitionId, names, lanes]);
 
   // the drag positions as of the last render, for a drag's end (onNodesChange keeps one identity:
   // React Flow puts it in its store, and a new one each render notified every node and edge)
@@ -207,15 +182,12 @@ export function StateCanvas() {
       onDragOver={(e) => hasBlock(e) && (e.preventDefault(), (e.dataTransfer.dropEffect = 'copy'))}
       onDrop={onDrop}
     >
-      <ReactFlow<StateNodeType, TransitionEdgeType>
+      <ReactFlow<StateNodeType>
         nodes={nodes}
-        edges={edges}
         nodeTypes={nodeTypes}
-        edgeTypes={edgeTypes}
         onNodesChange={onNodesChange}
         onConnect={onConnect}
         onNodeClick={onNodeClick}
-        onEdgeClick={onEdgeClick}
         onPaneClick={onPaneClick}
         deleteKeyCode={null}
         zoomOnDoubleClick={false}
@@ -226,6 +198,7 @@ export function StateCanvas() {
         proOptions={{ hideAttribution: true }}
         colorMode="dark"
       >
+        <TransitionLayer transitions={program.transitions} lanes={lanes} names={names} selectedId={selectedTransitionId} />
         <Background gap={24} />
         <OverviewMap />
         <Controls aria-label="Zoom and fit controls" orientation="horizontal" fitViewOptions={FIT}>

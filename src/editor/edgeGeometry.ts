@@ -99,4 +99,10 @@ export function edgeRows(t: RectTable, cache: EdgeCache, source: string, target:
   return Object.assign(cache, { reach, rows }).rows;
 }
 
-export const sameNumbers = (a: number[], b: number[]) => a === b || (a.length === b.length && a.every((v, i) => v === b[i]));
+/** Two arrays of the same numbers (a plain loop: it runs on every change of the canvas store). */
+export function sameNumbers(a: number[], b: number[]): boolean {
+  if (a === b) return true;
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}

@@ -74,12 +74,19 @@ const bezier = (s: Point, c: Point, e: Point, t: number): Point => {
   return { x: u * u * s.x + 2 * u * t * c.x + t * t * e.x, y: u * u * s.y + 2 * u * t * c.y + t * t * e.y };
 };
 
-/** True when the curve (straight when `control` is null) passes through one of `obstacles` (grown by `gap`). */
+/** True when the curve (straight when `control` is null) passes through one of `obstacles` (grown by `gap`). Allocates nothing: it runs for every try of every re-routed transition. */
 function crosses(source: Point, control: Point | null, target: Point, obstacles: Rect[], gap = CLEARANCE): boolean {
-  const c = control ?? { x: (source.x + target.x) / 2, y: (source.y + target.y) / 2 };
+  const cx = control ? control.x : (source.x + target.x) / 2;
+  const cy = control ? control.y : (source.y + target.y) / 2;
   for (let i = 1; i < 24; i++) {
-    const p = bezier(source, c, target, i / 24);
-    if (obstacles.some((r) => p.x > r.x - gap && p.x < r.x + r.width + gap && p.y > r.y - gap && p.y < r.y + r.height + gap)) return true;
+    const t = i / 24;
+    const u = 1 - t;
+    const x = u * u * source.x + 2 * u * t * cx + t * t * target.x;
+    const y = u * u * source.y + 2 * u * t * cy + t * t * target.y;
+    for (let k = 0; k < obstacles.length; k++) {
+      const r = obstacles[k];
+      if (x > r.x - gap && x < r.x + r.width + gap && y > r.y - gap && y < r.y + r.height + gap) return true;
+    }
   }
   return false;
 }

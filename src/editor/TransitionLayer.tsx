@@ -1,0 +1,118 @@
+// The transitions on the canvas, drawn by us inside React Flow's view (its edge-label layer, under
+// the states): one svg of arrows from border to border of their states (edgeRoute: transitions
+// between the same two states bent apart, bent round states in their way) and a label button per
+// transition saying its trigger and blend. React Flow's own edges cost some 40 hooks and several
+// store subscriptions each; here one subscription routes them all (RouteBook), and an edit
+// re-renders the transitions whose routes it changed.
+import { EdgeLabelRenderer, useStore, useStoreApi } from '@xyflow/react';
+import { memo, useCallback, useId, useMemo } from 'react';
+import { transitionLabel, triggerLabel } from '../program/layout';
+import type { Transition } from '../program/types';
+import { usePlaybackStore, useTimerRemaining } from '../store/playbackStore';
+import { useSelectionStore } from '../store/selectionStore';
+import type { Lane, Route } from './edgeRoute';
+import { RouteBook } from './routeBook';
+
+type Props = {
+  transitions: Transition[];
+  lanes: Record<string, Lane>;
+  /** The names of the states the transitions join, by id. */
+  names: Record<string, string>;
+  selectedId: string | null;
+};
+
+/** A click on a transition's path or label selects it (one handler for all: each carries its id). */
+function selectClicked(e: React.MouseEvent) {
+  const id = (e.target as Element).closest('[data-transition-id]')?.getAttribute('data-transition-id');
+  if (id) useSelectionStore.getState().select({ kind: 'transition', transitionId: id });
+}
+
+export function TransitionLayer({ transitions, lanes, names, selectedId }: Props) {
+  const book = useMemo(() => new RouteBook(), []);
+  book.setTransitions(transitions, lanes);
+  // re-renders when a route changed; the routes of transitions new since the last change come from the store as it is
+  const store = useStoreApi();
+  useStore(useCallback((s) => book.update(s), [book]));
+  book.update(store.getState());
+  const timers = usePlaybackStore((s) => s.timers);
+  const arrowId = `transition-arrow-${useId().replace(/:/g, '')}`;
+  return (
+    <EdgeLabelRenderer>
+      <div className="transitions" onClick={selectClicked}>
+        <svg className="transition-paths" aria-hidden="true">
+          <defs>
+            <marker
+              id={arrowId}
+              className="transition-arrow"
+              markerWidth="18"
+              markerHeight="18"
+              viewBox="-10 -10 20 20"
+              orient="auto-start-reverse"
+              refX="0"
+              refY="0"
+            >
+              <polyline strokeLinecap="round" strokeLinejoin="round" strokeWidth="1" points="-5,-4 0,0 -5,4 -5,-4" />
+            </marker>
+          </defs>
+          {transitions.map((t) => (
+            <TransitionPath key={t.id} id={t.id} route={book.route(t.id)} selected={t.id === selectedId} arrow={`url(#${arrowId})`} />
+          ))}
+        </svg>
+        {transitions.map((t) => (
+          <TransitionLabel
+            key={t.id}
+            transition={t}
+            route={book.route(t.id)}
+            fromName={names[t.from] ?? t.from}
+            toName={names[t.to] ?? t.to}
+            selected={t.id === selectedId}
+            timed={timers.some((timer) => timer.transitionId === t.id)}
+          />
+        ))}
+      </div>
+    </EdgeLabelRenderer>
+  );
+}
+
+const TransitionPath = memo(function TransitionPath({ id, route, selected, arrow }: { id: string; route: Route | null; selected: boolean; arrow: string }) {
+  if (!route) return null;
+  return (
+    <g className={`transition${selected ? ' selected' : ''}`} data-transition-id={id}>
+      <path className="transition-path" d={route.path} markerEnd={arrow} />
+      <path className="transition-hit" d={route.path} />
+    </g>
+  );
+});
+
+type LabelProps = { transition: Transition; route: Route | null; fromName: string; toName: string; selected: boolean; timed: boolean };
+
+const TransitionLabel = memo(function TransitionLabel({ transition: t, route, fromName, toName, selected, timed }: LabelProps) {
+  if (!route) return null;
+  const spoken = `Transition ${fromName} to ${toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`;
+  return (
+    <button
+      type="button"
+      className={`edge-label nodrag nopan trigger-${t.trigger.type}${selected ? ' selected' : ''}`}
+      style={{ transform: `translate(-50%, -50%) translate(${route.labelX}px, ${route.labelY}px)` }}
+      aria-label={spoken}
+      title={transitionLabel(t)}
+      data-transition-id={t.id}
+    >
+      <span className="edge-trigger">{triggerLabel(t)}</span>
+      <span className="edge-blend"> · {t.blend} s</span>
+      {timed && <Countdown transitionId={t.id} />}
+    </button>
+  );
+});
+
+/** The seconds left on a running timer of the transition (only labels whose transition has one subscribe). */
+function Countdown({ transitionId }: { transitionId: string }) {
+  const remaining = useTimerRemaining(transitionId);
+  if (remaining === null) return null;
+  return (
+    <span className="edge-countdown" data-testid={`countdown-${transitionId}`}>
+      {' '}
+      · fires in {remaining.toFixed(1)} s
+    </span>
+  );
+}

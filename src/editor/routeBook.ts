@@ -1,0 +1,86 @@
+// Every transition's route on the canvas, brought up to date on each change of React Flow's store.
+// The rectangles of the states come from the store as one table (edgeGeometry), and a transition
+// whose states did not move and near which nothing changed keeps its answer without looking; one
+// routed again to the same path keeps its route object too: its path and label do not re-render. One book serves all the transitions
+// (TransitionLayer), one store subscription for them all.
+import type { ReactFlowState } from '@xyflow/react';
+import { estimateLabelWidth, LABEL_HEIGHT } from '../program/layout';
+import type { Transition } from '../program/types';
+import { edgeRows, emptyEdgeCache, nextTable, sameNumbers, type EdgeCache, type RectTable, type StateRect } from './edgeGeometry';
+import { routeEdge, type Lane, type Rect, type Route } from './edgeRoute';
+
+/** What a route is made from in React Flow's store: the states' positions and measured sizes. */
+export type CanvasNodes = Pick<ReactFlowState, 'nodeLookup'>;
+
+type Entry = { from: string; to: string; lane: Lane; cache: EdgeCache; rows: number[] | null; route: Route | null };
+
+const sameLane = (a: Lane, b: Lane) => a.index === b.index && a.count === b.count && a.forward === b.forward && a.widestLabel === b.widestLabel;
+
+const rectAt = (v: number[], i: number): Rect => ({ x: v[4 * i], y: v[4 * i + 1], width: v[4 * i + 2], height: v[4 * i + 3] });
+
+/** The route of a transition from its rows (its two states, then the others in its reach); null while a state is missing. */
+export function routeOfRows(rows: number[], lane: Lane): Route | null {
+  if (rows.length === 0) return null;
+  const others: Rect[] = [];
+  for (let i = 2; i < rows.length / 4; i++) others.push(rectAt(rows, i));
+  return routeEdge(rectAt(rows, 0), rectAt(rows, 1), lane, { width: estimateLabelWidth(lane.widestLabel), height: LABEL_HEIGHT }, others);
+}
+
+export class RouteBook {
+  private entries = new Map<string, Entry>();
+  private state: CanvasNodes | null = null;
+  private table: RectTable | null = null;
+  /** Counts the updates that changed a route: what a subscriber compares. */
+  private revision = 0;
+
+  /** The transitions to route and their lanes: others are forgotten, one whose states or lane changed is routed anew. */
+  setTransitions(transitions: readonly Transition[], lanes: Readonly<Record<string, Lane>>): void {
+    if (this.entries.size > transitions.length || transitions.some((t) => !this.entries.has(t.id))) {
+      const ids = new Set(transitions.map((t) => t.id));
+      for (const id of this.entries.keys()) if (!ids.has(id)) this.entries.delete(id);
+    }
+    for (const t of transitions) {
+      const lane = lanes[t.id];
+      const e = this.entries.get(t.id);
+      if (e && e.from === t.from && e.to === t.to && sameLane(e.lane, lane)) continue;
+      this.entries.set(t.id, { from: t.from, to: t.to, lane, cache: emptyEdgeCache(), rows: null, route: null });
+    }
+  }
+
+  /** Brings every route up to date with the store state `s`; returns the revision (it changes when a route did). */
+  update(s: CanvasNodes): number {
+    const table = this.tableOf(s);
+    let changed = false;
+    for (const e of this.entries.values()) {
+      const rows = edgeRows(table, e.cache, e.from, e.to, e.lane);
+      if (rows === e.rows) continue;
+      const same = e.rows !== null && sameNumbers(rows, e.rows);
+      e.rows = rows;
+      if (same) continue;
+      const route = routeOfRows(rows, e.lane);
+      // a state that came near without getting in the way leaves the route as it was: nothing re-renders
+      if (route && e.route && route.path === e.route.path && route.labelX === e.route.labelX && route.labelY === e.route.labelY) continue;
+      e.route = route;
+      changed = true;
+    }
+    if (changed) this.revision++;
+    return this.revision;
+  }
+
+  /** The transition's route as of the last update; null while one of its states is not on the canvas. */
+  route(id: string): Route | null {
+    return this.entries.get(id)?.route ?? null;
+  }
+
+  private tableOf(s: CanvasNodes): RectTable {
+    if (this.state === s && this.table) return this.table;
+    const rects: StateRect[] = [];
+    for (const n of s.nodeLookup.values()) {
+      const { x, y } = n.internals.positionAbsolute;
+      rects.push({ id: n.id, x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 });
+    }
+    this.state = s;
+    this.table = nextTable(this.table, rects);
+    return this.table;
+  }
+}
