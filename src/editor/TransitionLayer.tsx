@@ -27,7 +27,8 @@ function selectClicked(e: React.MouseEvent) {
   if (id) useSelectionStore.getState().select({ kind: 'transition', transitionId: id });
 }
 
-export function TransitionLayer({ transitions, lanes, names, selectedId }: Props) {
+/** Re-renders when the transitions, their lanes, names or the selection change (not on every edit of the states), or when a route does. */
+export const TransitionLayer = memo(function TransitionLayer({ transitions, lanes, names, selectedId }: Props) {
   const book = useMemo(() => new RouteBook(), []);
   book.setTransitions(transitions, lanes);
   // re-renders when a route changed; the routes of transitions new since the last change come from the store as it is
@@ -72,7 +73,7 @@ export function TransitionLayer({ transitions, lanes, names, selectedId }: Props
       </div>
     </EdgeLabelRenderer>
   );
-}
+});
 
 const TransitionPath = memo(function TransitionPath({ id, route, selected, arrow }: { id: string; route: Route | null; selected: boolean; arrow: string }) {
   if (!route) return null;
