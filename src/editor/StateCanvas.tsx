@@ -128,7 +128,7 @@ export function StateCanvas() {
   const lanes = useMemo(() => edgeLanes(program.transitions, transitionLabel), [program.transitions]);
 
   // the drag positions as of the last render, for a drag's end (onNodesChange keeps one identity:
-  // React Flow puts it in its store, and a new one each render notified every node and edge)
+  // React Flow puts it in its store, and a new one each render notified every node)
   const lastDragging = useRef(dragging);
   useEffect(() => void (lastDragging.current = dragging), [dragging]);
   const onNodesChange = useCallback((changes: NodeChange<StateNodeType>[]) => {

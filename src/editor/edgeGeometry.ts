@@ -1,8 +1,9 @@
 // The states' rectangles as the transitions see them, and each transition's part of them: its two
-// states and every other state within its route's reach (`routeReach`). Every transition asks on
-// each change of the canvas store (hundreds of times per edit of a large program), so the table
-// says what changed since the one before, and a transition whose states did not move and near
-// which nothing changed keeps its answer without looking (the same array: nothing re-renders).
+// states and every other state within its route's reach (`routeReach`). Every transition is asked
+// about on each change of the canvas store (RouteBook: a few times per edit, for every transition
+// of a large program), so the table says what changed since the one before, and a transition whose
+// states did not move and near which nothing changed keeps its answer without looking (the same
+// array: nothing re-renders).
 import { overlaps, routeReach, type Lane, type Rect } from './edgeRoute';
 
 export type StateRect = Rect & { id: string };
