@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Transition } from '../program/types';
-import { borderPoint, edgeLanes, labelStep, routeEdge, type Rect } from './edgeRoute';
+import { crosses, borderPoint, edgeLanes, labelStep, routeEdge, type Rect } from './edgeRoute';
 
 const tr = (id: string, from: string, to: string, label = 'x'): Transition => ({ id, from, to, trigger: { type: 'event', label }, blend: 1 });
 const label = { width: 150, height: 22 };
@@ -109,5 +109,34 @@ describe('routeEdge around other states', () => {
         grid.filter((_, n) => n !== 0 && n !== 40),
       ).path,
     ).toMatch(/ Q /);
+  });
+});
+
+describe('crosses', () => {
+  /** Every point of the curve against every obstacle: what `crosses` must answer. */
+  function naive(s: { x: number; y: number }, c: { x: number; y: number } | null, e: { x: number; y: number }, obstacles: Rect[], gap = 6) {
+    const m = c ?? { x: (s.x + e.x) / 2, y: (s.y + e.y) / 2 };
+    for (let i = 1; i < 24; i++) {
+      const t = i / 24;
+      const p = { x: (1 - t) ** 2 * s.x + 2 * (1 - t) * t * m.x + t * t * e.x, y: (1 - t) ** 2 * s.y + 2 * (1 - t) * t * m.y + t * t * e.y };
+      if (obstacles.some((r) => p.x > r.x - gap && p.x < r.x + r.width + gap && p.y > r.y - gap && p.y < r.y + r.height + gap)) return true;
+    }
+    return false;
+  }
+
+  it('answers as testing every point against every obstacle does, over random curves and canvases', () => {
+    let seed = 11;
+    const rand = () => (seed = (seed * 1664525 + 1013904223) >>> 0) / 2 ** 32;
+    const point = () => ({ x: rand() * 2000, y: rand() * 1500 });
+    let crossed = 0;
+    for (let n = 0; n < 400; n++) {
+      const obstacles = Array.from({ length: 1 + Math.floor(rand() * 30) }, () => ({ ...point(), width: 50 + rand() * 200, height: 30 + rand() * 200 }));
+      const [s, e, c] = [point(), point(), rand() < 0.3 ? null : point()];
+      const want = naive(s, c, e, obstacles);
+      expect(crosses(s, c, e, obstacles)).toBe(want);
+      if (want) crossed++;
+    }
+    expect(crossed).toBeGreaterThan(100); // both answers are exercised
+    expect(crossed).toBeLessThan(390);
   });
 });

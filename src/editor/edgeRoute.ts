@@ -74,18 +74,33 @@ const bezier = (s: Point, c: Point, e: Point, t: number): Point => {
   return { x: u * u * s.x + 2 * u * t * c.x + t * t * e.x, y: u * u * s.y + 2 * u * t * c.y + t * t * e.y };
 };
 
-/** True when the curve (straight when `control` is null) passes through one of `obstacles` (grown by `gap`). Allocates nothing: it runs for every try of every re-routed transition. */
-function crosses(source: Point, control: Point | null, target: Point, obstacles: Rect[], gap = CLEARANCE): boolean {
+/**
+ * True when the curve (straight when `control` is null) passes through one of `obstacles` (grown by
+ * `gap`), by 23 points along it. It runs for every try of every re-routed transition (an add in a
+ * large program re-routes some 60 of them, each against the 60 states in its reach), so it
+ * allocates nothing and tests the points only against the obstacles that reach the curve's box.
+ */
+export function crosses(source: Point, control: Point | null, target: Point, obstacles: Rect[], gap = CLEARANCE): boolean {
   const cx = control ? control.x : (source.x + target.x) / 2;
   const cy = control ? control.y : (source.y + target.y) / 2;
-  for (let i = 1; i < 24; i++) {
-    const t = i / 24;
-    const u = 1 - t;
-    const x = u * u * source.x + 2 * u * t * cx + t * t * target.x;
-    const y = u * u * source.y + 2 * u * t * cy + t * t * target.y;
-    for (let k = 0; k < obstacles.length; k++) {
-      const r = obstacles[k];
-      if (x > r.x - gap && x < r.x + r.width + gap && y > r.y - gap && y < r.y + r.height + gap) return true;
+  // the curve stays inside the box of its ends and control point
+  const left = Math.min(source.x, cx, target.x);
+  const right = Math.max(source.x, cx, target.x);
+  const top = Math.min(source.y, cy, target.y);
+  const bottom = Math.max(source.y, cy, target.y);
+  for (let k = 0; k < obstacles.length; k++) {
+    const r = obstacles[k];
+    const x0 = r.x - gap;
+    const x1 = r.x + r.width + gap;
+    const y0 = r.y - gap;
+    const y1 = r.y + r.height + gap;
+    if (x1 <= left || x0 >= right || y1 <= top || y0 >= bottom) continue;
+    for (let i = 1; i < 24; i++) {
+      const t = i / 24;
+      const u = 1 - t;
+      const x = u * u * source.x + 2 * u * t * cx + t * t * target.x;
+      const y = u * u * source.y + 2 * u * t * cy + t * t * target.y;
+      if (x > x0 && x < x1 && y > y0 && y < y1) return true;
     }
   }
   return false;
