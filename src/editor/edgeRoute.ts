@@ -65,7 +65,15 @@ export function labelStep(dir: Point, normal: Point, label: { width: number; hei
   return byY <= byX ? byY * (normal.y * dir.y < 0 ? -1 : 1) : byX * (normal.x * dir.x < 0 ? -1 : 1);
 }
 
-export type Route = { path: string; labelX: number; labelY: number; source: Point; target: Point };
+export type Route = {
+  path: string;
+  labelX: number;
+  labelY: number;
+  source: Point;
+  target: Point;
+  /** The curve's control point; null for a straight line. */
+  control: Point | null;
+};
 
 const dot = (a: Point, b: Point) => a.x * b.x + a.y * b.y;
 
@@ -181,6 +189,7 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
       labelY: (source.y + target.y) / 2,
       source,
       target,
+      control,
     };
   // the label where the curve is k steps along the line from the middle of the gap between the two
   // states (the curve's along-line coordinate is linear in t: its control point sits over the middle)
@@ -189,5 +198,8 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
   const want = k * labelStep(dir, normal, label);
   const t = Math.min(0.85, Math.max(0.15, s1 === s0 ? 0.5 : 0.5 + want / (s1 - s0)));
   const at = bezier(source, control, target, t);
-  return { path: `M ${source.x},${source.y} Q ${control.x},${control.y} ${target.x},${target.y}`, labelX: at.x, labelY: at.y, source, target };
+  return { path: `M ${source.x},${source.y} Q ${control.x},${control.y} ${target.x},${target.y}`, labelX: at.x, labelY: at.y, source, target, control };
 }
+
+/** True when `route` runs through one of `obstacles` (as `routeEdge` tests its tries). */
+export const routeCrosses = (route: Route, obstacles: Rect[]) => crosses(route.source, route.control, route.target, obstacles);

@@ -83,4 +83,45 @@ describe('RouteBook', () => {
     expect(book.route('ba')).toBeNull();
     expect(book.route('ac')).toBeNull();
   });
+
+  it('answers as a fresh book would, over random adds, measures, moves and removals of states', () => {
+    let seed = 5;
+    const rand = () => (seed = (seed * 1664525 + 1013904223) >>> 0) / 2 ** 32;
+    const box = (): Box => ({ x: Math.round(rand() * 2400), y: Math.round(rand() * 1600), width: 250, height: 80 + Math.round(rand() * 200) });
+    let canvas: Record<string, Box> = Object.fromEntries(Array.from({ length: 40 }, (_, i) => [`s${i}`, box()]));
+    const ts = Array.from({ length: 30 }, (_, i) => timer(`t${i}`, `s${i}`, `s${(i * 7 + 3) % 40}`));
+    const lanes = edgeLanes(ts, label);
+    const book = new RouteBook();
+    book.setTransitions(ts, lanes);
+    let kept = 0; // adds that left a transition's route object as it was
+    let last: Record<string, unknown> = {};
+    for (let step = 0; step < 200; step++) {
+      const r = rand();
+      const ids = Object.keys(canvas);
+      const pick = ids[Math.floor(rand() * ids.length)];
+      if (r < 0.35)
+        canvas = { ...canvas, [`n${step}`]: box() }; // a state added, measured at once
+      else if (r < 0.5)
+        canvas = { ...canvas, [`m${step}`]: { ...box(), width: 0 } }; // added, not measured yet
+      else if (r < 0.6)
+        canvas = Object.fromEntries(Object.entries(canvas).map(([id, b]) => [id, b.width === 0 ? { ...b, width: 250 } : b])); // measured
+      else if (r < 0.8) canvas = { ...canvas, [pick]: { ...canvas[pick], x: canvas[pick].x + Math.round((rand() - 0.5) * 300) } };
+      else {
+        const { [pick]: _gone, ...rest } = canvas;
+        canvas = rest;
+      }
+      const s = store(canvas);
+      book.update(s);
+      const fresh = new RouteBook();
+      fresh.setTransitions(ts, lanes);
+      fresh.update(s);
+      for (const t of ts) {
+        const [got, want] = [book.route(t.id), fresh.route(t.id)];
+        expect(got && { path: got.path, x: got.labelX, y: got.labelY }).toEqual(want && { path: want.path, x: want.labelX, y: want.labelY });
+        if (r < 0.35 && got && got === last[t.id]) kept++;
+      }
+      last = Object.fromEntries(ts.map((t) => [t.id, book.route(t.id)]));
+    }
+    expect(kept).toBeGreaterThan(0);
+  });
 });

@@ -7,7 +7,7 @@ import type { ReactFlowState } from '@xyflow/react';
 import { estimateLabelWidth, LABEL_HEIGHT } from '../program/layout';
 import type { Transition } from '../program/types';
 import { edgeRows, emptyEdgeCache, nextTable, sameNumbers, type EdgeCache, type RectTable, type StateRect } from './edgeGeometry';
-import { routeEdge, type Lane, type Rect, type Route } from './edgeRoute';
+import { routeCrosses, routeEdge, type Lane, type Rect, type Route } from './edgeRoute';
 
 /** What a route is made from in React Flow's store: the states' positions and measured sizes. */
 export type CanvasNodes = Pick<ReactFlowState, 'nodeLookup'>;
@@ -25,6 +25,28 @@ export function routeOfRows(rows: number[], lane: Lane): Route | null {
   for (let i = 2; i < rows.length / 4; i++) others.push(rectAt(rows, i));
   return routeEdge(rectAt(rows, 0), rectAt(rows, 1), lane, { width: estimateLabelWidth(lane.widestLabel), height: LABEL_HEIGHT }, others);
 }
+
+/**
+ * The states that appeared on the canvas from `prev` to `next` (or got their first measured size),
+ * when nothing else changed; null when a state moved, changed size or went away.
+ */
+function addedRects(prev: RectTable, next: RectTable): StateRect[] | null {
+  if (next.changed === null) return null;
+  const added: StateRect[] = [];
+  for (const id of next.changedIds) {
+    const [was, now] = [prev.byId.get(id), next.byId.get(id)];
+    if (!now || (was && was.width > 0)) return null;
+    if (now.width > 0) added.push(now);
+  }
+  return added;
+}
+
+/**
+ * Whether a transition keeps its route when only the `added` states came: none is one of its own
+ * and its route runs through none. Obstacles only came, so every try `routeEdge` refused before it
+ * refuses still, and the one it chose is still clear: it would choose it again.
+ */
+const keepsRoute = (e: Entry, added: StateRect[]) => added.every((r) => r.id !== e.from && r.id !== e.to) && !routeCrosses(e.route!, added);
 
 export class RouteBook {
   private entries = new Map<string, Entry>();
@@ -49,9 +71,15 @@ export class RouteBook {
 
   /** Brings every route up to date with the store state `s`; returns the revision (it changes when a route did). */
   update(s: CanvasNodes): number {
+    const prev = this.table;
     const table = this.tableOf(s);
+    const added = prev && table !== prev ? addedRects(prev, table) : null;
     let changed = false;
     for (const e of this.entries.values()) {
+      if (added && e.route && e.cache.version === prev!.version && keepsRoute(e, added)) {
+        e.cache.version = table.version;
+        continue;
+      }
       const rows = edgeRows(table, e.cache, e.from, e.to, e.lane);
       if (rows === e.rows) continue;
       const same = e.rows !== null && sameNumbers(rows, e.rows);
