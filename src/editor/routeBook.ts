@@ -1,8 +1,8 @@
 // Every transition's route on the canvas, brought up to date on each change of React Flow's store.
 // The rectangles of the states come from the store as one table (edgeGeometry), and a transition
 // whose states did not move and near which nothing changed keeps its answer without looking; one
-// routed again to the same path keeps its route object too: its path and label do not re-render. One book serves all the transitions
-// (TransitionLayer), one store subscription for them all.
+// routed again to the same path keeps its route object too: its path and label do not re-render.
+// One book serves all the transitions (TransitionLayer), one store subscription for them all.
 import type { ReactFlowState } from '@xyflow/react';
 import { estimateLabelWidth, LABEL_HEIGHT } from '../program/layout';
 import type { Transition } from '../program/types';
