@@ -7,7 +7,7 @@
 import { Panel, useReactFlow, useStore, type ReactFlowState } from '@xyflow/react';
 import { useMemo, useRef } from 'react';
 import type { StateNodeType } from './StateNode';
-import { viewRect } from './canvasView';
+import { nodeRect, viewRect } from './canvasView';
 import { sameNumbers } from './edgeGeometry';
 import { contains } from './placement';
 
@@ -20,8 +20,8 @@ function stateRects(s: ReactFlowState): number[] {
   const out: number[] = [];
   for (const n of s.nodeLookup.values()) {
     const kind = (n.internals.userNode.data as StateNodeType['data']).state.kind;
-    const { x, y } = n.internals.positionAbsolute;
-    out.push(x, y, n.measured.width ?? 0, n.measured.height ?? 0, KINDS.indexOf(kind));
+    const r = nodeRect(n);
+    out.push(r.x, r.y, r.width, r.height, KINDS.indexOf(kind));
   }
   return out;
 }

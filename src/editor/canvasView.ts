@@ -6,8 +6,9 @@ import type { ProgramState, StateKind } from '../program/types';
 import { addStateAt, addStateWithBehavior, placeStatesAt } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
 import { useSelectionStore } from '../store/selectionStore';
-import type { ReactFlowState } from '@xyflow/react';
+import type { InternalNode, ReactFlowState } from '@xyflow/react';
 import type { ObjectiveKindName } from '../solver/types';
+import type { StateRect } from './edgeGeometry';
 import type { Rect } from './edgeRoute';
 import { contains, freeSpot, preferredCenter } from './placement';
 
@@ -25,6 +26,12 @@ export type CanvasView = {
 export function viewRect(s: ReactFlowState): Rect {
   const [tx, ty, zoom] = s.transform;
   return { x: -tx / zoom, y: -ty / zoom, width: s.width / zoom, height: s.height / zoom };
+}
+
+/** A state's rectangle on the canvas as React Flow's store holds it (no size until it is measured). */
+export function nodeRect(n: InternalNode): StateRect {
+  const { x, y } = n.internals.positionAbsolute;
+  return { id: n.id, x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 };
 }
 
 let view: CanvasView | null = null;

@@ -7,6 +7,7 @@ import type { ReactFlowState } from '@xyflow/react';
 import { estimateLabelWidth, LABEL_HEIGHT } from '../program/layout';
 import type { Transition } from '../program/types';
 import { edgeRows, emptyEdgeCache, nextTable, sameNumbers, type EdgeCache, type RectTable, type StateRect } from './edgeGeometry';
+import { nodeRect } from './canvasView';
 import { routeCrosses, routeEdge, type Lane, type Rect, type Route } from './edgeRoute';
 
 /** What a route is made from in React Flow's store: the states' positions and measured sizes. */
@@ -102,11 +103,7 @@ export class RouteBook {
 
   private tableOf(s: CanvasNodes): RectTable {
     if (this.state === s && this.table) return this.table;
-    const rects: StateRect[] = [];
-    for (const n of s.nodeLookup.values()) {
-      const { x, y } = n.internals.positionAbsolute;
-      rects.push({ id: n.id, x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 });
-    }
+    const rects = Array.from(s.nodeLookup.values(), nodeRect);
     this.state = s;
     this.table = nextTable(this.table, rects);
     return this.table;

@@ -6,7 +6,7 @@
 // on it (a fixed width, rows of one height), so nothing moves when its text comes or goes.
 import { useCallback, useSyncExternalStore } from 'react';
 import type { ReactFlowState } from '@xyflow/react';
-import { viewRect } from './canvasView';
+import { nodeRect, viewRect } from './canvasView';
 import { overlaps } from './edgeRoute';
 
 /** How far beyond the view (in views) a state still has its text: it is there before it is panned in. */
@@ -21,10 +21,7 @@ export function statesInReach(s: ReactFlowState, legible: number): Set<string> {
   if (s.transform[2] < legible || s.width <= 0 || s.height <= 0) return next;
   const view = viewRect(s);
   const reach = { x: view.x - REACH * view.width, y: view.y - REACH * view.height, width: (1 + 2 * REACH) * view.width, height: (1 + 2 * REACH) * view.height };
-  for (const n of s.nodeLookup.values()) {
-    const { x, y } = n.internals.positionAbsolute;
-    if (overlaps(reach, { x, y, width: n.measured.width ?? 0, height: n.measured.height ?? 0 })) next.add(n.id);
-  }
+  for (const n of s.nodeLookup.values()) if (overlaps(reach, nodeRect(n))) next.add(n.id);
   return next;
 }
 
