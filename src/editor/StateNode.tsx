@@ -15,6 +15,14 @@ import { useRowText } from './rowText';
 
 export type StateNodeType = Node<{ state: ProgramState }, 'brioState'>;
 
+/**
+ * Names up to this many characters fit the header of the narrowest state whatever their letters
+ * (13 px semibold, ~12.5 px the widest letter): only a longer one gets the clip that ends it in an
+ * ellipsis (`.state-name.long`). A clip is a paint chunk boundary of its own: one on each of 200
+ * states made every repaint of the page that changes its layers ~2 ms slower.
+ */
+const NAME_FITS = 14;
+
 function InlineName({ state }: { state: ProgramState }) {
   const [editing, setEditing] = useState(false);
   const [text, setText] = useState(state.name);
@@ -44,7 +52,7 @@ function InlineName({ state }: { state: ProgramState }) {
     );
   return (
     <span
-      className="state-name nodrag"
+      className={`state-name nodrag${state.name.length > NAME_FITS ? ' long' : ''}`}
       title={state.name}
       aria-description="Double-click to rename"
       onDoubleClick={() => (setText(state.name), setEditing(true))}

@@ -85,24 +85,36 @@ const TransitionPath = memo(function TransitionPath({ id, route, selected, arrow
   );
 });
 
+/**
+ * Label texts up to this many characters fit its 220 px whatever their letters (11 px, ~10.5 px
+ * the widest letter): only a longer one gets the clip that ends it in an ellipsis
+ * (`.edge-label.long`), as a clip is a paint chunk boundary of its own.
+ */
+const LABEL_FITS = 19;
+/** The label's text beside its trigger and blend while its timer runs (` · fires in 0.4 s`). */
+const COUNTDOWN_CHARS = 17;
+
 type LabelProps = { transition: Transition; route: Route | null; fromName: string; toName: string; selected: boolean; timed: boolean };
 
 const TransitionLabel = memo(function TransitionLabel({ transition: t, route, fromName, toName, selected, timed }: LabelProps) {
   if (!route) return null;
+  const long = transitionLabel(t).length + (timed ? COUNTDOWN_CHARS : 0) > LABEL_FITS;
   const spoken = `Transition ${fromName} to ${toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`;
+  // centred on its point by the flex box there, not by a transform (a paint chunk boundary of its own)
   return (
-    <button
-      type="button"
-      className={`edge-label nodrag nopan trigger-${t.trigger.type}${selected ? ' selected' : ''}`}
-      style={{ transform: `translate(-50%, -50%) translate(${route.labelX}px, ${route.labelY}px)` }}
-      aria-label={spoken}
-      title={transitionLabel(t)}
-      data-transition-id={t.id}
-    >
-      <span className="edge-trigger">{triggerLabel(t)}</span>
-      <span className="edge-blend"> · {t.blend} s</span>
-      {timed && <Countdown transitionId={t.id} />}
-    </button>
+    <div className="edge-label-at" style={{ left: route.labelX, top: route.labelY }}>
+      <button
+        type="button"
+        className={`edge-label nodrag nopan trigger-${t.trigger.type}${selected ? ' selected' : ''}${long ? ' long' : ''}`}
+        aria-label={spoken}
+        title={transitionLabel(t)}
+        data-transition-id={t.id}
+      >
+        <span className="edge-trigger">{triggerLabel(t)}</span>
+        <span className="edge-blend"> · {t.blend} s</span>
+        {timed && <Countdown transitionId={t.id} />}
+      </button>
+    </div>
   );
 });
 

@@ -171,48 +171,65 @@ function goalIssues(prop: unknown, path: () => Path, out: StructureIssue[]) {
     });
 }
 
+/** What one state brings to the structural rules (paths inside the state): its items' ids, its own problems, its property count. */
+type StateStructure = { itemIds: [id: unknown, path: Path][]; issues: StructureIssue[]; properties: number };
+
+/** Each state's part of the structural rules, kept per state object, as its schema problems are (`stateIssues`). */
+const stateStructures = new WeakMap<object, StateStructure>();
+
+function stateStructure(s: unknown): StateStructure {
+  const known = typeof s === 'object' && s !== null ? stateStructures.get(s) : undefined;
+  if (known) return known;
+  const found: StateStructure = { itemIds: [], issues: [], properties: 0 };
+  const kind = field(s, 'kind');
+  const items = list(field(s, 'items'));
+  if ((kind === 'powerOn' || kind === 'powerOff') && items.length > 0)
+    found.issues.push({ path: ['items'], message: `${kind === 'powerOn' ? 'Power On' : 'Power Off'} holds no properties` });
+  items.forEach((item, ii) => {
+    found.itemIds.push([field(item, 'id'), ['items', ii, 'id']]);
+    if (field(item, 'type') !== 'group') {
+      found.properties++;
+      return goalIssues(item, () => ['items', ii], found.issues);
+    }
+    list(field(item, 'items')).forEach((c, ci) => {
+      found.itemIds.push([field(c, 'id'), ['items', ii, 'items', ci, 'id']]);
+      found.properties++;
+      goalIssues(c, () => ['items', ii, 'items', ci], found.issues);
+    });
+  });
+  if (typeof s === 'object' && s !== null) stateStructures.set(s, found);
+  return found;
+}
+
 /**
  * The structural rules (unique ids, one Power On, goal types, transitions between existing states),
  * checked on whatever parts of the value have the right shape, so that an import lists these
- * problems together with the type errors, in one pass.
+ * problems together with the type errors, in one pass. What each state brings is kept per state
+ * object (`stateStructure`): after an edit of a 2 000-property program only the edited state is
+ * walked again, and the rest is a pass over the ids.
  */
 export function structureIssues(p: unknown): StructureIssue[] {
   const out: StructureIssue[] = [];
   const states = list(field(p, 'states'));
   const transitions = list(field(p, 'transitions'));
+  const parts = states.map(stateStructure);
   const stateId = uniqueIds('state', out);
   states.forEach((s, i) => stateId(field(s, 'id'), () => ['states', i, 'id']));
   const transitionId = uniqueIds('transition', out);
   transitions.forEach((t, i) => transitionId(field(t, 'id'), () => ['transitions', i, 'id']));
   const itemId = uniqueIds('property or group', out);
-  states.forEach((s, si) =>
-    list(field(s, 'items')).forEach((item, ii) => {
-      itemId(field(item, 'id'), () => ['states', si, 'items', ii, 'id']);
-      if (field(item, 'type') === 'group')
-        list(field(item, 'items')).forEach((c, ci) => itemId(field(c, 'id'), () => ['states', si, 'items', ii, 'items', ci, 'id']));
-    }),
-  );
+  parts.forEach((part, si) => {
+    for (const [id, path] of part.itemIds) itemId(id, () => ['states', si, ...path]);
+  });
   const shapeName = uniqueIds('shape', out);
   list(field(p, 'environment')).forEach((s, i) => shapeName(field(s, 'name'), () => ['environment', i, 'name']));
 
   const powerOns = states.filter((s) => field(s, 'kind') === 'powerOn').length;
   if (powerOns !== 1) out.push({ path: ['states'], message: `a program needs exactly one Power On state (found ${powerOns})` });
   let properties = 0;
-  states.forEach((s, si) => {
-    const kind = field(s, 'kind');
-    const items = list(field(s, 'items'));
-    if ((kind === 'powerOn' || kind === 'powerOff') && items.length > 0)
-      out.push({ path: ['states', si, 'items'], message: `${kind === 'powerOn' ? 'Power On' : 'Power Off'} holds no properties` });
-    items.forEach((item, ii) => {
-      if (field(item, 'type') !== 'group') {
-        properties++;
-        return goalIssues(item, () => ['states', si, 'items', ii], out);
-      }
-      list(field(item, 'items')).forEach((c, ci) => {
-        properties++;
-        goalIssues(c, () => ['states', si, 'items', ii, 'items', ci], out);
-      });
-    });
+  parts.forEach((part, si) => {
+    properties += part.properties;
+    for (const issue of part.issues) out.push({ path: ['states', si, ...issue.path], message: issue.message });
   });
   // Every property is one solver objective, besides the baselines: more than the solver takes
   // could be opened but never played.

@@ -95,6 +95,28 @@ describe('validateProgram', () => {
     expect(target(p)).toEqual([]);
   });
 
+  it("keeps each state's structural part per state object: ids are still checked across states, a problem is found at its state's place", () => {
+    const p = twoStateProgram();
+    const structural = (q: typeof p) =>
+      validateProgram(q, panda)
+        .filter((i) => i.code === 'invalidValue')
+        .map((i) => [i.message, i.target]);
+    expect(structural(p)).toEqual([]);
+    // Rest's property given a goal of the wrong type, then a state inserted before it: its problem moves with it
+    const wrongGoal = { ...p.states[2], items: [{ ...p.states[2].items[0], goal: { type: 'Translation', value: [0, 0, 0] } }] } as (typeof p.states)[number];
+    const edited = { ...p, states: [p.states[0], p.states[1], wrongGoal, p.states[3]] };
+    const problem = ['type: JointMatch takes a Scalar goal, not Translation', { kind: 'item', stateId: 'rest', itemId: 'rest-elbow' }];
+    expect(structural(edited)).toEqual([problem]);
+    const extra = { id: 'extra', name: 'Extra', kind: 'state' as const, position: { x: 0, y: 200 }, items: [] };
+    expect(structural({ ...edited, states: [extra, ...edited.states] })).toEqual([problem]);
+    // a new state reusing an id of an untouched one's property: the duplicate is the later one
+    const copy = { ...extra, items: [p.states[2].items[0]] };
+    expect(structural({ ...p, states: [...p.states.slice(0, 3), copy, p.states[3]] })).toEqual([
+      ['id: duplicate property or group id "rest-elbow"', { kind: 'item', stateId: 'extra', itemId: 'rest-elbow' }],
+    ]);
+    expect(structural(p)).toEqual([]);
+  });
+
   it('flags duplicate transitions, two transitions on one event, and transitions out of Power Off', () => {
     const p = twoStateProgram();
     p.transitions.push({ ...p.transitions[1], id: 't2-again' });
