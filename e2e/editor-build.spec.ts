@@ -64,6 +64,12 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   await chooser.selectOption('Power Off');
   await inspector.getByRole('button', { name: 'Add transition' }).press('Enter');
   await expect(inspector.getByRole('listitem', { name: 'Transition Rest → Power Off' })).toBeVisible();
+  // its "Goes to" holds the target alone until reached, then every state it may go to
+  const goesTo = inspector.getByRole('listitem', { name: 'Transition Rest → Power Off' }).getByRole('combobox', { name: 'Goes to' });
+  await expect(goesTo.locator('option')).toHaveCount(1);
+  await goesTo.focus();
+  await expect(goesTo.locator('option')).toHaveCount(2); // Reach and Power Off
+  await expect(goesTo.locator('option:checked')).toHaveText(/^Power Off/);
   await inspector.getByRole('spinbutton', { name: 'After' }).fill('3');
   await expect(editor.edge('Rest', 'Power Off')).toContainText('3 s');
   // a second Reach → Rest is refused with a message

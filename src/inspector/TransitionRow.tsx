@@ -5,13 +5,15 @@ import { deleteTransition, editTransition } from '../store/programActions';
 import { useSelectionStore } from '../store/selectionStore';
 import { NumberField } from '../ui/NumberField';
 import { TextField } from './TextField';
+import { useListOnReach } from './useListOnReach';
 
 type Props = { transition: Transition; program: Program };
 
 export function TransitionRow({ transition, program }: Props) {
   const apply = (patch: Parameters<typeof editTransition>[1], key?: string) => editTransition(transition.id, patch, key);
   const from = program.states.find((s) => s.id === transition.from);
-  const targets = program.states.filter((s) => s.id !== transition.from && s.kind !== 'powerOn');
+  const { listed, reach } = useListOnReach();
+  const targets = program.states.filter((s) => s.id !== transition.from && s.kind !== 'powerOn' && (listed || s.id === transition.to));
   const t = transition.trigger;
   const setType = (type: Trigger['type']) => apply({ trigger: type === 'event' ? { type, label: 'event' } : { type, seconds: 1 } });
   const selected = useSelectionStore((s) => s.selection?.kind === 'transition' && s.selection.transitionId === transition.id);
@@ -21,7 +23,7 @@ export function TransitionRow({ transition, program }: Props) {
     <li className={`transition-row${selected ? ' selected' : ''}`} aria-label={`Transition ${name}`}>
       <label className="field">
         <span className="field-label">Goes to</span>
-        <select value={transition.to} onChange={(e) => apply({ to: e.target.value })}>
+        <select value={transition.to} onChange={(e) => apply({ to: e.target.value })} {...reach}>
           {targets.map((s) => (
             <option key={s.id} value={s.id}>
               {s.name}

@@ -3,15 +3,13 @@ import { useState } from 'react';
 import type { Program, ProgramState } from '../program/types';
 import { connect } from '../store/programActions';
 import { TransitionRow } from './TransitionRow';
+import { useListOnReach } from './useListOnReach';
 
 export function TransitionWidget({ state, program }: { state: ProgramState; program: Program }) {
   const outgoing = program.transitions.filter((t) => t.from === state.id);
   const targets = program.states.filter((s) => s.id !== state.id && s.kind !== 'powerOn' && !outgoing.some((t) => t.to === s.id));
   const [target, setTarget] = useState('');
-  // The chooser's options are made when it is first reached (focus, pointer): selecting a state of a
-  // 200-state program made 200 options, and their style and layout, for a list seldom opened.
-  const [listed, setListed] = useState(false);
-  const list = () => setListed(true);
+  const { listed, reach } = useListOnReach();
   if (state.kind === 'powerOff') return <p className="hint">Power Off is final: no transitions leave it.</p>;
   return (
     <section className="inspector-section" aria-label={`Transitions from ${state.name}`}>
@@ -26,7 +24,7 @@ export function TransitionWidget({ state, program }: { state: ProgramState; prog
         <div className="button-row">
           <label className="field">
             <span className="field-label">New transition to</span>
-            <select value={target} onChange={(e) => setTarget(e.target.value)} onFocus={list} onPointerDown={list}>
+            <select value={target} onChange={(e) => setTarget(e.target.value)} {...reach}>
               <option value="">Choose a state…</option>
               {(listed ? targets : []).map((s) => (
                 <option key={s.id} value={s.id}>
