@@ -14,8 +14,8 @@ const MAX_RING = 399;
 export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, step = 20): Point {
   const origin = { x: Math.round(center.x - size.width / 2), y: Math.round(center.y - size.height / 2) };
   // Grid point (i, j) is origin + (i, j)·step. A box there overlaps r exactly when the point is
-  // strictly inside r grown by the gap and the box's size: the block of points each rectangle
-  // covers, counted into the grid by its corners (nearestFreePoint).
+  // strictly inside r grown by the gap and the box's size: each rectangle marks the points it
+  // blocks, once, in rows (j) and in columns (i), so a ring's four sides are four native scans.
   const inside = (lo: number, hi: number, o: number): [number, number] => [
     Math.max(-MAX_RING, Math.floor((lo - o) / step) + 1),
     Math.min(MAX_RING, Math.ceil((hi - o) / step) - 1),
@@ -42,37 +42,26 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
 /** The rings searched, window after window, before the whole reach of the occupied rectangles. */
 const WINDOWS = [24, 96];
 
-/**
- * The grid point (i, j) nearest (0, 0) within `radius` rings that no block covers, or null. The
- * blocks are counted into the grid at once: each adds 1 at its top-left corner and takes it off past
- * its other corners (4 writes whatever its size), and one running sum over rows and columns turns
- * that into how many blocks cover each point.
- */
+/** The grid point (i, j) nearest (0, 0) within `radius` rings that no block covers, or null. */
 function nearestFreePoint(blocks: [number, number, number, number][], radius: number): [number, number] | null {
   const span = 2 * radius + 1;
-  const w = span + 1; // a row and a column more, for the blocks' far sides
-  const cover = new Int32Array(w * w);
+  const [rows, columns] = [new Uint8Array(span * span), new Uint8Array(span * span)];
+  const at = (line: number, k: number) => (line + radius) * span + k + radius;
   for (const [i0, i1, j0, j1] of blocks) {
     const [ia, ib, ja, jb] = [Math.max(i0, -radius), Math.min(i1, radius), Math.max(j0, -radius), Math.min(j1, radius)];
     if (ia > ib || ja > jb) continue;
-    const [x0, x1, y0, y1] = [ia + radius, ib + radius + 1, ja + radius, jb + radius + 1];
-    cover[y0 * w + x0]++;
-    cover[y0 * w + x1]--;
-    cover[y1 * w + x0]--;
-    cover[y1 * w + x1]++;
+    for (let j = ja; j <= jb; j++) rows.fill(1, at(j, ia), at(j, ib) + 1);
+    for (let i = ia; i <= ib; i++) columns.fill(1, at(i, ja), at(i, jb) + 1);
   }
-  for (let y = 0; y < span; y++) for (let x = 1, row = y * w; x < span; x++) cover[row + x] += cover[row + x - 1];
-  for (let y = 1; y < span; y++) for (let x = 0, row = y * w; x < span; x++) cover[row + x] += cover[row - w + x];
-  const free = (i: number, j: number) => cover[(j + radius) * w + i + radius] === 0;
-  if (free(0, 0)) return [0, 0];
+  if (rows[at(0, 0)] === 0) return [0, 0];
   // The nearest free point of the first ring that has one; of equally near ones the first in the
   // order (k, -ring), (k, ring), (-ring, k), (ring, k) for k rising.
   for (let ring = 1; ring <= radius; ring++) {
     const sides = [
-      nearestFree((k) => free(k, -ring), ring),
-      nearestFree((k) => free(k, ring), ring),
-      nearestFree((k) => free(-ring, k), ring),
-      nearestFree((k) => free(ring, k), ring),
+      nearestFree(rows, -ring, ring, radius),
+      nearestFree(rows, ring, ring, radius),
+      nearestFree(columns, -ring, ring, radius),
+      nearestFree(columns, ring, ring, radius),
     ];
     let best = -1;
     for (let side = 0; side < 4; side++) {
@@ -94,13 +83,17 @@ function nearestFreePoint(blocks: [number, number, number, number][], radius: nu
   return null;
 }
 
-/** Of k in [-ring, ring] with `free(k)`, the one nearest 0, k < 0 first when two are as near; null when none is. */
-function nearestFree(free: (k: number) => boolean, ring: number): number | null {
-  for (let d = 0; d <= ring; d++) {
-    if (free(-d)) return -d;
-    if (free(d)) return d;
-  }
-  return null;
+/**
+ * On line `line` (a row j of a grid of `radius`, or a column i of its transpose), the free point k
+ * in [-ring, ring] nearest the middle, k < 0 first when two are as near; null when all are blocked.
+ */
+function nearestFree(grid: Uint8Array, line: number, ring: number, radius: number): number | null {
+  const middle = (line + radius) * (2 * radius + 1) + radius;
+  const after = grid.subarray(middle, middle + ring + 1).indexOf(0);
+  const before = grid.subarray(middle - ring, middle + 1).lastIndexOf(0);
+  const down = before < 0 ? null : before - ring; // k ≤ 0
+  if (down !== null && (after < 0 || -down <= after)) return down;
+  return after < 0 ? null : after;
 }
 
 /** Where a new state is meant to go: right of the selected state when there is one, else the middle of the view. */
