@@ -1,5 +1,5 @@
 // The studio session's frames: proximity pairs only while something shows them (the proximity lines),
-// and the costs of the objectives in play only. Proximity is
+// the costs of the objectives in play only, links by their world pose. Proximity is
 // off by default (no distance queries per frame), on with the `proximity` command or with the flag
 // every load carries (SolverClient sends its current setting with each load and after a restart).
 import { beforeAll, describe, expect, it } from 'vitest';
@@ -75,6 +75,17 @@ describe('session frames', () => {
     const costs = stepFrame().costs; // Power On: the joint limits and collision avoidance
     expect(costs.map((c) => c.name).sort()).toEqual(['avoid', 'limits']);
     expect(costs.every((c) => c.weight > 0 && Number.isFinite(c.cost))).toBe(true);
+    h.dispose();
+  });
+
+  it('carry each link by its world pose and the joints as values, not what the page never reads', () => {
+    const { h, send, stepFrame } = host();
+    send({ type: 'loadProgram', urdf: readRobotFile('panda/urdf/panda_collision.urdf'), program: allParts(withObstacle()) });
+    const state = stepFrame();
+    expect(state).not.toHaveProperty('joints'); // each joint's name and value again beside jointValues
+    expect(state.jointValues).toHaveLength(8); // panda_joint1…7 and the first finger (the second mimics it)
+    expect(state.frames.map((f) => f.link)).toContain('panda_hand');
+    for (const f of state.frames) expect(Object.keys(f).sort()).toEqual(['link', 'world']); // no pose in the parent's frame
     h.dispose();
   });
 });

@@ -74,7 +74,7 @@ export class TrajectoryRecorder {
     return this.frames.length;
   }
 
-  add(t: number, stateId: string, log: PlaybackLogEntry[], state: SolverState) {
+  add(t: number, stateId: string, log: PlaybackLogEntry[], state: Pick<SolverState, 'origin' | 'jointValues'>) {
     const time = roundTime(t);
     const last = this.frames.at(-1);
     const earlier = last ? log.filter((e) => roundTime(e.time) <= last.t) : [];

@@ -1,10 +1,10 @@
 // Whether a solved frame draws differently from the one before (DrawOnChange asks for a frame then).
-import type { SolverState } from '../solver/types';
+import type { FrameState } from '../worker/protocol';
 
 const same = (a: readonly number[], b: readonly number[]) => a.length === b.length && a.every((v, i) => v === b[i]);
 
 /** Whether `next` draws differently from `prev`: joints, base pose or proximity pairs. */
-export function movedBetween(prev: SolverState | null, next: SolverState | null): boolean {
+export function movedBetween(prev: FrameState | null, next: FrameState | null): boolean {
   if (!prev || !next) return prev !== next;
   return (
     !same(prev.jointValues, next.jointValues) ||

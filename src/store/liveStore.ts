@@ -3,8 +3,7 @@
 // times a second.
 import { createStore } from 'zustand/vanilla';
 import { FrameHistory } from './frameHistory';
-import type { LoopFrame } from '../worker/protocol';
-import type { SolverState } from '../solver/types';
+import type { FrameState, LoopFrame } from '../worker/protocol';
 import { RateCounter } from './rateCounter';
 import { WorstFrameWindow } from '../playback/worstFrame';
 
@@ -16,7 +15,7 @@ export type LiveState = {
   frame: number;
   jointNames: string[];
   jointValues: number[];
-  lastState: SolverState | null;
+  lastState: FrameState | null;
   /** Playback time of the last frame (null when not playing). */
   playbackTime: number | null;
   /** Moving average of the worker's solve time. */

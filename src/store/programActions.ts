@@ -33,8 +33,14 @@ export function robotNames(): RobotNames {
     joints: info.joints.filter((j) => j.kind !== 'fixed' && !j.mimics).map((j) => j.name),
     endEffector,
     poseOf: (link) => state?.frames.find((f) => f.link === link)?.world ?? null,
-    jointValue: (joint) => state?.joints.find((j) => j.name === joint)?.value ?? null,
+    jointValue: (joint) => solvedJoints().find((j) => j.name === joint)?.value ?? null,
   };
+}
+
+/** The last solved frame's joint values by name (none before the first frame). */
+function solvedJoints(): { name: string; value: number }[] {
+  const { lastState, jointNames } = liveStore.getState();
+  return lastState ? jointNames.map((name, i) => ({ name, value: lastState.jointValues[i] })) : [];
 }
 
 /** An inspector edit of a property or group; quick edits with the same `key` merge into one undo step. */
@@ -139,7 +145,7 @@ export function captureCurrentPose(stateId: string, what: { joints: true } | { l
   if ('link' in what) r = captureLinkPose(program(), stateId, what.link, state?.frames.find((f) => f.link === what.link)?.world ?? null);
   else {
     const actuated = new Set(robotNames().joints);
-    r = captureJointPose(program(), stateId, state ? state.joints.filter((j) => actuated.has(j.name)) : []);
+    r = captureJointPose(program(), stateId, solvedJoints().filter((j) => actuated.has(j.name)));
   }
   if (!apply(r)) return false;
   useUiStore.getState().notify('Captured the current pose (Undo takes it back).');

@@ -4,10 +4,10 @@
 // joint vectors in the order of `RobotInfo.jointNames`. Errors are data: { kind, message }.
 import type { EventSource, FireResult, PlaybackLogEntry, RuntimeSnapshot } from '../playback/runtime';
 import type { SessionMode } from '../playback/session';
-import type { RobotInfo, SolverConfig, SolverState } from '../solver/types';
+import type { LinkFrame, RobotInfo, SolverConfig, SolverState } from '../solver/types';
 import type { ProgramParts } from './programParts';
 
-export const SOLVER_PROTOCOL_VERSION = 5;
+export const SOLVER_PROTOCOL_VERSION = 6;
 
 /**
  * The name of the worker that only inspects URDFs (src/worker/urdfInspector.ts): it skips the solver's
@@ -44,10 +44,17 @@ export type SessionStatus = {
   log: PlaybackLogEntry[];
 };
 
+/**
+ * A solved State as the loop's frames carry it, without what the page never reads: each joint's
+ * name and value again beside `jointValues`, and each link's pose in its parent's frame (some 50 of
+ * a frame's 130 objects, copied and collected 60 times a second); its `costs` only of the
+ * objectives in play (weight > 0), not of a program's other properties.
+ */
+export type FrameState = Omit<SolverState, 'joints' | 'frames'> & { frames: Pick<LinkFrame, 'link' | 'world'>[] };
+
 /** One solved frame from the worker's fixed-rate loop. */
 export type LoopFrame = {
-  /** The solved State, its `costs` only of the objectives in play (weight > 0): a program's other properties' costs are not sent. */
-  state: SolverState;
+  state: FrameState;
   solveMs: number;
   solverTime: number;
   status: SessionStatus;

@@ -6,7 +6,7 @@ import type { CompiledProgram } from '../program/types';
 import { FixedRateLoop, realClock, type LoopClock } from './fixedRateLoop';
 import { ProgramPartsReader } from './programParts';
 import type { Solver, SolverConfig, SolverState, WasmApi } from '../solver/types';
-import { DEFAULT_SOLVE_RATE, toSolverError, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
+import { DEFAULT_SOLVE_RATE, toSolverError, type FrameState, type FromSolver, type PlaybackCommand, type SessionStatus, type ToSolver } from './protocol';
 
 type Post = (msg: FromSolver) => void;
 
@@ -26,6 +26,11 @@ export type SessionHostOptions = {
    */
   reuseState?: boolean;
 };
+
+/** What a frame carries of a solved State (`FrameState`). */
+export function frameState({ joints: _joints, frames, costs, ...rest }: SolverState): FrameState {
+  return { ...rest, frames: frames.map((f) => ({ link: f.link, world: f.world })), costs: costs.filter((c) => c.weight > 0) };
+}
 
 /** `s`, its `solve` turned into one that writes into the State of the solve before. */
 export function reusingSolver(s: Solver): Solver {
@@ -67,7 +72,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
     post({
       type: 'frame',
       frame: {
-        state: { ...frame.state, costs: frame.state.costs.filter((c) => c.weight > 0) },
+        state: frameState(frame.state),
         solveMs,
         solverTime: frame.solverTime,
         status: { mode: frame.mode, previewStateId: frame.previewStateId, speed: session.speed, rate: loop.rate, playback: frame.playback, log: frame.log },
