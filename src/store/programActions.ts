@@ -145,7 +145,11 @@ export function captureCurrentPose(stateId: string, what: { joints: true } | { l
   if ('link' in what) r = captureLinkPose(program(), stateId, what.link, state?.frames.find((f) => f.link === what.link)?.world ?? null);
   else {
     const actuated = new Set(robotNames().joints);
-    r = captureJointPose(program(), stateId, solvedJoints().filter((j) => actuated.has(j.name)));
+    r = captureJointPose(
+      program(),
+      stateId,
+      solvedJoints().filter((j) => actuated.has(j.name)),
+    );
   }
   if (!apply(r)) return false;
   useUiStore.getState().notify('Captured the current pose (Undo takes it back).');
