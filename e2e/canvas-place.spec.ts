@@ -52,7 +52,7 @@ test('states added with the State block (click and Enter) land in view, free of 
   expect(stateNames(await editor.autosaved())).toContain('State 7');
 });
 
-test('after panning far away, a new state is still brought into view', async ({ page }) => {
+test('after panning far away, a new state is still brought into view, at once', async ({ page }) => {
   const editor = new EditorPage(page);
   await editor.openExample('Kiosk (Pepper)', 'Idle');
   await editor.state('Greeting').click();
@@ -65,7 +65,20 @@ test('after panning far away, a new state is still brought into view', async ({ 
     await page.mouse.move(box.x + 30, box.y + box.height / 2, { steps: 4 });
     await page.mouse.up();
   }
-  await editor.block('State').click();
+  // wholly off screen, it is jumped to, not slid to (a slide redraws the states it passes, frame by
+  // frame): the views drawn over the half second after the click are the one before and the one after
+  await editor.block('State').focus();
+  const views = await page.evaluate(async () => {
+    const viewport = document.querySelector<HTMLElement>('.react-flow__viewport')!;
+    const seen = [viewport.style.transform];
+    (document.activeElement as HTMLElement).click();
+    for (const end = performance.now() + 500; performance.now() < end;) {
+      await new Promise(requestAnimationFrame);
+      if (seen.at(-1) !== viewport.style.transform) seen.push(viewport.style.transform);
+    }
+    return seen;
+  });
+  expect(views, 'the views drawn').toHaveLength(2);
   await expectInViewAndApart(editor, 'State');
 });
 

@@ -9,7 +9,7 @@ import { useSelectionStore } from '../store/selectionStore';
 import type { InternalNode, ReactFlowState } from '@xyflow/react';
 import type { ObjectiveKindName } from '../solver/types';
 import type { StateRect } from './edgeGeometry';
-import type { Rect } from './edgeRoute';
+import { overlaps, type Rect } from './edgeRoute';
 import { contains, freeSpot, preferredCenter } from './placement';
 
 export type CanvasView = {
@@ -17,8 +17,8 @@ export type CanvasView = {
   visible: () => Rect;
   /** The measured size of each state on screen. */
   sizes: () => Record<string, Size>;
-  /** Pans (zoom kept) so `rect` is in the middle of the view. */
-  center: (rect: Rect) => void;
+  /** Pans (zoom kept) so `rect` is in the middle of the view: a slide of 200 ms, or at once (`slide` false). */
+  center: (rect: Rect, slide: boolean) => void;
   fit: () => void;
 };
 
@@ -63,9 +63,16 @@ function spotFor(kind: StateKind, near?: Point): { at: Point; size: Size } {
   };
 }
 
-/** Brings a new state into view when it is not wholly on screen. */
+/**
+ * Brings a new state into view when it is not wholly on screen: one partly in view slides in, one
+ * out of view is jumped to. A slide across a crowded canvas redraws the states it passes on each of
+ * its frames (text given and taken by rowText.ts): in a 200-state program at 100 % that was ~75 ms
+ * of main-thread work more than the jump (issue 14), for a view the designer cannot read as it flies.
+ */
 function reveal(at: Point, size: Size): void {
-  if (view && !contains(view.visible(), { ...at, ...size })) view.center({ ...at, ...size });
+  if (!view) return;
+  const [visible, rect] = [view.visible(), { ...at, ...size }];
+  if (!contains(visible, rect)) view.center(rect, overlaps(visible, rect));
 }
 
 /** Adds a state (or Power On / Off) where the designer is looking, free of other states, and shows it. */
