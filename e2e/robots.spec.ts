@@ -27,8 +27,14 @@ test('every preset loads in the viewer with zero mesh errors, each drawn lit and
       await expect(robot.robotButton()).toHaveText(`Robot: ${preset.name}`);
       const counts = await robot.meshCounts();
       expect(counts.failed).toBe(0);
-      if ('visuals' in preset && preset.visuals === 'primitives') expect(counts.total).toBe(0);
-      else expect(counts.total).toBeGreaterThan(5);
+      // a preset whose meshes may not be shipped says so in the status bar, one with meshes counts them
+      if ('visuals' in preset && preset.visuals === 'primitives') {
+        expect(counts.total).toBe(0);
+        await expect(page.getByTestId('status')).toContainText('fitted shapes');
+      } else {
+        expect(counts.total).toBeGreaterThan(5);
+        await expect(page.getByTestId('status')).toContainText(`meshes: ${counts.total}/${counts.total}`);
+      }
       expect(meshErrors).toEqual([]);
       await expect(robot.meshWarnings()).toHaveCount(0);
       await page.waitForTimeout(600); // the camera framing and a few rendered frames

@@ -31,8 +31,13 @@ export function StatusBar() {
     }, SAMPLE_MS);
     return () => clearInterval(id);
   }, []);
-  const meshText =
-    meshes.total === 0 ? 'meshes: —' : `meshes: ${meshes.loaded}/${meshes.total}${meshes.failed.length ? `, ${meshes.failed.length} failed` : ''}`;
+  const visuals = useRobotStore((s) => s.visuals);
+  const [meshText, meshTitle] =
+    visuals === 'primitives'
+      ? ['fitted shapes', 'this robot’s meshes may not be shipped (their licence forbids it): it is drawn as shapes fitted to its links']
+      : meshes.total === 0
+        ? [meshes.done ? 'no meshes' : '', 'the URDF names no mesh files: it is drawn from its boxes, cylinders and spheres']
+        : [`meshes: ${meshes.loaded}/${meshes.total}${meshes.failed.length ? `, ${meshes.failed.length} failed` : ''}`, meshes.failed.join('\n')];
   const worst = live.solveTimes.worst(now);
   const overrun = live.overrun && now - live.overrun.at < OVERRUN_SHOWN_MS ? overrunText(live.overrun) : null;
   return (
@@ -55,7 +60,7 @@ export function StatusBar() {
       </span>
       <span>{live.frame} frames</span>
       <span data-testid="total-cost">{live.lastState ? `cost ${live.lastState.totalCost.toFixed(3)}` : ''}</span>
-      <span className={meshes.failed.length ? 'warn' : ''} title={meshes.failed.join('\n')}>
+      <span className={meshes.failed.length ? 'warn' : ''} title={meshTitle}>
         {meshText}
       </span>
       {overrun && (
