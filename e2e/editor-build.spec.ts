@@ -2,7 +2,7 @@
 // the export back, and tries a broken file. Every control is found by its role and accessible name.
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { expect, test } from './test';
-import { EditorPage } from './pages/EditorPage';
+import { boxesOverlap, EditorPage } from './pages/EditorPage';
 
 test.use({ viewport: { width: 1440, height: 860 } });
 
@@ -76,6 +76,16 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   await editor.connect('Reach', 'Rest');
   await expect(page.getByRole('alert').filter({ hasText: 'already exists' })).toBeVisible();
   await expect(page.getByRole('region', { name: 'Problems' }).or(page.getByLabel('Problems'))).toContainText('none');
+  // the three labels apart, though Power On → Reach and Reach → Rest pass close (labelSpread)
+  const { labels } = await editor.boxes();
+  expect(labels).toHaveLength(3);
+  const clashes = labels.flatMap((a, i) =>
+    labels
+      .slice(i + 1)
+      .filter((b) => boxesOverlap(a, b))
+      .map((b) => `${a.name} ⟷ ${b.name}`),
+  );
+  expect(clashes, 'labels on labels').toEqual([]);
   await editor.screenshot('built');
 
   // undo / redo from the keyboard

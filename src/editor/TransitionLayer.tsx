@@ -6,11 +6,12 @@
 // re-renders the transitions whose routes it changed.
 import { EdgeLabelRenderer, useStore, useStoreApi } from '@xyflow/react';
 import { memo, useCallback, useId, useMemo } from 'react';
-import { transitionLabel, triggerLabel } from '../program/layout';
+import { estimateLabelWidth, transitionLabel, triggerLabel } from '../program/layout';
 import type { Transition } from '../program/types';
 import { usePlaybackStore, useTimerRemaining } from '../store/playbackStore';
 import { useSelectionStore } from '../store/selectionStore';
 import type { Lane, Route } from './edgeRoute';
+import { spreadLabels, type LabelPlace } from './labelSpread';
 import { RouteBook } from './routeBook';
 
 type Props = {
@@ -34,7 +35,13 @@ export const TransitionLayer = memo(function TransitionLayer({ transitions, lane
   // re-renders when a route changed; the routes of transitions new since the last change come from the store as it is
   const store = useStoreApi();
   useStore(useCallback((s) => book.update(s), [book]));
-  book.update(store.getState());
+  const revision = book.update(store.getState());
+  // the labels kept off each other (labelSpread), placed again only when a route or a label's text changed
+  const places = useMemo(
+    () => spreadLabels(transitions.map((t) => ({ route: book.route(t.id), width: estimateLabelWidth(transitionLabel(t)), ends: book.ends(t.id) }))),
+    // eslint-disable-next-line react-hooks/exhaustive-deps -- `revision` says when the book's routes changed
+    [book, revision, transitions],
+  );
   const timers = usePlaybackStore((s) => s.timers);
   const arrowId = `transition-arrow-${useId().replace(/:/g, '')}`;
   return (
@@ -59,11 +66,11 @@ export const TransitionLayer = memo(function TransitionLayer({ transitions, lane
             <TransitionPath key={t.id} id={t.id} route={book.route(t.id)} selected={t.id === selectedId} arrow={`url(#${arrowId})`} />
           ))}
         </svg>
-        {transitions.map((t) => (
+        {transitions.map((t, i) => (
           <TransitionLabel
             key={t.id}
             transition={t}
-            route={book.route(t.id)}
+            at={places[i]}
             fromName={names[t.from] ?? t.from}
             toName={names[t.to] ?? t.to}
             selected={t.id === selectedId}
@@ -94,15 +101,17 @@ const LABEL_FITS = 19;
 /** The label's text beside its trigger and blend while its timer runs (` · fires in 0.4 s`). */
 const COUNTDOWN_CHARS = 17;
 
-type LabelProps = { transition: Transition; route: Route | null; fromName: string; toName: string; selected: boolean; timed: boolean };
+/** `at`: the label's centre (labelSpread), null while one of its states is missing. */
+type LabelProps = { transition: Transition; at: LabelPlace | null; fromName: string; toName: string; selected: boolean; timed: boolean };
 
-const TransitionLabel = memo(function TransitionLabel({ transition: t, route, fromName, toName, selected, timed }: LabelProps) {
-  if (!route) return null;
+/** Re-renders when its own props change: a label whose place is the same number keeps it (`samePlace`). */
+const TransitionLabel = memo(function TransitionLabel({ transition: t, at, fromName, toName, selected, timed }: LabelProps) {
+  if (!at) return null;
   const long = transitionLabel(t).length + (timed ? COUNTDOWN_CHARS : 0) > LABEL_FITS;
   const spoken = `Transition ${fromName} to ${toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`;
   // centred on its point by the flex box there, not by a transform (a paint chunk boundary of its own)
   return (
-    <div className="edge-label-at" style={{ left: route.labelX, top: route.labelY }}>
+    <div className="edge-label-at" style={{ left: at.x, top: at.y }}>
       <button
         type="button"
         className={`edge-label nodrag nopan trigger-${t.trigger.type}${selected ? ' selected' : ''}${long ? ' long' : ''}`}
@@ -116,7 +125,13 @@ const TransitionLabel = memo(function TransitionLabel({ transition: t, route, fr
       </button>
     </div>
   );
-});
+}, samePlace);
+
+/** Props equal but for `at`, which may be a new object at the same place (every placing makes new ones). */
+function samePlace(a: LabelProps, b: LabelProps): boolean {
+  const place = a.at === b.at || (a.at !== null && b.at !== null && a.at.x === b.at.x && a.at.y === b.at.y);
+  return place && a.transition === b.transition && a.fromName === b.fromName && a.toName === b.toName && a.selected === b.selected && a.timed === b.timed;
+}
 
 /** The seconds left on a running timer of the transition (only labels whose transition has one subscribe). */
 function Countdown({ transitionId }: { transitionId: string }) {

@@ -201,5 +201,12 @@ export function routeEdge(from: Rect, to: Rect, lane: Lane, label: { width: numb
   return { path: `M ${source.x},${source.y} Q ${control.x},${control.y} ${target.x},${target.y}`, labelX: at.x, labelY: at.y, source, target, control };
 }
 
+/** The point of `route` a fraction `t` of the way along its curve (0 at its source, 1 at its target). */
+export function routePoint(route: Route, t: number): Point {
+  const { source, control, target } = route;
+  if (control) return bezier(source, control, target, t);
+  return { x: source.x + (target.x - source.x) * t, y: source.y + (target.y - source.y) * t };
+}
+
 /** True when `route` runs through one of `obstacles` (as `routeEdge` tests its tries). */
 export const routeCrosses = (route: Route, obstacles: Rect[]) => crosses(route.source, route.control, route.target, obstacles);

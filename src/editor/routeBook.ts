@@ -101,6 +101,12 @@ export class RouteBook {
     return this.entries.get(id)?.route ?? null;
   }
 
+  /** The rectangles of the transition's two states as of the last update (none while one is missing). */
+  ends(id: string): Rect[] {
+    const rows = this.entries.get(id)?.rows;
+    return rows && rows.length >= 8 ? [rectAt(rows, 0), rectAt(rows, 1)] : [];
+  }
+
   private tableOf(s: CanvasNodes): RectTable {
     if (this.state === s && this.table) return this.table;
     const rects = Array.from(s.nodeLookup.values(), nodeRect);

@@ -1,0 +1,57 @@
+import { describe, expect, it } from 'vitest';
+import { LABEL_HEIGHT } from '../program/layout';
+import { overlaps, routeEdge, routePoint, type Rect } from './edgeRoute';
+import { spreadLabels, type LabelInput, type LabelPlace } from './labelSpread';
+
+const one = { index: 0, count: 1, forward: true, widestLabel: '' };
+const label = { width: 120, height: LABEL_HEIGHT };
+const input = (from: Rect, to: Rect, width = label.width): LabelInput => ({
+  route: routeEdge(from, to, one, { width, height: LABEL_HEIGHT }),
+  width,
+  ends: [from, to],
+});
+const box = (p: LabelPlace, width = label.width): Rect => ({ x: p.x - width / 2, y: p.y - LABEL_HEIGHT / 2, width, height: LABEL_HEIGHT });
+const state = (x: number, y: number): Rect => ({ x, y, width: 220, height: 60 });
+
+describe('spreadLabels', () => {
+  // Power On → Reach and Reach → Rest as the editor test builds them: two arrows whose middles are 110 px apart
+  const on = state(0, 400);
+  const reach = state(120, 0);
+  const rest = state(160, 420);
+
+  it('leaves a label whose middle is clear where its route puts it', () => {
+    const far = input(state(0, 0), state(600, 0));
+    const [at] = spreadLabels([far]);
+    expect(at).toEqual({ x: far.route!.labelX, y: far.route!.labelY });
+  });
+
+  it('slides a later label along its own arrow off an earlier one, clear of its states', () => {
+    const first = input(on, reach, 120);
+    const second = input(reach, rest, 160);
+    // as routed, the two labels overlap
+    expect(overlaps(box({ x: first.route!.labelX, y: first.route!.labelY }, 120), box({ x: second.route!.labelX, y: second.route!.labelY }, 160))).toBe(true);
+    const [a, b] = spreadLabels([first, second]);
+    expect(a).toEqual({ x: first.route!.labelX, y: first.route!.labelY });
+    expect(overlaps(box(a!, 120), box(b!, 160), 4)).toBe(false);
+    // on its arrow: at one of the fractions it tries
+    const along = [0.38, 0.62, 0.3, 0.7, 0.22, 0.78].map((t) => routePoint(second.route!, t));
+    expect(along).toContainEqual(b);
+    expect([reach, rest].some((r) => overlaps(r, box(b!, 160)))).toBe(false);
+  });
+
+  it('keeps a label at its middle when no place along its arrow is clear, and none for a transition without a route', () => {
+    // three transitions across one 80 px gap: the later two find no clear place along it
+    const short = input(state(0, 0), state(0, 140));
+    const places = spreadLabels([short, short, short, { route: null, width: 100, ends: [] }]);
+    expect(places[3]).toBeNull();
+    expect(places[2]).toEqual({ x: short.route!.labelX, y: short.route!.labelY });
+  });
+
+  it('parts the labels of two arrows crossing at their middles', () => {
+    const down = input(state(0, 0), state(600, 500));
+    const up = input(state(600, 0), state(0, 500));
+    expect(overlaps(box({ x: down.route!.labelX, y: down.route!.labelY }), box({ x: up.route!.labelX, y: up.route!.labelY }))).toBe(true);
+    const [a, b] = spreadLabels([down, up]);
+    expect(overlaps(box(a!), box(b!), 4)).toBe(false);
+  });
+});

@@ -1,0 +1,71 @@
+// Transition labels kept off each other. Each label sits where its route puts it (the middle of its
+// arrow; lanes of one pair already apart) unless a label placed before it, an earlier transition's,
+// is there: then it slides along its own arrow to the nearest place clear of the labels placed and
+// of its two states. Two arrows that pass close (Power On → Reach beside Reach → Rest) no longer
+// stack their labels. A grid of cells finds the labels near a place, so a 200-transition program
+// costs a few hundred box tests, and the answer is run again only when a route changed.
+import { LABEL_HEIGHT } from '../program/layout';
+import { overlaps, routePoint, type Rect, type Route } from './edgeRoute';
+
+/** What a label is placed from: its route (null while a state is missing), its width, its two states. */
+export type LabelInput = { route: Route | null; width: number; ends: readonly Rect[] };
+export type LabelPlace = { x: number; y: number };
+
+/** The fractions along an arrow a label tries, nearest its middle first, when the middle is taken. */
+const SLIDES = [0.38, 0.62, 0.3, 0.7, 0.22, 0.78];
+/** Px kept between two labels. */
+const MARGIN = 4;
+const CELL = 160;
+
+/** Each label's centre (null where its route is): labels placed in order, none on one placed before it where its arrow allows. */
+export function spreadLabels(labels: readonly LabelInput[]): (LabelPlace | null)[] {
+  const placed: Rect[] = [];
+  const grid = new Map<number, number[]>();
+  const out: (LabelPlace | null)[] = [];
+  for (const { route, width, ends } of labels) {
+    if (!route) {
+      out.push(null);
+      continue;
+    }
+    let at: LabelPlace = { x: route.labelX, y: route.labelY };
+    let box = boxAt(at, width);
+    if (taken(grid, placed, box)) {
+      for (const t of SLIDES) {
+        const p = routePoint(route, t);
+        const slid = boxAt(p, width);
+        if (!taken(grid, placed, slid) && !ends.some((r) => overlaps(r, slid))) {
+          [at, box] = [p, slid];
+          break;
+        }
+      }
+    }
+    mark(grid, placed.push(box) - 1, box);
+    out.push(at);
+  }
+  return out;
+}
+
+const boxAt = (p: LabelPlace, width: number): Rect => ({ x: p.x - width / 2, y: p.y - LABEL_HEIGHT / 2, width, height: LABEL_HEIGHT });
+
+/** A grid cell's key (cells of CELL px; a clash of keys costs only a box test). */
+const cellKey = (cx: number, cy: number) => cx * 100_003 + cy;
+
+/** Whether `box` is on (or within MARGIN of) a label placed before. */
+function taken(grid: Map<number, number[]>, placed: Rect[], box: Rect): boolean {
+  for (let cx = Math.floor(box.x / CELL); cx <= Math.floor((box.x + box.width) / CELL); cx++)
+    for (let cy = Math.floor(box.y / CELL); cy <= Math.floor((box.y + box.height) / CELL); cy++) {
+      const list = grid.get(cellKey(cx, cy));
+      if (list) for (const i of list) if (overlaps(placed[i], box, MARGIN)) return true;
+    }
+  return false;
+}
+
+function mark(grid: Map<number, number[]>, index: number, box: Rect): void {
+  for (let cx = Math.floor(box.x / CELL); cx <= Math.floor((box.x + box.width) / CELL); cx++)
+    for (let cy = Math.floor(box.y / CELL); cy <= Math.floor((box.y + box.height) / CELL); cy++) {
+      const key = cellKey(cx, cy);
+      const list = grid.get(key);
+      if (list) list.push(index);
+      else grid.set(key, [index]);
+    }
+}
