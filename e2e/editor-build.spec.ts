@@ -69,7 +69,7 @@ test('build, connect, export, reload, import, and refuse a broken file', async (
   await expect(goesTo.locator('option')).toHaveCount(1);
   await goesTo.focus();
   await expect(goesTo.locator('option')).toHaveCount(2); // Reach and Power Off
-  await expect(goesTo.locator('option:checked')).toHaveText(/^Power Off/);
+  await expect(goesTo.locator('option:checked')).toHaveText('Power Off'); // its kind is not said twice
   await inspector.getByRole('spinbutton', { name: 'After' }).fill('3');
   await expect(editor.edge('Rest', 'Power Off')).toContainText('3 s');
   // a second Reach → Rest is refused with a message

@@ -27,7 +27,7 @@ export function TransitionRow({ transition, program }: Props) {
           {targets.map((s) => (
             <option key={s.id} value={s.id}>
               {s.name}
-              {s.kind !== 'state' ? ` (${KIND_LABEL[s.kind]})` : ''}
+              {s.kind !== 'state' && s.name !== KIND_LABEL[s.kind] ? ` (${KIND_LABEL[s.kind]})` : ''}
             </option>
           ))}
         </select>
