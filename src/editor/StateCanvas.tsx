@@ -24,7 +24,7 @@ import { useSelectionStore, type Selection } from '../store/selectionStore';
 import { useUiStore } from '../store/uiStore';
 import { hasBlock, readBlock } from './blockDrag';
 import { ArrangeButton } from './ArrangeButton';
-import { addBehaviorStateInView, addStateInView, registerCanvasView, viewRect } from './canvasView';
+import { addBehaviorStateInView, addStateInView, registerCanvasView, viewRect, warmUpAdd } from './canvasView';
 import { edgeLanes } from './edgeRoute';
 import { dropAt } from './itemDrag';
 import { OverviewMap } from './OverviewMap';
@@ -90,9 +90,10 @@ export function StateCanvas() {
     return store.subscribe(follow);
   }, [store]);
   useEffect(() => {
-    // a newly opened program: fit it once React Flow has measured the new nodes
+    // a newly opened program: fit it once React Flow has measured the new nodes, then warm up the add
     const t = setTimeout(() => void flow.fitView(FIT), 60);
-    return () => clearTimeout(t);
+    const idle = setTimeout(() => (typeof requestIdleCallback === 'function' ? requestIdleCallback(warmUpAdd, { timeout: 2000 }) : warmUpAdd()), 1000); // Safari has no idle callback
+    return () => (clearTimeout(t), clearTimeout(idle));
   }, [loads, flow]);
   useEffect(
     () =>

@@ -1,10 +1,13 @@
 // The state canvas's view for the controls outside it (block picker, shortcuts, the canvas toolbar):
 // the mounted canvas registers what it shows; new states are placed in view and shown, the
-// automatic layout is applied and fitted.
+// automatic layout is applied and fitted; the add's own computation is warmed up once.
 import { autoLayout, estimateStateSize, type Point, type Size } from '../program/layout';
 import type { ProgramState, StateKind } from '../program/types';
+import { addState, isRefusal } from '../program/stateEdits';
+import { validateProgram } from '../program/validate';
 import { addStateAt, addStateWithBehavior, placeStatesAt } from '../store/programActions';
 import { useProgramStore } from '../store/programStore';
+import { useRobotStore } from '../store/robotStore';
 import { useSelectionStore } from '../store/selectionStore';
 import type { InternalNode, ReactFlowState } from '@xyflow/react';
 import type { ObjectiveKindName } from '../solver/types';
@@ -88,6 +91,24 @@ export function addBehaviorStateInView(kind: ObjectiveKindName, near: Point): vo
   const { at, size } = spotFor('state', near);
   addStateWithBehavior(kind, at);
   reveal(at, size);
+}
+
+let warmedUp = false;
+
+/**
+ * Once a page, while it is idle after a program opened: what an add computes before it changes
+ * anything (the free spot, the program with one more state, that program's validation), with the
+ * answers thrown away. The page's first add ran that code cold: its click handler took 10 ms where
+ * a later add's takes 3 (issue 14). The solver's worker warms up the same way.
+ */
+export function warmUpAdd(): void {
+  if (warmedUp || !view) return;
+  warmedUp = true;
+  const { at } = spotFor('state');
+  const added = addState(useProgramStore.getState().program, 'state', at);
+  if (isRefusal(added)) return;
+  const { info, name } = useRobotStore.getState();
+  validateProgram(added.program, info, name);
 }
 
 /** The automatic layout (dagre), as one undoable edit, then the view fitted to it. */
