@@ -38,7 +38,10 @@ export const TransitionLayer = memo(function TransitionLayer({ transitions, lane
   const revision = book.update(store.getState());
   // the labels kept off each other (labelSpread), placed again only when a route or a label's text changed
   const places = useMemo(
-    () => spreadLabels(transitions.map((t) => ({ route: book.route(t.id), width: estimateLabelWidth(transitionLabel(t)), ends: book.ends(t.id) }))),
+    () =>
+      spreadLabels(
+        transitions.map((t) => ({ route: book.route(t.id), width: Math.min(LABEL_MAX_WIDTH, estimateLabelWidth(transitionLabel(t))), ends: book.ends(t.id) })),
+      ),
     // eslint-disable-next-line react-hooks/exhaustive-deps -- `revision` says when the book's routes changed
     [book, revision, transitions],
   );
@@ -98,6 +101,8 @@ const TransitionPath = memo(function TransitionPath({ id, route, selected, arrow
  * (`.edge-label.long`), as a clip is a paint chunk boundary of its own.
  */
 const LABEL_FITS = 19;
+/** A label's widest (`.edge-label`'s max-width in editor.css): a longer text ends in an ellipsis. */
+const LABEL_MAX_WIDTH = 220;
 /** The label's text beside its trigger and blend while its timer runs (` · fires in 0.4 s`). */
 const COUNTDOWN_CHARS = 17;
 
