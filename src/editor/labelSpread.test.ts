@@ -47,6 +47,19 @@ describe('spreadLabels', () => {
     expect(places[2]).toEqual({ x: short.route!.labelX, y: short.route!.labelY });
   });
 
+  it('keeps the margin between labels on either side of a grid cell border', () => {
+    const flat = (x: number, from: number, to: number): LabelInput => ({
+      route: { path: '', labelX: x, labelY: 50, source: { x: from, y: 50 }, target: { x: to, y: 50 }, control: null },
+      width: 100,
+      ends: [],
+    });
+    // the first label ends at x = 158, the second's middle would start it at 161: 3 px apart, under
+    // the 4 px kept, across the grid line at x = 160; along its arrow (111 → 311) it finds room
+    const [a, b] = spreadLabels([flat(108, 0, 216), flat(211, 111, 311)]);
+    expect(a).toEqual({ x: 108, y: 50 });
+    expect(b).toEqual({ x: 111 + 0.62 * 200, y: 50 });
+  });
+
   it('parts the labels of two arrows crossing at their middles', () => {
     const down = input(state(0, 0), state(600, 500));
     const up = input(state(600, 0), state(0, 500));

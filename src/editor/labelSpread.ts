@@ -50,16 +50,17 @@ const boxAt = (p: LabelPlace, width: number): Rect => ({ x: p.x - width / 2, y: 
 /** A grid cell's key (cells of CELL px; a clash of keys costs only a box test). */
 const cellKey = (cx: number, cy: number) => cx * 100_003 + cy;
 
-/** Whether `box` is on (or within MARGIN of) a label placed before. */
+/** Whether `box` is on (or within MARGIN of) a label placed before: the cells of `box` grown by MARGIN hold every such label. */
 function taken(grid: Map<number, number[]>, placed: Rect[], box: Rect): boolean {
-  for (let cx = Math.floor(box.x / CELL); cx <= Math.floor((box.x + box.width) / CELL); cx++)
-    for (let cy = Math.floor(box.y / CELL); cy <= Math.floor((box.y + box.height) / CELL); cy++) {
+  for (let cx = Math.floor((box.x - MARGIN) / CELL); cx <= Math.floor((box.x + box.width + MARGIN) / CELL); cx++)
+    for (let cy = Math.floor((box.y - MARGIN) / CELL); cy <= Math.floor((box.y + box.height + MARGIN) / CELL); cy++) {
       const list = grid.get(cellKey(cx, cy));
       if (list) for (const i of list) if (overlaps(placed[i], box, MARGIN)) return true;
     }
   return false;
 }
 
+/** Files the placed label `index` under every cell its box reaches. */
 function mark(grid: Map<number, number[]>, index: number, box: Rect): void {
   for (let cx = Math.floor(box.x / CELL); cx <= Math.floor((box.x + box.width) / CELL); cx++)
     for (let cy = Math.floor(box.y / CELL); cy <= Math.floor((box.y + box.height) / CELL); cy++) {
