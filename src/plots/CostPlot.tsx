@@ -17,6 +17,14 @@ const ROW = 15;
 /** Costs span many orders of magnitude: small ones in exponent form rather than a row of zeros. */
 export const formatCost = (c: number) => (c === 0 ? '0' : Math.abs(c) < 0.001 ? c.toExponential(1) : c.toFixed(3));
 
+/** `text`, cut to an ellipsis where it would run wider than `width` px (into its bar). */
+function fitted(ctx: CanvasRenderingContext2D, text: string, width: number): string {
+  if (ctx.measureText(text).width <= width) return text;
+  let n = text.length;
+  while (n > 1 && ctx.measureText(`${text.slice(0, n)}…`).width > width) n--;
+  return `${text.slice(0, n)}…`;
+}
+
 export function CostPlot() {
   const ref = useCanvasPainter((ctx, w, h) => {
     const state = liveStore.getState().lastState;
@@ -34,7 +42,7 @@ export function CostPlot() {
     rows.slice(0, Math.floor(h / ROW)).forEach((r, i) => {
       const y = i * ROW;
       ctx.fillStyle = '#cbd5e1';
-      ctx.fillText(label(r.name).slice(0, 34), 2, y + 11);
+      ctx.fillText(fitted(ctx, label(r.name), labelW - 8), 2, y + 11);
       const barW = ((w - labelW - 60) * Math.abs(r.cost)) / max;
       ctx.fillStyle = seriesColor(i);
       ctx.fillRect(labelW, y + 3, Math.max(1, barW), ROW - 5);

@@ -8,7 +8,7 @@ export function useCanvasPainter(paint: (ctx: CanvasRenderingContext2D, width: n
   const ref = useRef<HTMLCanvasElement>(null);
   const painter = useEffectEvent(paint); // the newest `paint`, without restarting the interval
   useEffect(() => {
-    const id = setInterval(() => {
+    const paintNow = () => {
       const canvas = ref.current;
       if (!canvas) return;
       const dpr = window.devicePixelRatio || 1;
@@ -23,7 +23,9 @@ export function useCanvasPainter(paint: (ctx: CanvasRenderingContext2D, width: n
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       ctx.clearRect(0, 0, w, h);
       painter(ctx, w / dpr, h / dpr);
-    }, PAINT_MS);
+    };
+    paintNow(); // at once: a plot shown (its tab chosen) is not blank for its first interval
+    const id = setInterval(paintNow, PAINT_MS);
     return () => clearInterval(id);
   }, []);
   return ref;
