@@ -11,7 +11,7 @@ import type { Transition } from '../program/types';
 import { usePlaybackStore, useTimerRemaining } from '../store/playbackStore';
 import { useSelectionStore } from '../store/selectionStore';
 import type { Lane, Route } from './edgeRoute';
-import { spreadLabels, type LabelPlace } from './labelSpread';
+import { spreadLabels } from './labelSpread';
 import { RouteBook } from './routeBook';
 
 type Props = {
@@ -69,17 +69,23 @@ export const TransitionLayer = memo(function TransitionLayer({ transitions, lane
             <TransitionPath key={t.id} id={t.id} route={book.route(t.id)} selected={t.id === selectedId} arrow={`url(#${arrowId})`} />
           ))}
         </svg>
-        {transitions.map((t, i) => (
-          <TransitionLabel
-            key={t.id}
-            transition={t}
-            at={places[i]}
-            fromName={names[t.from] ?? t.from}
-            toName={names[t.to] ?? t.to}
-            selected={t.id === selectedId}
-            timed={timers.some((timer) => timer.transitionId === t.id)}
-          />
-        ))}
+        {transitions.map((t, i) => {
+          const at = places[i]; // null while one of its states is not on the canvas
+          return (
+            at && (
+              <TransitionLabel
+                key={t.id}
+                transition={t}
+                x={at.x}
+                y={at.y}
+                fromName={names[t.from] ?? t.from}
+                toName={names[t.to] ?? t.to}
+                selected={t.id === selectedId}
+                timed={timers.some((timer) => timer.transitionId === t.id)}
+              />
+            )
+          );
+        })}
       </div>
     </EdgeLabelRenderer>
   );
@@ -96,7 +102,7 @@ const TransitionPath = memo(function TransitionPath({ id, route, selected, arrow
 });
 
 /**
- * Label texts up to this many characters fit its 220 px whatever their letters (11 px, ~10.5 px
+ * Label texts up to this many characters fit its LABEL_MAX_WIDTH whatever their letters (11 px, ~10.5 px
  * the widest letter): only a longer one gets the clip that ends it in an ellipsis
  * (`.edge-label.long`), as a clip is a paint chunk boundary of its own.
  */
@@ -106,17 +112,15 @@ const LABEL_MAX_WIDTH = 220;
 /** The label's text beside its trigger and blend while its timer runs (` · fires in 0.4 s`). */
 const COUNTDOWN_CHARS = 17;
 
-/** `at`: the label's centre (labelSpread), null while one of its states is missing. */
-type LabelProps = { transition: Transition; at: LabelPlace | null; fromName: string; toName: string; selected: boolean; timed: boolean };
+/** `x`, `y`: the label's centre (labelSpread), as numbers: a label placed again at the same place does not re-render. */
+type LabelProps = { transition: Transition; x: number; y: number; fromName: string; toName: string; selected: boolean; timed: boolean };
 
-/** Re-renders when its own props change: a label whose place is the same number keeps it (`samePlace`). */
-const TransitionLabel = memo(function TransitionLabel({ transition: t, at, fromName, toName, selected, timed }: LabelProps) {
-  if (!at) return null;
+const TransitionLabel = memo(function TransitionLabel({ transition: t, x, y, fromName, toName, selected, timed }: LabelProps) {
   const long = transitionLabel(t).length + (timed ? COUNTDOWN_CHARS : 0) > LABEL_FITS;
   const spoken = `Transition ${fromName} to ${toName}: ${t.trigger.type === 'event' ? `event ${t.trigger.label}` : `after ${t.trigger.seconds} s`}, blend ${t.blend} s`;
   // centred on its point by the flex box there, not by a transform (a paint chunk boundary of its own)
   return (
-    <div className="edge-label-at" style={{ left: at.x, top: at.y }}>
+    <div className="edge-label-at" style={{ left: x, top: y }}>
       <button
         type="button"
         className={`edge-label nodrag nopan trigger-${t.trigger.type}${selected ? ' selected' : ''}${long ? ' long' : ''}`}
@@ -130,13 +134,7 @@ const TransitionLabel = memo(function TransitionLabel({ transition: t, at, fromN
       </button>
     </div>
   );
-}, samePlace);
-
-/** Props equal but for `at`, which may be a new object at the same place (every placing makes new ones). */
-function samePlace(a: LabelProps, b: LabelProps): boolean {
-  const place = a.at === b.at || (a.at !== null && b.at !== null && a.at.x === b.at.x && a.at.y === b.at.y);
-  return place && a.transition === b.transition && a.fromName === b.fromName && a.toName === b.toName && a.selected === b.selected && a.timed === b.timed;
-}
+});
 
 /** The seconds left on a running timer of the transition (only labels whose transition has one subscribe). */
 function Countdown({ transitionId }: { transitionId: string }) {
