@@ -41,6 +41,17 @@ class LinkPanel {
   stop(): Locator {
     return this.page.getByRole('button', { name: 'Stop robot' });
   }
+  /** Arms the link (the button waits for the robot's first joint state) and sees it armed. */
+  async arm() {
+    await this.button('Arm').click();
+    await expect(this.status()).toContainText(/armed · publishing \d+\/s/);
+  }
+  /** Resolves once `robot` has received more than `n` commands; a timeout shows the link's message (why it stopped). */
+  async expectCommands(robot: StandInRobot, n: number) {
+    const message = () => this.page.evaluate(() => window.__brioLink!.ui.getState().message);
+    const publishing = async () => (robot.commands().length > n ? 'publishing' : `${robot.commands().length} commands; link message: ${await message()}`);
+    await expect.poll(publishing, { timeout: 10_000 }).toBe('publishing');
+  }
   async connect(url: string) {
     await this.show();
     await this.region().getByLabel('Server').fill(url);
@@ -80,13 +91,18 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
   consoleGuard.allow(REFUSED); // the robot stops before the page closes; the link retries
   const robot = await new StandInRobot({ port: 8766 }).start();
   try {
+    robot.jointStates(false);
     const pb = await openKiosk(page);
     const link = new LinkPanel(page);
     await link.connect(robot.url);
+    // Arming checks the robot's joint names: before its first joint state there is nothing to check.
+    await expect(link.button('Arm')).toBeDisabled();
+    await expect(link.button('Arm')).toHaveAttribute('title', /^waiting for the robot's first joint state/);
+    robot.jointStates(true);
+    await expect(link.button('Arm')).toBeEnabled();
     await expect(link.status()).toContainText('not armed · nothing is published');
     await expect(link.status()).toContainText(/round trip \d+\.\d ms/);
-    await link.button('Arm').click();
-    await expect(link.status()).toContainText(/armed · publishing 0\/s/);
+    await link.arm();
     await expect(link.stop()).toHaveAttribute('data-armed', 'true');
     await pb.button('Play').click();
     await expect(pb.events()).toContainText('Idle', { timeout: 20_000 });
@@ -162,8 +178,8 @@ test('unarmed publishes nothing; a joint-name mismatch refuses to arm; disconnec
     const link = new LinkPanel(page);
     await link.button('Disconnect').click();
     await link.connect(pepper.url);
-    await link.button('Arm').click();
-    await expect.poll(() => pepper.commands().length, { timeout: 10_000 }).toBeGreaterThan(30);
+    await link.arm();
+    await link.expectCommands(pepper, 30);
     await link.button('Disconnect').click();
     const closed = Date.now();
     await expect(link.status()).toContainText('Not connected');
@@ -182,9 +198,9 @@ test('a server that goes away and comes back: the status says so, nothing is pub
     const pb = await openKiosk(page);
     const link = new LinkPanel(page);
     await link.connect(robot.url);
-    await link.button('Arm').click();
+    await link.arm();
     await pb.button('Play').click();
-    await expect.poll(() => robot.commands().length, { timeout: 10_000 }).toBeGreaterThan(30);
+    await link.expectCommands(robot, 30);
 
     await robot.stop();
     await expect(link.status()).toContainText('Connection lost: the server at ws://127.0.0.1:8769 went away; retrying', { timeout: 5000 });
@@ -196,8 +212,8 @@ test('a server that goes away and comes back: the status says so, nothing is pub
     await expect(link.status()).toContainText('not armed · nothing is published');
     await page.waitForTimeout(1500);
     expect(robot.commands()).toEqual([]); // the new server's record: nothing since it came back
-    await link.button('Arm').click();
-    await expect.poll(() => robot.commands().length, { timeout: 10_000 }).toBeGreaterThan(30);
+    await link.arm();
+    await link.expectCommands(robot, 30);
     await link.page.screenshot({ path: 'test-results/screenshots/robot-link-reconnected.png' });
   } finally {
     await robot.stop();

@@ -137,14 +137,17 @@ describe('FoxgloveLink against the stand-in robot', () => {
     ] as const;
     for (const [over, message] of halts) {
       expect(commander.arm(['HeadYaw'], 1)).toEqual({ ok: true });
+      expect(commander.frame(frame({ solverTime: 0.5 }))).toBe(true);
       expect(commander.frame(frame(over))).toBe(false);
       expect(commander.armed).toBe(false);
       expect(commander.message).toMatch(message);
     }
+    // A slow first step of the run leaves no gap between commands (none were sent yet): it is sent.
     // One late solve (a step skipped) is not falling behind; preview before the run waits, after it halts.
     expect(commander.arm(['HeadYaw'], 1)).toEqual({ ok: true });
     expect(commander.frame(frame({ mode: 'preview', solverTime: 0.5 }))).toBe(false);
     expect(commander.armed).toBe(true);
+    expect(commander.frame(frame({ solverTime: 0.9, overrun: { budgetMs: 16.7, solveMs: 300, droppedSteps: 17 } }))).toBe(true);
     expect(commander.frame(frame({ overrun: { budgetMs: 16.7, solveMs: 20, droppedSteps: 1 } }))).toBe(true);
     expect(commander.frame(frame({ mode: 'preview', solverTime: 2 }))).toBe(false);
     expect(commander.message).toBe('playback stopped: stopped publishing');

@@ -8,6 +8,7 @@ position with a first-order lag and publishes the result back. It answers parame
 
 Tests drive it through stdin, one command a line:
   event <label>   publish <label> on /brio/events
+  states off|on   hold the joint states back, or resume them
   quit            stop the server and exit
 and read what it received from `--record` (one JSON line per /joint_command message, with the wall
 time it arrived). `--script "2:person approaches;9:shut down"` publishes events by itself, seconds
@@ -216,6 +217,8 @@ def main():
         server_listener=listener,
     )
     stop = threading.Event()
+    states_on = threading.Event()
+    states_on.set()
 
     def publish_event(label):
         events.log(string_cdr(label))
@@ -235,6 +238,8 @@ def main():
             cmd, _, rest = line.strip().partition(" ")
             if cmd == "event" and rest:
                 publish_event(rest)
+            elif cmd == "states":  # "states off" holds the joint states back, "states on" resumes them
+                states_on.clear() if rest == "off" else states_on.set()
             elif cmd == "quit":
                 break
         stop.set()
@@ -254,7 +259,8 @@ def main():
         next_tick += period
         positions, velocities = robot.advance(period)
         now = time.time()
-        states.log(joint_state_cdr(now, robot.names, positions, velocities))
+        if states_on.is_set():
+            states.log(joint_state_cdr(now, robot.names, positions, velocities))
         if tick % 10 == 0:
             server.broadcast_time(int(now * 1e9))
         stop.wait(max(0.0, next_tick - time.monotonic()))

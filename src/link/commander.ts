@@ -5,7 +5,7 @@
 // end of the program, a stopped run, a speed other than ×1 or a command the link could not send.
 // Re-arming is always the designer's act.
 // "Fell behind": a gap of MAX_GAP_MS without a command, or more than MAX_DROPPED_PER_SECOND steps
-// skipped in the last second (checked while playing). A few late solves are not: the loop then
+// skipped in the last second (checked while playing, from the run's first command on). A few late solves are not: the loop then
 // covers the elapsed time in one step, which the solver still bounds by the joints' velocity
 // limits, so the command stays within them; a position-controlled robot holds meanwhile.
 import { RateCounter } from '../store/rateCounter';
@@ -158,7 +158,9 @@ export class LinkCommander {
     if (f.mode === 'preview') return this.sawRun ? 'playback stopped' : null;
     if (f.speed !== 1) return `playback speed changed to ×${f.speed}`;
     const o = f.overrun;
-    if (f.mode === 'playing' && o && o.droppedSteps > 0) {
+    // Before the run's first command the robot is not being commanded yet (it holds): a slow first
+    // step leaves no gap between commands, so only overruns once commands flow count.
+    if (f.mode === 'playing' && this.sawRun && o && o.droppedSteps > 0) {
       const now = this.now();
       for (let i = 0; i < o.droppedSteps; i++) this.dropped.tick(now);
       const gap = (o.droppedSteps + 1) * o.budgetMs;

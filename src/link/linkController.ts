@@ -48,7 +48,8 @@ function start(): Controller {
   const link = new FoxgloveLink(browserSocket);
   const commander = new LinkCommander(link, { rateHz: useLinkStore.getState().settings.rateHz });
   link.onStatus((status) => {
-    useLinkStore.setState({ status });
+    // The commander heard this status first (its listener came first) and forgot a lost robot's joints.
+    useLinkStore.setState({ status, robotJoints: commander.robotJoints });
     if (status.phase !== 'connected') clearFeedback();
   });
   commander.onChange(() => syncCommander(commander));

@@ -67,6 +67,11 @@ export class StandInRobot {
     this.child?.stdin?.write(`event ${label}\n`);
   }
 
+  /** Holds the robot's joint states back (false) or resumes them (true). */
+  jointStates(on: boolean) {
+    this.child?.stdin?.write(`states ${on ? 'on' : 'off'}\n`);
+  }
+
   /** Every command received so far (since the robot was created, across restarts). */
   commands(): ReceivedCommand[] {
     if (!existsSync(this.record)) return [];

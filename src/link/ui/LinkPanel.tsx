@@ -18,12 +18,15 @@ export function LinkPanel() {
   const message = useLinkStore((s) => s.message);
   const perSecond = useLinkStore((s) => s.publishedPerSecond);
   const lastEvent = useLinkStore((s) => s.lastEvent);
+  const robotJoints = useLinkStore((s) => s.robotJoints);
   const speed = usePlaybackStore((s) => s.speed);
   const [url, setUrl] = useState(settings.url);
   const id = useId();
   const open = status.phase !== 'idle' && status.phase !== 'failed';
   const connected = status.phase === 'connected';
   const badUrl = urlProblem(url);
+  // Arming checks the program's joint names against the robot's, so it waits for its first joint state.
+  const awaitingJoints = connected && !robotJoints;
 
   const connect = () => {
     if (badUrl) return;
@@ -55,9 +58,9 @@ export function LinkPanel() {
           type="button"
           className="link-arm"
           onClick={armLink}
-          disabled={!connected || armed}
+          disabled={!connected || armed || awaitingJoints}
           aria-describedby={`${id}-message`}
-          title={speed !== 1 ? 'a robot is only commanded at speed ×1' : 'Check the joint names, then publish every solved frame while playing'}
+          title={armTitle(speed, awaitingJoints)}
         >
           {armed ? 'Armed' : 'Arm'}
         </button>
@@ -94,6 +97,12 @@ export function LinkPanel() {
       )}
     </section>
   );
+}
+
+function armTitle(speed: number, awaitingJoints: boolean): string {
+  if (awaitingJoints) return "waiting for the robot's first joint state: its joint names are checked before arming";
+  if (speed !== 1) return 'a robot is only commanded at speed ×1';
+  return 'Check the joint names, then publish every solved frame while playing';
 }
 
 const TOPIC_FIELDS: [keyof LinkTopics, string][] = [
