@@ -202,6 +202,42 @@ function stateStructure(s: unknown): StateStructure {
 }
 
 /**
+ * How many items carry each id, over the states of the last call, kept between calls: an edit of one
+ * state re-counts that state's items alone, where a pass over every id of a 2 000-property program
+ * took a millisecond and half a megabyte of garbage per edit.
+ */
+class ItemIdCount {
+  private parts = new Set<StateStructure>();
+  private readonly counts = new Map<string, number>();
+  /** Ids carried by more than one item. */
+  private repeated = 0;
+
+  /** Whether some id is carried by more than one of the items of `parts`. */
+  repeats(parts: readonly StateStructure[]): boolean {
+    const next = new Set(parts);
+    for (const part of this.parts) if (!next.has(part)) this.count(part, -1);
+    for (const part of next) if (!this.parts.has(part)) this.count(part, 1);
+    this.parts = next;
+    // the same state object twice in the list: its items counted once here, but twice in the program
+    return this.repeated > 0 || next.size !== parts.length;
+  }
+
+  private count(part: StateStructure, by: 1 | -1) {
+    for (const [id] of part.itemIds) {
+      if (typeof id !== 'string') continue;
+      const before = this.counts.get(id) ?? 0;
+      const after = before + by;
+      if (after === 0) this.counts.delete(id);
+      else this.counts.set(id, after);
+      if (before === 1 && after === 2) this.repeated++;
+      else if (before === 2 && after === 1) this.repeated--;
+    }
+  }
+}
+
+const itemIdCount = new ItemIdCount();
+
+/**
  * The structural rules (unique ids, one Power On, goal types, transitions between existing states),
  * checked on whatever parts of the value have the right shape, so that an import lists these
  * problems together with the type errors, in one pass. What each state brings is kept per state
@@ -217,10 +253,13 @@ export function structureIssues(p: unknown): StructureIssue[] {
   states.forEach((s, i) => stateId(field(s, 'id'), () => ['states', i, 'id']));
   const transitionId = uniqueIds('transition', out);
   transitions.forEach((t, i) => transitionId(field(t, 'id'), () => ['transitions', i, 'id']));
-  const itemId = uniqueIds('property or group', out);
-  parts.forEach((part, si) => {
-    for (const [id, path] of part.itemIds) itemId(id, () => ['states', si, ...path]);
-  });
+  if (itemIdCount.repeats(parts)) {
+    // some id is on more than one item: the pass that says where
+    const itemId = uniqueIds('property or group', out);
+    parts.forEach((part, si) => {
+      for (const [id, path] of part.itemIds) itemId(id, () => ['states', si, ...path]);
+    });
+  }
   const shapeName = uniqueIds('shape', out);
   list(field(p, 'environment')).forEach((s, i) => shapeName(field(s, 'name'), () => ['environment', i, 'name']));
 

@@ -117,6 +117,22 @@ describe('validateProgram', () => {
     expect(structural(p)).toEqual([]);
   });
 
+  it('counts item ids across edits: a duplicate comes and goes with the state that brings it, within a state and with a state listed twice', () => {
+    const p = twoStateProgram();
+    const duplicates = (q: typeof p) => validateProgram(q, panda).filter((i) => i.message.includes('duplicate property'));
+    const rest = p.states[2];
+    const twin = { ...rest, id: 'twin', name: 'Twin' };
+    expect(duplicates(p)).toEqual([]);
+    expect(duplicates({ ...p, states: [...p.states, twin] }).map((i) => i.target)).toEqual([{ kind: 'item', stateId: 'twin', itemId: 'rest-elbow' }]);
+    expect(duplicates({ ...p, states: [...p.states] })).toEqual([]); // the twin deleted again
+    const doubled = { ...rest, items: [rest.items[0], rest.items[0]] };
+    expect(duplicates({ ...p, states: [p.states[0], p.states[1], doubled, p.states[3]] })).toHaveLength(1);
+    expect(duplicates(p)).toEqual([]);
+    // the same state object twice (not one an edit makes, but a value the check is given)
+    expect(duplicates({ ...p, states: [...p.states, rest] })).toHaveLength(1);
+    expect(duplicates(p)).toEqual([]);
+  });
+
   it('flags duplicate transitions, two transitions on one event, and transitions out of Power Off', () => {
     const p = twoStateProgram();
     p.transitions.push({ ...p.transitions[1], id: 't2-again' });

@@ -19,7 +19,7 @@ class StandInWorker {
     const program = JSON.parse(this.reader.read(msg.program));
     this.loaded.push({ texts: msg.program.texts.length, program });
     const status = { mode: 'preview', previewStateId: null, speed: 1, rate: 60, playback: null, log: [] };
-    queueMicrotask(() => this.onmessage?.({ data: { type: 'programLoaded', id: msg.id, robot: { jointNames: [] }, objectiveNames: [], status } } as never));
+    queueMicrotask(() => this.onmessage?.({ data: { type: 'programLoaded', id: msg.id, robot: { jointNames: [] }, status } } as never));
   }
   terminate() {}
   crash() {

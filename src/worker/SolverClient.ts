@@ -12,7 +12,7 @@ import { takeSolverWorker } from './workerPool';
 
 type Pending = { resolve: (m: FromSolver) => void; reject: (e: SolverRequestError) => void };
 type DistributiveOmit<T, K extends keyof T> = T extends unknown ? Omit<T, K> : never;
-export type ProgramLoaded = { robot: RobotInfo; objectiveNames: string[]; status: SessionStatus };
+export type ProgramLoaded = { robot: RobotInfo; status: SessionStatus };
 export type Controlled = { status: SessionStatus; fired?: FireResult };
 
 export class SolverClient {
@@ -135,7 +135,7 @@ export class SolverClient {
     });
     this.program = p;
     this.needsReload = false;
-    return { robot: msg.robot, objectiveNames: msg.objectiveNames, status: msg.status };
+    return { robot: msg.robot, status: msg.status };
   }
 
   /** Play, pause, stop, step, speed, rate, preview a state, or fire a simulated event. */

@@ -7,7 +7,7 @@ import type { SessionMode } from '../playback/session';
 import type { LinkFrame, RobotInfo, SolverConfig, SolverState } from '../solver/types';
 import type { ProgramParts } from './programParts';
 
-export const SOLVER_PROTOCOL_VERSION = 6;
+export const SOLVER_PROTOCOL_VERSION = 7;
 
 /**
  * The name of the worker that only inspects URDFs (src/worker/urdfInspector.ts): it skips the solver's
@@ -100,7 +100,7 @@ export type FromSolver =
   | { type: 'urdfInspected'; id: number; robot: RobotInfo }
   | { type: 'proximityMeasured'; id: number; proximity: SolverState['proximity'] }
   | { type: 'failed'; id: number; error: SolverErrorData }
-  | { type: 'programLoaded'; id: number; robot: RobotInfo; objectiveNames: string[]; status: SessionStatus }
+  | { type: 'programLoaded'; id: number; robot: RobotInfo; status: SessionStatus }
   | { type: 'controlled'; id: number; status: SessionStatus; fired?: FireResult }
   | { type: 'frame'; frame: LoopFrame }
   /** The loop stopped on an error; it restarts on the next loadProgram or command. */

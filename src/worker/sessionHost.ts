@@ -122,7 +122,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
       }
       session!.proximity = msg.proximity ?? false;
       loop.start();
-      post({ type: 'programLoaded', id: msg.id, ...loaded, status: status(session) });
+      post({ type: 'programLoaded', id: msg.id, robot: loaded.robot, status: status(session) });
       return true;
     }
     if (msg.type === 'control') {
