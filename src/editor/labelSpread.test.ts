@@ -25,6 +25,22 @@ describe('spreadLabels', () => {
     expect(at).toEqual({ x: far.route!.labelX, y: far.route!.labelY });
   });
 
+  it('puts the label of a short straight arrow beside it (above, or right of an upright one), not over it', () => {
+    const inside = (r: Rect, p: { x: number; y: number }) => p.x > r.x && p.x < r.x + r.width && p.y > r.y && p.y < r.y + r.height;
+    const hidden = (l: LabelInput, at: LabelPlace) =>
+      Array.from({ length: 21 }, (_, i) => routePoint(l.route!, i / 20)).filter((p) => inside(box(at, l.width), p)).length;
+    const across = input(state(0, 0), state(300, 0), 84); // the 80 px between the states' sides
+    const upright = input(state(0, 0), { x: 0, y: 90, width: 220, height: 60 }, 84);
+    expect(across.route!.control).toBeNull();
+    expect(hidden(across, { x: across.route!.labelX, y: across.route!.labelY })).toBeGreaterThan(15); // on the arrow it hides it
+    const [a, u] = spreadLabels([across, upright]);
+    expect(hidden(across, a!)).toBe(0);
+    expect(hidden(upright, u!)).toBe(0);
+    expect(a!.y).toBeLessThan(across.route!.labelY);
+    expect(a!.x).toBeCloseTo(across.route!.labelX);
+    expect(u!.x).toBeGreaterThan(upright.route!.labelX);
+  });
+
   it('slides a later label along its own arrow off an earlier one, clear of its states', () => {
     const first = input(on, reach, 120);
     const second = input(reach, rest, 160);

@@ -2,8 +2,9 @@
 // arrow; lanes of one pair already apart) unless a label placed before it, an earlier transition's,
 // is there: then it slides along its own arrow to the nearest place clear of the labels placed and
 // of its two states. Two arrows that pass close (Power On → Reach beside Reach → Rest) no longer
-// stack their labels. A grid of cells finds the labels near a place, so a 200-transition program
-// costs a few hundred box tests, and the answer is run again only when a route changed.
+// stack their labels. A label as long as its short straight arrow goes beside it, not over it.
+// A grid of cells finds the labels near a place, so a 200-transition program costs a few hundred
+// box tests, and the answer is run again only when a route changed.
 import { LABEL_HEIGHT } from '../program/layout';
 import { overlaps, routePoint, type Rect, type Route } from './edgeRoute';
 
@@ -27,11 +28,13 @@ export function spreadLabels(labels: readonly LabelInput[]): (LabelPlace | null)
       out.push(null);
       continue;
     }
-    let at: LabelPlace = { x: route.labelX, y: route.labelY };
+    const aside = besideShortArrow(route, width);
+    let at: LabelPlace = { x: route.labelX + aside.x, y: route.labelY + aside.y };
     let box = boxAt(at, width);
     if (taken(grid, placed, box)) {
       for (const t of SLIDES) {
-        const p = routePoint(route, t);
+        const on = routePoint(route, t);
+        const p = { x: on.x + aside.x, y: on.y + aside.y };
         const slid = boxAt(p, width);
         if (!taken(grid, placed, slid) && !ends.some((r) => overlaps(r, slid))) {
           [at, box] = [p, slid];
@@ -43,6 +46,29 @@ export function spreadLabels(labels: readonly LabelInput[]): (LabelPlace | null)
     out.push(at);
   }
   return out;
+}
+
+/** Px of an arrow left in view beside its label, below which the label moves off the arrow. */
+const SHOWN_ARROW = 24;
+
+/**
+ * Where a label goes from its arrow's point so that it does not hide the arrow: nowhere on a long
+ * one; beside a short straight one (Rest → Power Off between two close states), just clear of it
+ * above (or, on an upright arrow, to its right), where on it the label would cover it, head and all.
+ */
+function besideShortArrow(route: Route, width: number): LabelPlace {
+  const [dx, dy] = [route.target.x - route.source.x, route.target.y - route.source.y];
+  const length = Math.hypot(dx, dy);
+  if (route.control || length === 0) return { x: 0, y: 0 };
+  const [ux, uy] = [dx / length, dy / length];
+  const along = width * Math.abs(ux) + LABEL_HEIGHT * Math.abs(uy); // the label's extent along the arrow
+  if (length - along >= SHOWN_ARROW) return { x: 0, y: 0 };
+  // the normal pointing up, or right on an upright arrow
+  let [nx, ny] = [-uy, ux];
+  if (ny > 0) [nx, ny] = [-nx, -ny];
+  if (Math.abs(ny) < Math.SQRT1_2 && nx < 0) [nx, ny] = [-nx, -ny];
+  const across = (width * Math.abs(nx) + LABEL_HEIGHT * Math.abs(ny)) / 2 + MARGIN;
+  return { x: nx * across, y: ny * across };
 }
 
 const boxAt = (p: LabelPlace, width: number): Rect => ({ x: p.x - width / 2, y: p.y - LABEL_HEIGHT / 2, width, height: LABEL_HEIGHT });
