@@ -34,36 +34,49 @@ describe('statesInReach', () => {
 });
 
 describe('showTextFor', () => {
-  it('takes text away at once, gives it 16 states a frame, and tells only the states that change', () => {
+  it('gives text 16 states a frame, keeps it on states left up to 64 in all (the first given, the first to lose it), and tells only the states that change', () => {
     const frames: (() => void)[] = [];
     vi.stubGlobal('requestAnimationFrame', (f: () => void) => frames.push(f));
     const told = new Map<string, number>();
-    const ids = Array.from({ length: 40 }, (_, i) => `t${i}`);
+    const ids = Array.from({ length: 80 }, (_, i) => `t${i}`);
     const unsubscribe = ids.map((id) => subscribeRowText(id, () => told.set(id, (told.get(id) ?? 0) + 1)));
+    const drain = () => {
+      while (frames.length) frames.shift()!();
+    };
 
     showTextFor(new Set(ids.slice(0, 3)));
     expect(ids.filter(hasRowText)).toEqual(['t0', 't1', 't2']);
     expect([...told.keys()]).toEqual(['t0', 't1', 't2']);
 
-    // 37 more wanted, t0 no longer: t0 goes now, the rest come 16 a frame
+    // 37 more wanted, t0 no longer: t0 keeps its text, the rest come 16 a frame
     told.clear();
-    showTextFor(new Set(ids.slice(1)));
-    expect(hasRowText('t0')).toBe(false);
-    expect(ids.filter(hasRowText)).toHaveLength(2 + 16);
-    expect(told.size).toBe(1 + 16);
+    showTextFor(new Set(ids.slice(1, 40)));
+    expect(hasRowText('t0')).toBe(true);
+    expect(ids.filter(hasRowText)).toHaveLength(3 + 16);
+    expect(told.size).toBe(16);
     expect(frames).toHaveLength(1);
     frames.shift()!();
-    expect(ids.filter(hasRowText)).toHaveLength(2 + 32);
+    expect(ids.filter(hasRowText)).toHaveLength(3 + 32);
     frames.shift()!();
-    expect(ids.filter(hasRowText)).toEqual(ids.slice(1));
+    expect(ids.filter(hasRowText)).toEqual(ids.slice(0, 40));
     expect(frames).toHaveLength(0);
     expect(told.get('t5')).toBe(1);
 
     // the same set again changes nothing
     told.clear();
-    showTextFor(new Set(ids.slice(1)));
+    showTextFor(new Set(ids.slice(1, 40)));
     expect(told.size).toBe(0);
+
+    // 40 others wanted: the 64 kept are those 40 and the last 24 of the states left; t0 lost its text first
+    showTextFor(new Set(ids.slice(40)));
+    drain();
+    expect(ids.filter(hasRowText)).toEqual([...ids.slice(16, 40), ...ids.slice(40)]);
+    expect(told.get('t0')).toBe(1);
+    expect(told.has('t20')).toBe(false);
+
+    // below the legible zoom no state keeps its text
     showTextFor(new Set());
+    expect(ids.filter(hasRowText)).toEqual([]);
     unsubscribe.forEach((u) => u());
     vi.unstubAllGlobals();
   });

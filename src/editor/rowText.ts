@@ -2,7 +2,8 @@
 // legible (StateCanvas's LEGIBLE_ZOOM). Elsewhere a property row is only its colour bar, with its
 // name, target and weight in its accessible name and tooltip: in a 200-state program that spares
 // the page some 14 000 DOM nodes to lay out, style and collect on every edit, and zooming in makes
-// text for the states in view, not for all, a few states a frame. A state's size does not depend
+// text for the states in view, not for all, a few states a frame. States panned away keep it, up to
+// a few dozen, so that panning back makes nothing again. A state's size does not depend
 // on it (a fixed width, rows of one height), so nothing moves when its text comes or goes.
 import { useCallback, useSyncExternalStore } from 'react';
 import type { ReactFlowState } from '@xyflow/react';
@@ -27,13 +28,20 @@ export function statesInReach(s: ReactFlowState, legible: number): Set<string> {
 
 /** The most states given their text in one frame: zooming in on a large program spreads it over a few. */
 const ADDED_PER_FRAME = 16;
+/**
+ * States out of reach keep their text while no more than this many states have it, those that got it
+ * first giving it up first: a jump to a new state and back, or a pan to and fro, neither takes text
+ * from the states left nor makes it again (taking it was some 5 ms of DOM removal per jump at 100 %).
+ */
+const KEPT_WITH_TEXT = 64;
 
 let wanted = withText;
 let stepping = false;
 
 /**
- * Gives text to the states of `ids` and takes it from the others, re-rendering only the states that
- * change: those leaving at once, those coming ADDED_PER_FRAME a frame.
+ * Gives text to the states of `ids` (ADDED_PER_FRAME a frame) and keeps it on others up to
+ * KEPT_WITH_TEXT states in all; none keeps it when `ids` is empty (below the legible zoom). Re-renders
+ * only the states that change.
  */
 export function showTextFor(ids: Set<string>): void {
   wanted = ids;
@@ -41,14 +49,20 @@ export function showTextFor(ids: Set<string>): void {
 }
 
 function step() {
-  const changed: string[] = [];
-  for (const id of withText) if (!wanted.has(id)) changed.push(id);
-  let added = 0;
-  for (const id of wanted) if (!withText.has(id) && added++ < ADDED_PER_FRAME) changed.push(id);
-  if (changed.length === 0) return;
-  withText = new Set([...withText].filter((id) => wanted.has(id)).concat(changed.filter((id) => wanted.has(id))));
-  for (const id of changed) listeners.get(id)?.forEach((l) => l());
-  if (added > ADDED_PER_FRAME && !stepping) {
+  const coming: string[] = [];
+  let more = false;
+  for (const id of wanted) {
+    if (withText.has(id)) continue;
+    if (coming.length < ADDED_PER_FRAME) coming.push(id);
+    else more = true;
+  }
+  const leaving = [...withText].filter((id) => !wanted.has(id)); // those that got their text first, first
+  const over = wanted.size === 0 ? leaving.length : withText.size + coming.length - KEPT_WITH_TEXT;
+  const dropped = new Set(leaving.slice(0, Math.max(0, over)));
+  if (dropped.size === 0 && coming.length === 0) return;
+  withText = new Set([...[...withText].filter((id) => !dropped.has(id)), ...coming]);
+  for (const id of [...dropped, ...coming]) listeners.get(id)?.forEach((l) => l());
+  if (more && !stepping) {
     stepping = true;
     requestAnimationFrame(() => ((stepping = false), step()));
   }
