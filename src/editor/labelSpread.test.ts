@@ -41,6 +41,14 @@ describe('spreadLabels', () => {
     expect(u!.x).toBeGreaterThan(upright.route!.labelX);
   });
 
+  it('keeps the label of a short arrow on it where beside it the label would be in its states (one above the other, as in Cobot)', () => {
+    const [top, below] = [state(0, 0), state(140, 110)]; // 50 px apart, askew; the label about as wide as they are
+    const stacked = input(top, below, 200);
+    const [at] = spreadLabels([stacked]);
+    expect(at).toEqual({ x: stacked.route!.labelX, y: stacked.route!.labelY });
+    expect([top, below].some((r) => overlaps(r, box(at!, 200)))).toBe(false);
+  });
+
   it('slides a later label along its own arrow off an earlier one, clear of its states', () => {
     const first = input(on, reach, 120);
     const second = input(reach, rest, 160);

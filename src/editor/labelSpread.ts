@@ -28,7 +28,7 @@ export function spreadLabels(labels: readonly LabelInput[]): (LabelPlace | null)
       out.push(null);
       continue;
     }
-    const aside = besideShortArrow(route, width);
+    const aside = besideShortArrow(route, width, ends);
     let at: LabelPlace = { x: route.labelX + aside.x, y: route.labelY + aside.y };
     let box = boxAt(at, width);
     if (taken(grid, placed, box)) {
@@ -50,25 +50,40 @@ export function spreadLabels(labels: readonly LabelInput[]): (LabelPlace | null)
 
 /** Px of an arrow left in view beside its label, below which the label moves off the arrow. */
 const SHOWN_ARROW = 24;
+/** The share of a label beside its arrow that may lie on one of its states (a corner of one). */
+const ON_STATE = 0.1;
+
+/** The area of `a` that lies on `b`. */
+const sharedArea = (a: Rect, b: Rect) =>
+  Math.max(0, Math.min(a.x + a.width, b.x + b.width) - Math.max(a.x, b.x)) * Math.max(0, Math.min(a.y + a.height, b.y + b.height) - Math.max(a.y, b.y));
 
 /**
  * Where a label goes from its arrow's point so that it does not hide the arrow: nowhere on a long
  * one; beside a short straight one (Rest → Power Off between two close states), just clear of it
- * above (or, on an upright arrow, to its right), where on it the label would cover it, head and all.
+ * above (or, on an upright arrow, to its right; else the other side), where on it the label would
+ * cover it, head and all. Not beside it where either side lies on one of its states (more than a
+ * corner of one: two states askew one above the other, the label as wide as they are): there it
+ * stays on the arrow, in view.
  */
-function besideShortArrow(route: Route, width: number): LabelPlace {
+function besideShortArrow(route: Route, width: number, ends: readonly Rect[]): LabelPlace {
+  const none = { x: 0, y: 0 };
   const [dx, dy] = [route.target.x - route.source.x, route.target.y - route.source.y];
   const length = Math.hypot(dx, dy);
-  if (route.control || length === 0) return { x: 0, y: 0 };
+  if (route.control || length === 0) return none;
   const [ux, uy] = [dx / length, dy / length];
   const along = width * Math.abs(ux) + LABEL_HEIGHT * Math.abs(uy); // the label's extent along the arrow
-  if (length - along >= SHOWN_ARROW) return { x: 0, y: 0 };
+  if (length - along >= SHOWN_ARROW) return none;
   // the normal pointing up, or right on an upright arrow
   let [nx, ny] = [-uy, ux];
   if (ny > 0) [nx, ny] = [-nx, -ny];
   if (Math.abs(ny) < Math.SQRT1_2 && nx < 0) [nx, ny] = [-nx, -ny];
   const across = (width * Math.abs(nx) + LABEL_HEIGHT * Math.abs(ny)) / 2 + MARGIN;
-  return { x: nx * across, y: ny * across };
+  for (const side of [1, -1]) {
+    const offset = { x: side * nx * across, y: side * ny * across };
+    const box = boxAt({ x: route.labelX + offset.x, y: route.labelY + offset.y }, width);
+    if (!ends.some((r) => sharedArea(r, box) > ON_STATE * box.width * box.height)) return offset;
+  }
+  return none;
 }
 
 const boxAt = (p: LabelPlace, width: number): Rect => ({ x: p.x - width / 2, y: p.y - LABEL_HEIGHT / 2, width, height: LABEL_HEIGHT });
