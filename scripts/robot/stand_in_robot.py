@@ -238,8 +238,10 @@ def main():
             cmd, _, rest = line.strip().partition(" ")
             if cmd == "event" and rest:
                 publish_event(rest)
-            elif cmd == "states":  # "states off" holds the joint states back, "states on" resumes them
-                states_on.clear() if rest == "off" else states_on.set()
+            elif cmd == "states" and rest == "off":
+                states_on.clear()
+            elif cmd == "states":
+                states_on.set()
             elif cmd == "quit":
                 break
         stop.set()

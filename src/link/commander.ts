@@ -5,9 +5,10 @@
 // end of the program, a stopped run, a speed other than ×1 or a command the link could not send.
 // Re-arming is always the designer's act.
 // "Fell behind": a gap of MAX_GAP_MS without a command, or more than MAX_DROPPED_PER_SECOND steps
-// skipped in the last second (checked while playing, from the run's first command on). A few late solves are not: the loop then
-// covers the elapsed time in one step, which the solver still bounds by the joints' velocity
-// limits, so the command stays within them; a position-controlled robot holds meanwhile.
+// skipped in the last second (checked while playing, from the run's first command on). A few late
+// solves are not: the loop then covers the elapsed time in one step, which the solver still bounds
+// by the joints' velocity limits, so the command stays within them; a position-controlled robot
+// holds meanwhile.
 import { RateCounter } from '../store/rateCounter';
 import { commandVelocities } from './jointCommand';
 import type { RobotLink, Unsubscribe } from './types';
