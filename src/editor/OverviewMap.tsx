@@ -7,7 +7,7 @@
 import { Panel, useReactFlow, useStore, type ReactFlowState } from '@xyflow/react';
 import { useMemo, useRef } from 'react';
 import type { StateNodeType } from './StateNode';
-import { nodeRect, viewRect } from './canvasView';
+import { viewRect } from './canvasView';
 import { sameNumbers } from './edgeGeometry';
 import { contains } from './placement';
 
@@ -15,13 +15,17 @@ const [WIDTH, HEIGHT] = [150, 96];
 const KINDS = ['state', 'powerOn', 'powerOff'] as const;
 const COLOR: Record<(typeof KINDS)[number], string> = { state: '#f59e0b', powerOn: '#22c55e', powerOff: '#ef4444' };
 
-/** Every state's rectangle and kind: x, y, width, height, kind index, five numbers a state. */
+/**
+ * Every state's rectangle (whole canvas px: the map draws a canvas px at a fraction of a screen px)
+ * and kind: x, y, width, height, kind index, five numbers a state. Run on every change of React
+ * Flow's store, several times an edit, so it makes no object per state.
+ */
 function stateRects(s: ReactFlowState): number[] {
   const out: number[] = [];
   for (const n of s.nodeLookup.values()) {
     const kind = (n.internals.userNode.data as StateNodeType['data']).state.kind;
-    const r = nodeRect(n);
-    out.push(r.x, r.y, r.width, r.height, KINDS.indexOf(kind));
+    const { x, y } = n.internals.positionAbsolute;
+    out.push(Math.round(x), Math.round(y), Math.round(n.measured.width ?? 0), Math.round(n.measured.height ?? 0), KINDS.indexOf(kind));
   }
   return out;
 }
@@ -50,15 +54,18 @@ function Minimap({ rects, view }: { rects: number[]; view: number[] }) {
   const flow = useReactFlow();
   const svg = useRef<SVGSVGElement>(null);
   const paths = useMemo(() => {
-    const d: string[] = KINDS.map(() => '');
-    for (let i = 0; i < rects.length; i += 5) d[rects[i + 4]] += `M${rects[i]},${rects[i + 1]}h${rects[i + 2]}v${rects[i + 3]}h${-rects[i + 2]}z`;
-    return d;
+    const d: string[][] = KINDS.map(() => []);
+    for (let i = 0; i < rects.length; i += 5) d[rects[i + 4]].push(`M${rects[i]} ${rects[i + 1]}h${rects[i + 2]}v${rects[i + 3]}h${-rects[i + 2]}z`);
+    return d.map((parts) => parts.join(''));
   }, [rects]);
   // the box holding every state and the view, fitted to the map with a margin
+  // plain assignments: destructuring ones made two arrays a state, several renders an edit
   let [left, top, right, bottom] = [view[0], view[1], view[0] + view[2], view[1] + view[3]];
   for (let i = 0; i < rects.length; i += 5) {
-    [left, top] = [Math.min(left, rects[i]), Math.min(top, rects[i + 1])];
-    [right, bottom] = [Math.max(right, rects[i] + rects[i + 2]), Math.max(bottom, rects[i + 1] + rects[i + 3])];
+    left = Math.min(left, rects[i]);
+    top = Math.min(top, rects[i + 1]);
+    right = Math.max(right, rects[i] + rects[i + 2]);
+    bottom = Math.max(bottom, rects[i + 1] + rects[i + 3]);
   }
   const scale = Math.max((right - left) / WIDTH, (bottom - top) / HEIGHT);
   const margin = 5 * scale;

@@ -16,15 +16,16 @@ export function freeSpot(occupied: Rect[], size: Size, center: Point, gap = 40, 
   // Grid point (i, j) is origin + (i, j)·step. A box there overlaps r exactly when the point is
   // strictly inside r grown by the gap and the box's size: each rectangle marks the points it
   // blocks, once, in rows (j) and in columns (i), so a ring's four sides are four native scans.
-  const inside = (lo: number, hi: number, o: number): [number, number] => [
-    Math.max(-MAX_RING, Math.floor((lo - o) / step) + 1),
-    Math.min(MAX_RING, Math.ceil((hi - o) / step) - 1),
-  ];
+  // the first and last grid index strictly inside (lo, hi) on an axis whose index 0 is at o
+  const first = (lo: number, o: number) => Math.max(-MAX_RING, Math.floor((lo - o) / step) + 1);
+  const last = (hi: number, o: number) => Math.min(MAX_RING, Math.ceil((hi - o) / step) - 1);
   const blocks: [number, number, number, number][] = [];
   let extent = 0; // every point of a ring beyond it is free
   for (const r of occupied) {
-    const [i0, i1] = inside(r.x - size.width - gap, r.x + r.width + gap, origin.x);
-    const [j0, j1] = inside(r.y - size.height - gap, r.y + r.height + gap, origin.y);
+    const i0 = first(r.x - size.width - gap, origin.x);
+    const i1 = last(r.x + r.width + gap, origin.x);
+    const j0 = first(r.y - size.height - gap, origin.y);
+    const j1 = last(r.y + r.height + gap, origin.y);
     if (i0 > i1 || j0 > j1) continue;
     blocks.push([i0, i1, j0, j1]);
     extent = Math.max(extent, -i0, i1, -j0, j1);
@@ -45,10 +46,14 @@ const WINDOWS = [24, 96];
 /** The grid point (i, j) nearest (0, 0) within `radius` rings that no block covers, or null. */
 function nearestFreePoint(blocks: [number, number, number, number][], radius: number): [number, number] | null {
   const span = 2 * radius + 1;
-  const [rows, columns] = [new Uint8Array(span * span), new Uint8Array(span * span)];
+  const [rows, columns] = scratchGrids(span * span);
   const at = (line: number, k: number) => (line + radius) * span + k + radius;
-  for (const [i0, i1, j0, j1] of blocks) {
-    const [ia, ib, ja, jb] = [Math.max(i0, -radius), Math.min(i1, radius), Math.max(j0, -radius), Math.min(j1, radius)];
+  for (const block of blocks) {
+    // plain constants: destructuring made an array and an iterator a block, three searches an add
+    const ia = Math.max(block[0], -radius);
+    const ib = Math.min(block[1], radius);
+    const ja = Math.max(block[2], -radius);
+    const jb = Math.min(block[3], radius);
     if (ia > ib || ja > jb) continue;
     for (let j = ja; j <= jb; j++) rows.fill(1, at(j, ia), at(j, ib) + 1);
     for (let i = ia; i <= ib; i++) columns.fill(1, at(i, ja), at(i, jb) + 1);
@@ -89,11 +94,21 @@ function nearestFreePoint(blocks: [number, number, number, number][], radius: nu
  */
 function nearestFree(grid: Uint8Array, line: number, ring: number, radius: number): number | null {
   const middle = (line + radius) * (2 * radius + 1) + radius;
-  const after = grid.subarray(middle, middle + ring + 1).indexOf(0);
-  const before = grid.subarray(middle - ring, middle + 1).lastIndexOf(0);
-  const down = before < 0 ? null : before - ring; // k ≤ 0
-  if (down !== null && (after < 0 || -down <= after)) return down;
-  return after < 0 ? null : after;
+  for (let d = 0; d <= ring; d++) {
+    if (grid[middle - d] === 0) return -d;
+    if (grid[middle + d] === 0) return d;
+  }
+  return null;
+}
+
+/** Two zeroed grids of `cells` each, in one buffer kept between searches (an add of a large program searched ~150 KB of new ones). */
+let scratch = new Uint8Array(0);
+function scratchGrids(cells: number): [Uint8Array, Uint8Array] {
+  if (scratch.length < 2 * cells) scratch = new Uint8Array(2 * cells);
+  const [rows, columns] = [scratch.subarray(0, cells), scratch.subarray(cells, 2 * cells)];
+  rows.fill(0);
+  columns.fill(0);
+  return [rows, columns];
 }
 
 /** Where a new state is meant to go: right of the selected state when there is one, else the middle of the view. */
