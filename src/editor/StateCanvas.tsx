@@ -99,7 +99,7 @@ export function StateCanvas() {
     () =>
       registerCanvasView({
         visible: () => viewRect(store.getState()),
-        sizes: () => Object.fromEntries(measuredSizes),
+        sizes: () => measuredSizes,
         center: (r, slide) => void flow.setCenter(r.x + r.width / 2, r.y + r.height / 2, { zoom: flow.getZoom(), duration: slide ? 200 : 0 }),
         fit: () => void flow.fitView({ ...FIT, duration: 200 }),
       }),

@@ -8,7 +8,12 @@ import type { Rect } from './edgeRoute';
 /** The view a mounted canvas would register, showing `visible`, recording where it was asked to pan. */
 function viewShowing(visible: Rect) {
   const centred: { rect: Rect; slide: boolean }[] = [];
-  const view: CanvasView = { visible: () => visible, sizes: () => ({}), center: (rect, slide) => void centred.push({ rect, slide }), fit: () => undefined };
+  const view: CanvasView = {
+    visible: () => visible,
+    sizes: () => new Map(),
+    center: (rect, slide) => void centred.push({ rect, slide }),
+    fit: () => undefined,
+  };
   return { view, centred };
 }
 

@@ -19,7 +19,7 @@ export type CanvasView = {
   /** The part of the canvas on screen, in canvas coordinates. */
   visible: () => Rect;
   /** The measured size of each state on screen. */
-  sizes: () => Record<string, Size>;
+  sizes: () => ReadonlyMap<string, Size>;
   /** Pans (zoom kept) so `rect` is in the middle of the view: a slide of 200 ms, or at once (`slide` false). */
   center: (rect: Rect, slide: boolean) => void;
   fit: () => void;
@@ -45,12 +45,15 @@ export function registerCanvasView(v: CanvasView): () => void {
   return () => void (view === v && (view = null));
 }
 
-const rectOf = (s: ProgramState, sizes: Record<string, Size>): Rect => ({ ...s.position, ...(sizes[s.id] ?? estimateStateSize(s)) });
+const rectOf = (s: ProgramState, sizes: ReadonlyMap<string, Size>): Rect => {
+  const { width, height } = sizes.get(s.id) ?? estimateStateSize(s);
+  return { x: s.position.x, y: s.position.y, width, height };
+};
 
 /** A free spot for a new state: near `near` (its centre), else right of the selected state, else the middle of the view. */
 function spotFor(kind: StateKind, near?: Point): { at: Point; size: Size } {
   const { states } = useProgramStore.getState().program;
-  const sizes = view?.sizes() ?? {};
+  const sizes = view?.sizes() ?? new Map<string, Size>();
   const size = estimateStateSize({ id: '', name: '', kind, position: { x: 0, y: 0 }, items: [] });
   const sel = useSelectionStore.getState().selection;
   const selected = sel && sel.kind !== 'transition' ? states.find((s) => s.id === sel.stateId) : undefined;
@@ -114,6 +117,6 @@ export function warmUpAdd(): void {
 /** The automatic layout (dagre), as one undoable edit, then the view fitted to it. */
 export function arrangeStates(): void {
   const visible = view?.visible() ?? { x: 0, y: 0, width: 800, height: 600 };
-  const { positions } = autoLayout(useProgramStore.getState().program, view?.sizes() ?? {}, visible);
+  const { positions } = autoLayout(useProgramStore.getState().program, Object.fromEntries(view?.sizes() ?? []), visible);
   if (placeStatesAt(positions)) setTimeout(() => view?.fit(), 0);
 }
