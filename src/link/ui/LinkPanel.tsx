@@ -47,6 +47,7 @@ export function LinkPanel() {
           value={url}
           onChange={(e) => setUrl(e.target.value)}
           disabled={open}
+          title={url}
           spellCheck={false}
           aria-invalid={!!badUrl}
           aria-describedby={`${id}-status`}
