@@ -103,6 +103,7 @@ test('Kiosk drives the robot: joint names, ≥ 55 commands/s within the velocity
     await expect(link.status()).toContainText('not armed · nothing is published');
     await expect(link.status()).toContainText(/round trip \d+\.\d ms/);
     await link.arm();
+    await expect(link.status()).toContainText(/armed · publishing 0\/s/); // before Play nothing is published
     await expect(link.stop()).toHaveAttribute('data-armed', 'true');
     await pb.button('Play').click();
     await expect(pb.events()).toContainText('Idle', { timeout: 20_000 });

@@ -69,7 +69,8 @@ describe('playback session with the real solver', () => {
     const edited = structuredClone(program);
     edited.objectives.push({ name: 'wrist', kind: 'PositionMatch', link: 'panda_link7', weight: 0, goal: { type: 'Translation', value: [0.3, 0, 0.5] } });
     for (const st of Object.values(edited.states)) st.weights.wrist = 0;
-    expect(s.load(urdf(), edited).objectiveNames).toContain('wrist');
+    s.load(urdf(), edited);
+    expect(s.objectiveNames()).toContain('wrist');
     f = s.step(DT)!;
     expect(dist(hand(f), before)).toBeLessThan(0.01); // no jump back to the home pose
     s.dispose();

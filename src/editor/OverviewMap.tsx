@@ -7,7 +7,7 @@
 import { Panel, useReactFlow, useStore, type ReactFlowState } from '@xyflow/react';
 import { useMemo, useRef } from 'react';
 import type { StateNodeType } from './StateNode';
-import { viewRect } from './canvasView';
+import { nodeRect, viewRect } from './canvasView';
 import { sameNumbers } from './edgeGeometry';
 import { contains } from './placement';
 
@@ -17,15 +17,14 @@ const COLOR: Record<(typeof KINDS)[number], string> = { state: '#f59e0b', powerO
 
 /**
  * Every state's rectangle (whole canvas px: the map draws a canvas px at a fraction of a screen px)
- * and kind: x, y, width, height, kind index, five numbers a state. Run on every change of React
- * Flow's store, several times an edit, so it makes no object per state.
+ * and kind: x, y, width, height, kind index, five numbers a state.
  */
 function stateRects(s: ReactFlowState): number[] {
   const out: number[] = [];
   for (const n of s.nodeLookup.values()) {
     const kind = (n.internals.userNode.data as StateNodeType['data']).state.kind;
-    const { x, y } = n.internals.positionAbsolute;
-    out.push(Math.round(x), Math.round(y), Math.round(n.measured.width ?? 0), Math.round(n.measured.height ?? 0), KINDS.indexOf(kind));
+    const r = nodeRect(n);
+    out.push(Math.round(r.x), Math.round(r.y), Math.round(r.width), Math.round(r.height), KINDS.indexOf(kind));
   }
   return out;
 }

@@ -65,7 +65,7 @@ export function* headlessSteps(run: HeadlessRun): Generator<TrajectoryRecorder, 
   const rate = run.rate ?? 60;
   const session = new PlaybackSession(run.makeSolver, run.urdf, run.program);
   try {
-    const { robot } = session.robot();
+    const robot = session.robot();
     const names = (id: string) => run.program.states[id]?.name ?? id;
     const recorder = new TrajectoryRecorder({ program: run.programName, robot: run.robotName, seed: run.program.seed, jointNames: robot.jointNames }, names);
     const events = [...run.events].sort((a, b) => a.t - b.t); // stable: same-time events keep file order

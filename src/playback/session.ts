@@ -76,15 +76,20 @@ export class PlaybackSession {
     this.solver = makeSolver(solverConfig(urdf, program));
   }
 
-  robot(): { robot: RobotInfo; objectiveNames: string[] } {
-    return { robot: this.solver.robotInfo(), objectiveNames: this.solver.objectiveNames() };
+  robot(): RobotInfo {
+    return this.solver.robotInfo();
+  }
+
+  /** The names of the solver's objectives (the program's properties and the baselines). */
+  objectiveNames(): string[] {
+    return this.solver.objectiveNames();
   }
 
   /**
    * Takes an edited program. Goal, weight and shape edits reach the running solver; other edits
    * rebuild it from the current pose. A failure (bad robot or objective) keeps the old solver and program.
    */
-  load(urdf: string, program: CompiledProgram): { robot: RobotInfo; objectiveNames: string[] } {
+  load(urdf: string, program: CompiledProgram): RobotInfo {
     const key = structureKey(urdf, program);
     if (key !== this.key) {
       // Same robot: rebuild from the current pose; another robot starts from its own.

@@ -111,10 +111,10 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
   function handle(msg: ToSolver, postTo: Post): boolean {
     post = postTo;
     if (msg.type === 'loadProgram') {
-      let loaded;
+      let robot;
       try {
         const program = parseProgramJson(parts.read(msg.program));
-        loaded = session ? session.load(msg.urdf, program) : (session = new PlaybackSession(makeSolver, msg.urdf, program)).robot();
+        robot = session ? session.load(msg.urdf, program) : (session = new PlaybackSession(makeSolver, msg.urdf, program)).robot();
       } catch (e) {
         // The open program is the refused one: stop solving the one before it (the caller reports why).
         dispose();
@@ -122,7 +122,7 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
       }
       session!.proximity = msg.proximity ?? false;
       loop.start();
-      post({ type: 'programLoaded', id: msg.id, robot: loaded.robot, status: status(session) });
+      post({ type: 'programLoaded', id: msg.id, robot, status: status(session) });
       return true;
     }
     if (msg.type === 'control') {
