@@ -42,3 +42,32 @@ test('Kiosk: play, fire "person approaches", the active state changes and the he
   await expect.poll(async () => Math.abs((await pb.jointValue('RShoulderPitch')) - -1.2), { timeout: 30_000 }).toBeLessThan(0.1);
   await pb.screenshot('kiosk-joint-goal');
 });
+
+test('deleting the state a run is in stops the run and says why; another program opened while playing starts at rest', async ({ page }) => {
+  const pb = new PlaybackPage(page);
+  await pb.open();
+  await pb.openExample('Kiosk (Pepper)');
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  await pb.button('Play').click();
+  await expect(pb.activeStateNode()).toHaveAttribute('aria-label', 'State Idle', { timeout: 20_000 });
+
+  const idle = pb.canvas().getByRole('group', { name: 'State Idle' });
+  await idle.getByText('Idle', { exact: true }).first().click();
+  await page.getByRole('complementary', { name: 'Inspector' }).getByRole('button', { name: 'Delete state' }).click();
+  await expect(pb.mode()).toHaveText('previewing');
+  await expect(await pb.eventLog()).toContainText('run stopped: its state Idle is no longer in the program');
+  await expect(page.getByTestId('playback-problem')).toHaveCount(0);
+  const frames = await pb.solvedFrames();
+  await expect.poll(() => pb.solvedFrames()).toBeGreaterThan(frames + 10); // the solver goes on, previewing
+  await pb.screenshot('run-stopped-by-delete');
+
+  await pb.button('Play').click();
+  await expect(pb.mode()).toHaveText('playing');
+  await page.getByRole('button', { name: 'File ▾' }).click();
+  await page.getByRole('menuitem', { name: 'New' }).click();
+  await expect(pb.mode()).toHaveText('previewing');
+  await expect(pb.canvas().getByRole('group', { name: 'Power On Power On' })).toBeVisible();
+  await expect(page.getByTestId('playback-problem')).toHaveCount(0);
+  const now = await pb.solvedFrames();
+  await expect.poll(() => pb.solvedFrames()).toBeGreaterThan(now + 10);
+});

@@ -107,6 +107,55 @@ describe('playback session with the real solver', () => {
     s.dispose();
   });
 
+  it('a run whose active state is deleted stops, says so in its log, and holds the pose; a new run starts clean', () => {
+    const program = pandaKeyframes();
+    const s = new PlaybackSession(factory, urdf(), program);
+    s.play();
+    let f = s.step(DT)!;
+    while (f.playback!.time < 1) f = s.step(DT)!; // in a, 0.8 s in
+    expect(f.playback!.activeStateId).toBe('a');
+    const pose = hand(f);
+    const withoutA = structuredClone(program);
+    delete withoutA.states.a;
+    withoutA.transitions = [{ id: 'on-b', from: 'on', to: 'b', trigger: { type: 'timer', seconds: 0.2 }, blend: 0.3 }, program.transitions[2]];
+    withoutA.objectives.push({ name: 'wrist', kind: 'PositionMatch', link: 'panda_link7', weight: 0, goal: { type: 'Translation', value: [0.3, 0, 0.5] } });
+    for (const st of Object.values(withoutA.states)) st.weights.wrist = 0; // and a new solver, as a structural edit brings
+    s.load(urdf(), withoutA);
+    expect(s.mode).toBe('preview');
+    f = s.step(DT)!;
+    expect(f.mode).toBe('preview');
+    expect(f.playback).toBeNull();
+    expect(f.log).toEqual([{ time: expect.closeTo(1, 1), kind: 'stopped', stateId: 'a', stateName: 'A' }]);
+    expect(dist(hand(f), pose)).toBeLessThan(0.02); // no jump: the new solver starts from the pose the run left
+    expect(s.step(DT)!.log).toEqual([]);
+    s.play();
+    expect(s.step(DT)!.log.map((e) => e.kind)).toEqual(['start']);
+    s.dispose();
+  });
+
+  it('a load that fails keeps the run and the solver it had, and frees the solver it built', () => {
+    let live = 0;
+    const counting: SolverFactory = (config) => {
+      const solver = factory(config);
+      live++;
+      const free = solver.free.bind(solver);
+      solver.free = () => (live--, free());
+      return solver;
+    };
+    const program = pandaKeyframes();
+    const s = new PlaybackSession(counting, urdf(), program);
+    s.play();
+    s.step(DT);
+    const dangling = structuredClone(program);
+    dangling.transitions.push({ id: 'x', from: 'a', to: 'nowhere', trigger: { type: 'timer', seconds: 1 }, blend: 0 });
+    dangling.objectives.push({ name: 'wrist', kind: 'PositionMatch', link: 'panda_link7', weight: 0, goal: { type: 'Translation', value: [0.3, 0, 0.5] } });
+    expect(() => s.load(urdf(), dangling)).toThrow('names the state "nowhere"');
+    expect(live).toBe(1);
+    expect(s.step(DT)!.mode).toBe('playing');
+    s.dispose();
+    expect(live).toBe(0);
+  });
+
   it('pause holds, step advances one frame, stop returns to preview', () => {
     const s = new PlaybackSession(factory, urdf(), pandaKeyframes());
     s.play();

@@ -12,7 +12,9 @@ export type PlaybackLogEntry =
   | { time: number; kind: 'start'; stateId: string }
   | { time: number; kind: 'transition'; transitionId: string; from: string; to: string; trigger: Trigger; source?: EventSource }
   | { time: number; kind: 'rejected'; event: string; stateId: string; message: string; source?: EventSource }
-  | { time: number; kind: 'end'; stateId: string };
+  | { time: number; kind: 'end'; stateId: string }
+  /** The run stopped because an edit or a newly opened program has no state of the active state's id (see `PlaybackSession.load`). */
+  | { time: number; kind: 'stopped'; stateId: string; stateName: string };
 
 /** Where an event came from when not from the designer's buttons (absent: a button or an events file). */
 export type EventSource = 'robot';

@@ -54,6 +54,8 @@ export class PlaybackSession {
   private weighted = new Set<string>();
   private runtime: PlaybackRuntime | null = null;
   private reported = 0;
+  /** Log entries of a run stopped by `load`, whose runtime is gone, not taken yet. */
+  private stoppedLog: PlaybackLogEntry[] = [];
   private lastState: SolverState | null = null;
   private endedAt: number | null = null;
   /** The next step is a run's first frame: it is solved at time 0. */
@@ -87,14 +89,23 @@ export class PlaybackSession {
 
   /**
    * Takes an edited program. Goal, weight and shape edits reach the running solver; other edits
-   * rebuild it from the current pose. A failure (bad robot or objective) keeps the old solver and program.
+   * rebuild it from the current pose. A run whose active state the program no longer has (the
+   * state was deleted, another program was opened) stops, with a `stopped` log entry, and the
+   * session previews from the pose the robot is in. A failure (bad robot or objective) keeps the
+   * old solver and program.
    */
   load(urdf: string, program: CompiledProgram): RobotInfo {
+    this.stopIfActiveStateGone(program);
     const key = structureKey(urdf, program);
     if (key !== this.key) {
       // Same robot: rebuild from the current pose; another robot starts from its own.
       const next = this.makeSolver(solverConfig(urdf, program, urdf === this.urdf ? this.currentJoints() : undefined));
-      this.runtime?.setProgram(program);
+      try {
+        this.runtime?.setProgram(program);
+      } catch (e) {
+        next.free();
+        throw e;
+      }
       this.replaceSolver(next);
     } else {
       this.runtime?.setProgram(program);
@@ -122,6 +133,7 @@ export class PlaybackSession {
     this.solverTime = 0;
     this.runtime = new PlaybackRuntime(this.program, 0);
     this.reported = 0;
+    this.stoppedLog = [];
     this.endedAt = null;
     this.fresh = true;
     this.mode = 'playing';
@@ -197,7 +209,19 @@ export class PlaybackSession {
   takeLog(): PlaybackLogEntry[] {
     const log = this.runtime ? this.runtime.log.slice(this.reported) : [];
     this.reported += log.length;
-    return log;
+    if (this.stoppedLog.length === 0) return log;
+    const stopped = [...this.stoppedLog, ...log];
+    this.stoppedLog = [];
+    return stopped;
+  }
+
+  private stopIfActiveStateGone(program: CompiledProgram) {
+    const run = this.runtime;
+    if (!run || program.states[run.activeStateId]) return;
+    const { activeStateId: stateId, time } = run;
+    const stateName = this.program.states[stateId]?.name ?? stateId;
+    this.stoppedLog = [...this.takeLog(), { time, kind: 'stopped', stateId, stateName }];
+    this.stop();
   }
 
   dispose() {

@@ -43,6 +43,8 @@ export function describeEntry(e: PlaybackLogEntry, name: (stateId: string) => st
       return `rejected "${e.event}"${fromRobot(e)}: ${e.message}`;
     case 'end':
       return `run ended at ${name(e.stateId)}`;
+    case 'stopped':
+      return `run stopped: its state ${e.stateName} is no longer in the program`;
   }
 }
 
@@ -51,7 +53,9 @@ export const roundTime = (t: number) => Math.round(t * 1e6) / 1e6;
 
 function named(e: PlaybackLogEntry, name: (stateId: string) => string): TrajectoryLogEntry {
   const time = roundTime(e.time);
-  return e.kind === 'transition' ? { ...e, time, fromName: name(e.from), toName: name(e.to) } : { ...e, time, stateName: name(e.stateId) };
+  return e.kind === 'transition'
+    ? { ...e, time, fromName: name(e.from), toName: name(e.to) }
+    : { ...e, time, stateName: e.kind === 'stopped' ? e.stateName : name(e.stateId) };
 }
 
 /**

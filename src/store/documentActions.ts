@@ -2,6 +2,7 @@
 // redo, and replacing it (New, Open, Import, an example). Like programActions.ts, the one way the UI
 // changes the program store.
 import type { Program, ProgramRobot } from '../program/types';
+import { usePlaybackStore } from './playbackStore';
 import { useProgramStore } from './programStore';
 
 const store = () => useProgramStore.getState();
@@ -23,8 +24,15 @@ export function setSeed(seed: number): void {
   store().apply({ ...store().program, settings: { seed: Math.round(seed) } }, 'seed');
 }
 
-/** Opens a whole program in place of the current one (undoable); `docName` is its library name, if any. */
-export const openProgram = (program: Program, docName: string | null) => store().replace(program, docName);
+/**
+ * Opens a whole program in place of the current one (undoable); `docName` is its library name, if
+ * any. A run of the program it replaces is stopped first: the new program starts at rest.
+ */
+export function openProgram(program: Program, docName: string | null): void {
+  const playback = usePlaybackStore.getState();
+  if (playback.mode === 'playing' || playback.mode === 'paused' || playback.mode === 'ended') playback.send({ type: 'stop' });
+  store().replace(program, docName);
+}
 
 /** Starts the session with `program`, history forgotten (not undoable: where the session begins). */
 export const startWithProgram = (program: Program) => store().restore(program, null);

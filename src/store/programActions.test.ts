@@ -1,8 +1,11 @@
 import { beforeEach, describe, expect, it } from 'vitest';
 import { findItem } from '../program/itemEdits';
 import { twoStateProgram } from '../program/testPrograms';
+import { newProgram } from '../program/newProgram';
 import type { Program } from '../program/types';
-import { renameProgram, setRootBounds, setSeed, undo } from './documentActions';
+import type { PlaybackCommand } from '../worker/protocol';
+import { usePlaybackStore } from './playbackStore';
+import { openProgram, renameProgram, setRootBounds, setSeed, undo } from './documentActions';
 import {
   addObstacle,
   beginGesture,
@@ -89,5 +92,17 @@ describe('document actions', () => {
     renameProgram('Kiosk');
     expect(program().name).toBe('Kiosk');
     expect(store().past).toHaveLength(3);
+  });
+
+  it('stop a run before opening another program in its place, and leave a stopped session alone', () => {
+    const sent: PlaybackCommand[] = [];
+    usePlaybackStore.setState({ controller: (c) => sent.push(c) });
+    for (const mode of ['playing', 'paused', 'ended', 'preview'] as const) {
+      usePlaybackStore.setState({ mode });
+      openProgram(newProgram(), null);
+    }
+    expect(sent).toEqual([{ type: 'stop' }, { type: 'stop' }, { type: 'stop' }]);
+    expect(program().name).toBe('Untitled program');
+    usePlaybackStore.setState({ controller: null, mode: 'loading' });
   });
 });
