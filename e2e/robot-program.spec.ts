@@ -1,27 +1,42 @@
-// The robot as part of the program: changing it re-validates the program's link names, and the
+// The robot as part of the program: changing it re-validates the program's link names (a program the
+// solver refuses on the new robot ends the run and cannot be played until it can), and the
 // root bounds edited in the Robot dialog are saved in the program (bad values flagged, not saved).
 import { expect, test } from './test';
 import { EditorPage } from './pages/EditorPage';
+import { PlaybackPage } from './pages/PlaybackPage';
 import { RobotPage } from './pages/RobotPage';
 
-test('switching the Cobot program to UR5 flags the Panda links it names, and back clears them', async ({ page }) => {
+test('switching the Cobot program to UR5 while it plays flags the Panda links it names and ends the run; back clears them', async ({ page }) => {
   const editor = new EditorPage(page);
   const robot = new RobotPage(page);
+  const pb = new PlaybackPage(page);
   await editor.open();
   await robot.waitForRobot('panda');
   await editor.fileMenu('Example: Cobot keyframes (Panda)');
   const problems = page.getByRole('region', { name: 'Problems' });
   await expect(problems).toContainText('none');
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  await pb.button('Play').click();
+  await expect(pb.activeStateNode()).toHaveCount(1, { timeout: 20_000 });
 
   await robot.choosePreset('UR5');
   await robot.waitForRobot('ur5');
   await expect(problems).toContainText(/error/);
   await expect(problems.getByRole('button').filter({ hasText: 'panda_hand' }).first()).toBeVisible();
+  // the solver refused the program and runs none: the page says so and offers no Play
+  await expect(page.getByTestId('playback-problem')).toContainText('the solver refused the program: unknown link');
+  await expect(pb.mode()).toHaveText('not playable');
+  await expect(pb.button('Play')).toBeDisabled();
+  await expect(pb.button('Stop')).toBeDisabled();
+  await expect(pb.activeStateNode()).toHaveCount(0);
   await page.screenshot({ path: 'test-results/screenshots/robot-change-revalidates.png' });
 
   await robot.choosePreset('Franka Panda');
   await robot.waitForRobot('panda');
   await expect(problems).toContainText('none');
+  await expect(pb.mode()).toHaveText('previewing');
+  await expect(page.getByTestId('playback-problem')).toHaveCount(0);
+  await expect(pb.button('Play')).toBeEnabled();
 });
 
 test('root bounds edited in the Robot dialog are stored in the program; a negative delta is refused', async ({ page }) => {

@@ -117,7 +117,7 @@ class SolverLoop {
         this.playback.clearProblem('refused');
         if (first || loaded.status.mode === 'preview') this.preview();
       },
-      (e) => this.alive && this.playback.setProblem({ kind: 'refused', message: `the solver refused the program: ${message(e)}` }),
+      (e) => this.alive && this.playback.refuse(`the solver refused the program: ${message(e)}`),
     );
   }
 

@@ -51,4 +51,19 @@ describe('playback store', () => {
     store.clearProblem('refused');
     expect(usePlaybackStore.getState().problem).toBeNull();
   });
+
+  it('a refused program ends the run on the page too (the solver runs none), until the next program loads', () => {
+    const store = usePlaybackStore.getState();
+    store.applyStatus(status({ playback: playback('idle', [{ transitionId: 't', firesAt: 2 }]) }));
+    store.refuse('the solver refused the program: unknown link');
+    expect(usePlaybackStore.getState()).toMatchObject({
+      mode: 'refused',
+      activeStateId: null,
+      timers: [],
+      problem: { kind: 'refused', message: 'the solver refused the program: unknown link' },
+    });
+    store.applyStatus(status({ mode: 'preview' }));
+    store.clearProblem('refused');
+    expect(usePlaybackStore.getState()).toMatchObject({ mode: 'preview', problem: null });
+  });
 });

@@ -16,8 +16,11 @@ export type ProblemKind = 'stopped' | 'unplayable' | 'refused' | 'command' | 're
 export type PlaybackProblem = { kind: ProblemKind; message: string };
 
 export type PlaybackStore = {
-  /** 'loading' until the first program reached the solver. */
-  mode: SessionMode | 'loading';
+  /**
+   * 'loading' until the first program reached the solver; 'refused' while the solver holds none
+   * (it refused the last one it was sent, and stopped solving: nothing plays until one loads).
+   */
+  mode: SessionMode | 'loading' | 'refused';
   speed: number;
   rate: number;
   /** The state the run is in (null when not playing: the simulator previews the selection). */
@@ -32,6 +35,8 @@ export type PlaybackStore = {
   send: (command: PlaybackCommand) => void;
   applyStatus: (status: SessionStatus) => void;
   setProblem: (problem: PlaybackProblem | null) => void;
+  /** The solver refused the program (`message` says why) and runs none: no run, no active state. */
+  refuse: (message: string) => void;
   /** Clears the problem if it is of this kind (a refusal, once a program loads). */
   clearProblem: (kind: ProblemKind) => void;
   setController: (controller: PlaybackController | null) => void;
@@ -76,6 +81,7 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
     if (Object.keys(patch).length) set(patch);
   },
   setProblem: (problem) => set({ problem }),
+  refuse: (message) => set({ mode: 'refused', activeStateId: null, timers: [], blend: null, problem: { kind: 'refused', message } }),
   clearProblem: (kind) => get().problem?.kind === kind && set({ problem: null }),
   setController: (controller) => set({ controller }),
 }));

@@ -10,7 +10,7 @@ export function PlaybackControls() {
   const mode = usePlaybackStore((s) => s.mode);
   const speed = usePlaybackStore((s) => s.speed);
   const send = usePlaybackStore((s) => s.send);
-  const ready = mode !== 'loading';
+  const ready = mode !== 'loading' && mode !== 'refused';
   const running = usePlaybackStore(selectIsRunning);
 
   useEffect(() => {
@@ -20,7 +20,8 @@ export function PlaybackControls() {
       const target = e.target as Element | null;
       if (e.code !== 'Space' || (target !== document.body && !target?.closest?.('.simulator'))) return;
       e.preventDefault();
-      send({ type: usePlaybackStore.getState().mode === 'playing' ? 'pause' : 'play' });
+      const now = usePlaybackStore.getState().mode;
+      if (now !== 'loading' && now !== 'refused') send({ type: now === 'playing' ? 'pause' : 'play' });
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
@@ -38,7 +39,7 @@ export function PlaybackControls() {
           onClick={() => send({ type: 'play' })}
           disabled={!ready}
           aria-label={mode === 'paused' ? 'Resume' : 'Play'}
-          title="Play from Power On (Space)"
+          title={mode === 'refused' ? 'The solver refused this program: the status bar and Problems say why' : 'Play from Power On (Space)'}
         >
           <PlayIcon />
         </button>
@@ -74,6 +75,7 @@ export function PlaybackControls() {
 
 const MODE_TEXT: Record<string, string> = {
   loading: 'loading…',
+  refused: 'not playable',
   preview: 'previewing',
   playing: 'playing',
   paused: 'paused',
