@@ -2,7 +2,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { runHeadless, type HeadlessRun } from '../src/playback/runHeadless';
 import type { SolverFactory } from '../src/playback/session';
-import { main, parseArgs } from '../scripts/play/main';
+import { HELP, main, parseArgs } from '../scripts/play/main';
 import { greeterProgram, pandaKeyframes } from './fixtures/compiledPrograms';
 import { loadWasm, readRobotFile } from './helpers/wasm';
 
@@ -84,6 +84,20 @@ describe('headless playback', () => {
     expect(() => parseArgs(['p.brio.json', '--duration', '1', '--rate', '1e7'])).toThrow('--rate must be a number above 0 and at most 1000');
     expect(() => parseArgs(['p.brio.json', '--duration', '1', '--out', 'x.txt'])).toThrow('must end in .csv, .jsonl or .json');
     expect(() => parseArgs(['--duration', '1'])).toThrow('no program file');
+  });
+
+  it('prints what it takes with --help or -h and exits 0, whatever else is given', async () => {
+    const lines: string[] = [];
+    const original = console.log;
+    console.log = (line: string) => lines.push(line);
+    try {
+      expect(await main(['--help'])).toBe(0);
+      expect(await main(['p.brio.json', '-h', '--bogus'])).toBe(0);
+    } finally {
+      console.log = original;
+    }
+    expect(lines).toEqual([HELP, HELP]);
+    for (const option of ['--events', '--duration', '--out', '--rate', '--realtime', '--link', 'Exit codes']) expect(HELP).toContain(option);
   });
 
   it('exits 2 with one line naming a missing or folder program file, 1 for an invalid program', async () => {

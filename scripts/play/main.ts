@@ -30,6 +30,18 @@ const USAGE =
 export const MAX_DURATION = 3600;
 export const MAX_RATE = 1000;
 
+/** What `--help` prints. */
+export const HELP = `${USAGE}
+
+Plays a program headless with the real solver, as the studio plays it, and writes one row per solved frame.
+  --events <file>     simulated events: [{ "t": seconds, "event": "person approaches" }, ...]
+  --duration <s>      seconds of playback (at most ${MAX_DURATION}); with --realtime, until the program ends by default
+  --out <file>        .csv or .jsonl (written as it goes) or .json (the whole trajectory); standard output as CSV if left out
+  --rate <hz>         solver frames per second of playback (default 60, at most ${MAX_RATE})
+  --realtime          paced by the wall clock
+  --link <ws://...>   with --realtime: drive a robot over the Foxglove WebSocket protocol
+Exit codes: 0 done, 1 a program, robot, link or solver problem, 2 bad arguments or unreadable files.`;
+
 export function parseArgs(argv: string[]): PlayArgs {
   const args: Partial<PlayArgs> & { events: string | null; out: string | null; rate: number } = { events: null, out: null, rate: 60 };
   for (let i = 0; i < argv.length; i++) {
@@ -184,6 +196,10 @@ async function playRealtime(args: PlayArgs): Promise<number> {
 }
 
 export async function main(argv: string[]): Promise<number> {
+  if (argv.includes('--help') || argv.includes('-h')) {
+    console.log(HELP);
+    return 0;
+  }
   try {
     const args = parseArgs(argv);
     if (args.realtime) return await playRealtime(args);
