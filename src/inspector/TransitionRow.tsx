@@ -13,7 +13,8 @@ export function TransitionRow({ transition, program }: Props) {
   const apply = (patch: Parameters<typeof editTransition>[1], key?: string) => editTransition(transition.id, patch, key);
   const from = program.states.find((s) => s.id === transition.from);
   const { listed, reach } = useListOnReach();
-  const targets = program.states.filter((s) => s.id !== transition.from && s.kind !== 'powerOn' && (listed || s.id === transition.to));
+  // the state it goes to is listed even where the editor would refuse it (back to itself, to Power On: a file can hold those), so the field shows it
+  const targets = program.states.filter((s) => s.id === transition.to || (listed && s.id !== transition.from && s.kind !== 'powerOn'));
   const t = transition.trigger;
   const setType = (type: Trigger['type']) => apply({ trigger: type === 'event' ? { type, label: 'event' } : { type, seconds: 1 } });
   const selected = useSelectionStore((s) => s.selection?.kind === 'transition' && s.selection.transitionId === transition.id);

@@ -133,12 +133,18 @@ describe('validateProgram', () => {
     expect(duplicates(p)).toEqual([]);
   });
 
-  it('flags duplicate transitions, two transitions on one event, and transitions out of Power Off', () => {
+  it('flags duplicate transitions, two transitions on one event, transitions out of Power Off and back to their own state', () => {
     const p = twoStateProgram();
     p.transitions.push({ ...p.transitions[1], id: 't2-again' });
     p.transitions.push({ id: 't5', from: 'reach', to: 'off', trigger: { type: 'event', label: 'person approaches' }, blend: 0 });
     p.transitions.push({ id: 't6', from: 'off', to: 'reach', trigger: { type: 'timer', seconds: 1 }, blend: 0 });
-    expect(codes(validateProgram(p, panda))).toEqual(['leavesPowerOff', 'duplicateTransition', 'ambiguousEvent']);
+    p.transitions.push({ id: 't7', from: 'reach', to: 'reach', trigger: { type: 'event', label: 'again' }, blend: 0 });
+    const issues = validateProgram(p, panda);
+    expect(codes(issues)).toEqual(['leavesPowerOff', 'duplicateTransition', 'ambiguousEvent', 'selfTransition']);
+    expect(issues.at(-1)).toMatchObject({
+      message: 'Reach has a transition back to itself (event “again”): remove it or point it at another state',
+      target: { kind: 'transition', transitionId: 't7' },
+    });
     expect(sameTransition(p.transitions[1], p.transitions[4])).toBe(true);
     expect(sameTransition(p.transitions[0], p.transitions[2])).toBe(false);
   });

@@ -25,6 +25,7 @@ export type ProgramIssue = {
     | 'duplicateTransition'
     | 'ambiguousEvent'
     | 'leavesPowerOff'
+    | 'selfTransition'
     | 'reservedName'
     | 'obstacleIntersects';
   message: string;
@@ -190,6 +191,14 @@ function graphIssues(program: Program): ProgramIssue[] {
     const [duplicate, ambiguous] = [triggers.has(key), eventKey !== null && events.has(eventKey)];
     triggers.add(key);
     if (eventKey !== null) events.add(eventKey);
+    // (the editor refuses these, but a file can hold one: the canvas draws no arrow from a state to itself)
+    if (t.from === t.to)
+      out.push({
+        severity: 'error',
+        code: 'selfTransition',
+        message: `${nameOf(program, t.from)} has a transition back to itself (${triggerText(t)}): remove it or point it at another state`,
+        target: { kind: 'transition', transitionId: t.id },
+      });
     if (duplicate)
       out.push({
         severity: 'error',
