@@ -71,3 +71,40 @@ test('deleting the state a run is in stops the run and says why; another program
   const now = await pb.solvedFrames();
   await expect.poll(() => pb.solvedFrames()).toBeGreaterThan(now + 10);
 });
+
+test('a solver worker that dies mid-run: the run ends, the page says so, a new worker takes over and plays again', async ({ page }) => {
+  await page.addInitScript(() => {
+    const Real = window.Worker;
+    const made: Worker[] = [];
+    (window as unknown as { __solveWorkers: Worker[] }).__solveWorkers = made;
+    window.Worker = class extends Real {
+      constructor(url: string | URL, options?: WorkerOptions) {
+        super(url, options);
+        if (options?.name === 'solver') made.push(this);
+      }
+    };
+  });
+  const pb = new PlaybackPage(page);
+  await pb.open();
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  await pb.button('Play').click();
+  await expect(pb.activeStateNode()).toHaveCount(1, { timeout: 20_000 });
+  // what a crash looks like from the page: the worker is gone and its error event fires
+  await page.evaluate(() => {
+    const w = (window as unknown as { __solveWorkers: Worker[] }).__solveWorkers[0];
+    w.terminate();
+    w.onerror?.(new ErrorEvent('error', { message: 'out of memory' }));
+  });
+  await expect(pb.mode()).toHaveText('previewing');
+  await expect(page.getByTestId('playback-problem')).toHaveText('the run ended: the solver worker stopped: out of memory; a new solver took over');
+  await expect(pb.activeStateNode()).toHaveCount(0);
+  await expect(page.getByTestId('solver-error')).toHaveCount(0, { timeout: 20_000 }); // shown until the new worker runs the program
+  const frames = await pb.solvedFrames();
+  await expect.poll(() => pb.solvedFrames(), { timeout: 20_000 }).toBeGreaterThan(frames + 10);
+  expect(await page.evaluate(() => (window as unknown as { __solveWorkers: Worker[] }).__solveWorkers.length)).toBe(2);
+
+  await pb.button('Play').click();
+  await expect(pb.mode()).toHaveText('playing');
+  await expect(pb.activeStateNode()).toHaveCount(1, { timeout: 20_000 });
+  await expect(page.getByTestId('playback-problem')).toHaveCount(0);
+});

@@ -8,6 +8,7 @@ import type { CompiledProgram, Program } from '../program/types';
 import { useObstacleCheck } from './useObstacleCheck';
 import { useRobotLoader } from './useRobotLoader';
 import { SolverClient } from '../worker/SolverClient';
+import { SolverRequestError, type SolverErrorData } from '../worker/protocol';
 import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
 import { usePlaybackStore, type PlaybackController } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
@@ -16,6 +17,10 @@ import { selectSelectedStateId, useSelectionStore } from '../store/selectionStor
 import { useSceneStore } from '../sim/sceneStore';
 
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
+/** The worker died under a request (a crash, a trapped wasm instance): `lost` answers it, not the request's own handler. */
+const workerLost = (e: unknown) => e instanceof SolverRequestError && (e.kind === 'workerLost' || e.kind === 'panic');
+/** A worker lost this soon after the one before is not restarted at once (a program that crashes it would crash every new one): Play restarts it. */
+const RESTART_PAUSE_MS = 10_000;
 const sameNames = (a: readonly string[], b: readonly string[]) => a.length === b.length && a.every((n, i) => n === b[i]);
 
 /** Whether the loaded robot is the one the program names (a preset by id; an embedded URDF as loaded). */
@@ -38,7 +43,7 @@ class SolverLoop {
   private alive = true;
 
   constructor() {
-    this.client.onWorkerError = (e) => useRobotStore.getState().setError(e);
+    this.client.onWorkerError = (e) => this.lost(e);
     this.client.onLoopError = (e) => this.playback.setProblem({ kind: 'stopped', message: `the solver stopped: ${e.message}` });
     this.client.onFrame = this.showFrame;
     this.playback.setController(this.control);
@@ -51,6 +56,24 @@ class SolverLoop {
     if (this.recording) recordRunFrame(frame, this.recording);
   };
 
+  private lastLoss = -Infinity;
+
+  /**
+   * The worker died: the run it played is over, which the page shows at once; the program goes into
+   * a new worker (the client starts one with the next request), and a load that works clears the error.
+   */
+  private lost(e: SolverErrorData) {
+    useRobotStore.getState().setError(e);
+    const now = performance.now();
+    const restart = now - this.lastLoss >= RESTART_PAUSE_MS;
+    this.lastLoss = now;
+    const running = ['playing', 'paused', 'ended'].includes(usePlaybackStore.getState().mode);
+    this.playback.lose(`${running ? 'the run ended: ' : ''}${e.message}; ${restart ? 'a new solver took over' : 'Play starts a new solver'}`);
+    if (!restart) return;
+    this.loadedProgram = null;
+    this.requestLoad();
+  }
+
   private control: PlaybackController = (command) => {
     this.client.control(command).then(
       ({ status, fired }) => {
@@ -58,7 +81,7 @@ class SolverLoop {
         if (this.recording) recordRunLog(status.log, this.recording);
         if (fired && !fired.ok) this.playback.setProblem({ kind: 'command', message: fired.message });
       },
-      (e) => this.playback.setProblem({ kind: 'command', message: message(e) }),
+      (e) => workerLost(e) || this.playback.setProblem({ kind: 'command', message: message(e) }),
     );
   };
 
@@ -115,9 +138,11 @@ class SolverLoop {
         if (!sameNames(shown, loaded.robot.jointNames)) liveStore.setState({ jointNames: loaded.robot.jointNames });
         this.playback.applyStatus(loaded.status);
         this.playback.clearProblem('refused');
+        const error = useRobotStore.getState().error;
+        if (error && (error.kind === 'workerLost' || error.kind === 'panic')) useRobotStore.getState().setError(null); // a new worker runs it
         if (first || loaded.status.mode === 'preview') this.preview();
       },
-      (e) => this.alive && this.playback.refuse(`the solver refused the program: ${message(e)}`),
+      (e) => this.alive && !workerLost(e) && this.playback.refuse(`the solver refused the program: ${message(e)}`),
     );
   }
 

@@ -66,4 +66,13 @@ describe('playback store', () => {
     store.clearProblem('refused');
     expect(usePlaybackStore.getState()).toMatchObject({ mode: 'preview', problem: null });
   });
+
+  it('a lost worker ends the run on the page: previewing, no active state, the loss as the problem until a run starts', () => {
+    const store = usePlaybackStore.getState();
+    store.applyStatus(status({ playback: playback('idle', [{ transitionId: 't', firesAt: 2 }]) }));
+    store.lose('the run ended: the solver worker stopped: out of memory; a new solver took over');
+    expect(usePlaybackStore.getState()).toMatchObject({ mode: 'preview', activeStateId: null, timers: [], problem: { kind: 'stopped' } });
+    store.applyStatus(status({ playback: playback('on'), log: [{ time: 0, kind: 'start', stateId: 'on' }] }));
+    expect(usePlaybackStore.getState()).toMatchObject({ mode: 'playing', activeStateId: 'on', problem: null });
+  });
 });

@@ -37,6 +37,8 @@ export type PlaybackStore = {
   setProblem: (problem: PlaybackProblem | null) => void;
   /** The solver refused the program (`message` says why) and runs none: no run, no active state. */
   refuse: (message: string) => void;
+  /** The solver's worker died (`message` says so): no run, no active state; a command starts a new one. */
+  lose: (message: string) => void;
   /** Clears the problem if it is of this kind (a refusal, once a program loads). */
   clearProblem: (kind: ProblemKind) => void;
   setController: (controller: PlaybackController | null) => void;
@@ -82,6 +84,7 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
   },
   setProblem: (problem) => set({ problem }),
   refuse: (message) => set({ mode: 'refused', activeStateId: null, timers: [], blend: null, problem: { kind: 'refused', message } }),
+  lose: (message) => set({ mode: 'preview', activeStateId: null, timers: [], blend: null, problem: { kind: 'stopped', message } }),
   clearProblem: (kind) => get().problem?.kind === kind && set({ problem: null }),
   setController: (controller) => set({ controller }),
 }));
