@@ -1,6 +1,7 @@
 // The robot as part of the program: changing it re-validates the program's link names (a program the
 // solver refuses on the new robot ends the run and cannot be played until it can), and the
 // root bounds edited in the Robot dialog are saved in the program (bad values flagged, not saved).
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { expect, test } from './test';
 import { EditorPage } from './pages/EditorPage';
 import { PlaybackPage } from './pages/PlaybackPage';
@@ -37,6 +38,37 @@ test('switching the Cobot program to UR5 while it plays flags the Panda links it
   await expect(pb.mode()).toHaveText('previewing');
   await expect(page.getByTestId('playback-problem')).toHaveCount(0);
   await expect(pb.button('Play')).toBeEnabled();
+});
+
+test('a program naming a robot this studio does not have opens, says so, and cannot play until a robot is chosen', async ({ page }) => {
+  const editor = new EditorPage(page);
+  const robot = new RobotPage(page);
+  const pb = new PlaybackPage(page);
+  await editor.open();
+  await robot.waitForRobot('panda');
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  const kiosk = JSON.parse(readFileSync('public/examples/kiosk.brio.json', 'utf8'));
+  const path = 'test-results/downloads/kiosk-on-kuka.brio.json';
+  mkdirSync('test-results/downloads', { recursive: true });
+  writeFileSync(path, JSON.stringify({ ...kiosk, robot: { preset: 'kuka_iiwa' } }));
+  await editor.importFile(path);
+  await expect(editor.state('Idle')).toBeVisible();
+  const banner = page.getByTestId('solver-error');
+  await expect(banner).toContainText('The robot could not be loaded');
+  await expect(banner).toContainText("there is no robot preset 'kuka_iiwa'");
+  await expect(banner).toContainText('Franka Panda stays loaded: choose a robot with the Robot button.');
+  // the worker played the program before this one on the Panda: it is dropped, and this one cannot run yet
+  await expect(pb.mode()).toHaveText('not playable');
+  await expect(pb.button('Play')).toBeDisabled();
+  await expect(page.getByTestId('playback-problem')).toContainText("the program's robot could not be loaded");
+  await page.screenshot({ path: 'test-results/screenshots/robot-unknown-preset.png' });
+
+  await robot.choosePreset('Pepper');
+  await robot.waitForRobot('pepper');
+  await expect(banner).toHaveCount(0);
+  await expect(pb.mode()).toHaveText('previewing', { timeout: 30_000 });
+  await pb.button('Play').click();
+  await expect(pb.activeStateNode()).toHaveCount(1, { timeout: 20_000 });
 });
 
 test('root bounds edited in the Robot dialog are stored in the program; a negative delta is refused', async ({ page }) => {

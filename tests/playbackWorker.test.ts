@@ -78,6 +78,22 @@ describe('the worker solve loop', () => {
     expect(replies[3]).toMatchObject({ type: 'programLoaded', id: 4 });
   });
 
+  it('drops its program on unloadProgram: no more frames, no play, until a program loads again', async () => {
+    const { replies, frames, send } = start();
+    send({ type: 'loadProgram', id: 1, urdf: urdf(), program: allParts(pandaKeyframes()) });
+    send({ type: 'control', id: 2, command: { type: 'play' } });
+    await wait(200);
+    send({ type: 'unloadProgram', id: 3 });
+    expect(replies[2]).toEqual({ type: 'programUnloaded', id: 3 });
+    const before = frames.length;
+    await wait(200);
+    expect(frames.length).toBe(before);
+    send({ type: 'control', id: 4, command: { type: 'play' } });
+    expect(replies[3]).toMatchObject({ type: 'failed', id: 4, error: { kind: 'noSolver' } });
+    send({ type: 'loadProgram', id: 5, urdf: urdf(), program: allParts(pandaKeyframes()) });
+    expect(replies[4]).toMatchObject({ type: 'programLoaded', id: 5, status: { mode: 'preview' } });
+  });
+
   it('reports commands before a program is loaded as errors', () => {
     const { replies, send } = start();
     send({ type: 'control', id: 1, command: { type: 'play' } });

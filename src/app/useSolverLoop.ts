@@ -8,7 +8,7 @@ import type { CompiledProgram, Program } from '../program/types';
 import { useObstacleCheck } from './useObstacleCheck';
 import { useRobotLoader } from './useRobotLoader';
 import { SolverClient } from '../worker/SolverClient';
-import { SolverRequestError, type SolverErrorData } from '../worker/protocol';
+import { isWorkerLoss, SolverRequestError, type SolverErrorData } from '../worker/protocol';
 import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
 import { usePlaybackStore, type PlaybackController } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
@@ -18,7 +18,7 @@ import { useSceneStore } from '../sim/sceneStore';
 
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 /** The worker died under a request (a crash, a trapped wasm instance): `lost` answers it, not the request's own handler. */
-const workerLost = (e: unknown) => e instanceof SolverRequestError && (e.kind === 'workerLost' || e.kind === 'panic');
+const workerLost = (e: unknown) => e instanceof SolverRequestError && isWorkerLoss(e.kind);
 /** A worker lost this soon after the one before is not restarted at once (a program that crashes it would crash every new one): Play restarts it. */
 const RESTART_PAUSE_MS = 10_000;
 const sameNames = (a: readonly string[], b: readonly string[]) => a.length === b.length && a.every((n, i) => n === b[i]);
@@ -112,7 +112,8 @@ class SolverLoop {
   load() {
     const program = useProgramStore.getState().program;
     const robot = useRobotStore.getState();
-    if (!robotMatches(program, robot) || (program === this.loadedProgram && robot.urdf === this.loadedUrdf)) return;
+    if (!robotMatches(program, robot)) return this.holdWithoutRobot(robot);
+    if (program === this.loadedProgram && robot.urdf === this.loadedUrdf) return;
     const urdf = robot.urdf!;
     if (urdf !== this.shownUrdf) {
       this.shownUrdf = urdf;
@@ -130,7 +131,7 @@ class SolverLoop {
     this.loadedUrdf = urdf;
     this.client.loadProgram(urdf, compiled).then(
       (loaded) => {
-        if (!loaded || !this.alive) return;
+        if (!loaded || !this.alive || this.loadedProgram !== program) return; // unloaded or superseded meanwhile
         this.runningUrdf = urdf;
         this.recording = { programName: program.name, robotName: robot.name, jointNames: loaded.robot.jointNames, program: compiled };
         // the same names after an edit keep their array: the 3D view redraws when the joints it shows change
@@ -139,10 +140,25 @@ class SolverLoop {
         this.playback.applyStatus(loaded.status);
         this.playback.clearProblem('refused');
         const error = useRobotStore.getState().error;
-        if (error && (error.kind === 'workerLost' || error.kind === 'panic')) useRobotStore.getState().setError(null); // a new worker runs it
+        if (error && isWorkerLoss(error.kind)) useRobotStore.getState().setError(null); // a new worker runs it
         if (first || loaded.status.mode === 'preview') this.preview();
       },
       (e) => this.alive && !workerLost(e) && this.playback.refuse(`the solver refused the program: ${message(e)}`),
+    );
+  }
+
+  /**
+   * The program names a robot that failed to load (the one before stays shown): the worker drops the
+   * program it plays, which is not this one, so Play cannot run it; choosing a robot loads this one.
+   */
+  private holdWithoutRobot(robot: RobotStoreState) {
+    if (robot.loading || !robot.error || isWorkerLoss(robot.error.kind) || this.loadedProgram === null) return;
+    this.loadedProgram = null;
+    const why = `the program's robot could not be loaded: ${robot.error.message}`;
+    // once the worker has it: the frames it sent before come first, and they say it was running
+    this.client.unloadProgram().then(
+      () => this.alive && this.loadedProgram === null && this.playback.refuse(why),
+      () => {},
     );
   }
 
@@ -168,7 +184,9 @@ export function useSolverLoop() {
     loop.load();
     const unsubscribe = [
       useProgramStore.subscribe((s, prev) => s.program !== prev.program && loop.requestLoad()),
-      useRobotStore.subscribe((s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info) && loop.requestLoad()),
+      useRobotStore.subscribe(
+        (s, prev) => (s.urdf !== prev.urdf || s.linkShapes !== prev.linkShapes || s.info !== prev.info || s.error !== prev.error) && loop.requestLoad(),
+      ),
       useSelectionStore.subscribe((s, prev) => selectSelectedStateId(s) !== selectSelectedStateId(prev) && loop.preview()),
       useSceneStore.subscribe((s, prev) => s.showProximity !== prev.showProximity && loop.showProximity()),
     ];

@@ -138,6 +138,17 @@ export class SolverClient {
     return { robot: msg.robot, status: msg.status };
   }
 
+  /**
+   * Drops the program the worker plays (its loop stops) and forgets it: a worker started after a
+   * crash gets no program until the next `loadProgram`. A load waiting to be sent is dropped too.
+   */
+  async unloadProgram(): Promise<void> {
+    this.loads.drop();
+    this.program = null;
+    this.needsReload = false;
+    if (this.worker) await this.expect({ type: 'unloadProgram' }, 'programUnloaded');
+  }
+
   /** Play, pause, stop, step, speed, rate, preview a state, or fire a simulated event. */
   async control(command: PlaybackCommand): Promise<Controlled> {
     if (this.needsReload && this.program) await this.runLoad(this.program);

@@ -29,6 +29,7 @@ export function createHandler(api: WasmApi, clock?: LoopClock, options: SessionH
       switch (msg.type) {
         case 'loadProgram':
         case 'control':
+        case 'unloadProgram':
           host.handle(msg, post);
           return;
         case 'measureProximity':

@@ -7,7 +7,7 @@ import type { SessionMode } from '../playback/session';
 import type { LinkFrame, RobotInfo, SolverConfig, SolverState } from '../solver/types';
 import type { ProgramParts } from './programParts';
 
-export const SOLVER_PROTOCOL_VERSION = 7;
+export const SOLVER_PROTOCOL_VERSION = 8;
 
 /**
  * The name of the worker that only inspects URDFs (src/worker/urdfInspector.ts): it skips the solver's
@@ -93,7 +93,9 @@ export type ToSolver =
   /** Builds the playback session (or updates it after an edit) and starts the solve loop. */
   /** `program`: the CompiledProgram in parts, each sent to the worker once (`ProgramPartsWriter`); `proximity`: as the `proximity` command, for the loaded session (default false). */
   | { type: 'loadProgram'; id: number; urdf: string; program: ProgramParts; proximity?: boolean }
-  | { type: 'control'; id: number; command: PlaybackCommand };
+  | { type: 'control'; id: number; command: PlaybackCommand }
+  /** Drops the playback session and stops the loop (the page's program cannot run: its robot did not load). */
+  | { type: 'unloadProgram'; id: number };
 
 export type FromSolver =
   | { type: 'ready'; protocolVersion: number; solverVersion: string }
@@ -102,9 +104,13 @@ export type FromSolver =
   | { type: 'failed'; id: number; error: SolverErrorData }
   | { type: 'programLoaded'; id: number; robot: RobotInfo; status: SessionStatus }
   | { type: 'controlled'; id: number; status: SessionStatus; fired?: FireResult }
+  | { type: 'programUnloaded'; id: number }
   | { type: 'frame'; frame: LoopFrame }
   /** The loop stopped on an error; it restarts on the next loadProgram or command. */
   | { type: 'loopFailed'; error: SolverErrorData };
+
+/** The kinds that mean the worker itself is gone (a crash, a trapped wasm instance), not that a request failed. */
+export const isWorkerLoss = (kind: SolverErrorKind) => kind === 'workerLost' || kind === 'panic';
 
 export function isSolverErrorKind(kind: unknown): kind is SolverErrorKind {
   return typeof kind === 'string' && (SOLVER_ERROR_KINDS as readonly string[]).includes(kind);

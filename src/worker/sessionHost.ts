@@ -125,6 +125,11 @@ export function createSessionHost(api: WasmApi, clock: LoopClock = realClock, op
       post({ type: 'programLoaded', id: msg.id, robot, status: status(session) });
       return true;
     }
+    if (msg.type === 'unloadProgram') {
+      dispose();
+      post({ type: 'programUnloaded', id: msg.id });
+      return true;
+    }
     if (msg.type === 'control') {
       if (!session) {
         post({ type: 'failed', id: msg.id, error: { kind: 'noSolver', message: 'no program loaded: load one before playing it' } });
