@@ -40,5 +40,8 @@ test('a broken URDF is reported in words, not a blank screen', async ({ page }) 
   const alert = page.getByRole('alert');
   await expect(alert).toContainText('The robot description could not be read');
   await expect(alert).toHaveAttribute('data-kind', 'invalidUrdf');
+  // no robot, so nothing to play: said as such, not "loading"
+  await expect(page.getByTestId('playback-mode')).toHaveText('not playable');
+  await expect(page.getByRole('status', { name: 'Solver status' })).toContainText('no robot: it could not be loaded');
   await page.screenshot({ path: 'test-results/screenshots/broken-urdf.png' });
 });

@@ -60,7 +60,7 @@ test('a program naming a robot this studio does not have opens, says so, and can
   // the worker played the program before this one on the Panda: it is dropped, and this one cannot run yet
   await expect(pb.mode()).toHaveText('not playable');
   await expect(pb.button('Play')).toBeDisabled();
-  await expect(page.getByTestId('playback-problem')).toContainText("the program's robot could not be loaded");
+  await expect(page.getByTestId('playback-problem')).toHaveCount(0); // the banner is the one alert
   await page.screenshot({ path: 'test-results/screenshots/robot-unknown-preset.png' });
 
   await robot.choosePreset('Pepper');

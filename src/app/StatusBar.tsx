@@ -6,6 +6,7 @@ import { WORST_FRAME_WINDOW_MS } from '../playback/worstFrame';
 import { drawnPerSecond, liveStore, solvedPerSecond, type LiveState } from '../store/liveStore';
 import { usePlaybackStore } from '../store/playbackStore';
 import { useRobotStore } from '../store/robotStore';
+import { isWorkerLoss } from '../worker/protocol';
 
 const SAMPLE_MS = 250;
 /** An overrun stays on the bar this long after the last one. */
@@ -22,6 +23,7 @@ export function StatusBar() {
   const meshes = useRobotStore((s) => s.meshes);
   const info = useRobotStore((s) => s.info);
   const name = useRobotStore((s) => s.name);
+  const robotError = useRobotStore((s) => s.error !== null && !isWorkerLoss(s.error.kind));
   const rate = usePlaybackStore((s) => s.rate);
   const problem = usePlaybackStore((s) => s.problem);
   useEffect(() => {
@@ -50,7 +52,7 @@ export function StatusBar() {
       data-mesh-failures={meshes.failed.length}
       data-meshes-done={meshes.done}
     >
-      <span>{info ? `${name || info.name} · ${info.jointNames.length} joints` : 'loading robot…'}</span>
+      <span>{info ? `${name || info.name} · ${info.jointNames.length} joints` : robotError ? 'no robot: it could not be loaded' : 'loading robot…'}</span>
       <span data-testid="solve-ms">solve {live.solveMs.toFixed(2)} ms</span>
       <span data-testid="worst-solve" title={`the slowest solve of the last ${WORST_FRAME_WINDOW_MS / 1000} s`}>
         {worst ? `worst ${worst.ms.toFixed(2)} ms` : ''}

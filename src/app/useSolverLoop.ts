@@ -152,12 +152,11 @@ class SolverLoop {
    * program it plays, which is not this one, so Play cannot run it; choosing a robot loads this one.
    */
   private holdWithoutRobot(robot: RobotStoreState) {
-    if (robot.loading || !robot.error || isWorkerLoss(robot.error.kind) || this.loadedProgram === null) return;
+    if (robot.loading || !robot.error || isWorkerLoss(robot.error.kind) || usePlaybackStore.getState().mode === 'refused') return;
     this.loadedProgram = null;
-    const why = `the program's robot could not be loaded: ${robot.error.message}`;
     // once the worker has it: the frames it sent before come first, and they say it was running
     this.client.unloadProgram().then(
-      () => this.alive && this.loadedProgram === null && this.playback.refuse(why),
+      () => this.alive && this.loadedProgram === null && this.playback.refuse(null),
       () => {},
     );
   }

@@ -65,6 +65,8 @@ describe('playback store', () => {
     store.applyStatus(status({ mode: 'preview' }));
     store.clearProblem('refused');
     expect(usePlaybackStore.getState()).toMatchObject({ mode: 'preview', problem: null });
+    store.refuse(null); // dropped because its robot did not load: the robot's banner is the message
+    expect(usePlaybackStore.getState()).toMatchObject({ mode: 'refused', problem: null });
   });
 
   it('a lost worker ends the run on the page: previewing, no active state, the loss as the problem until a run starts', () => {

@@ -35,8 +35,11 @@ export type PlaybackStore = {
   send: (command: PlaybackCommand) => void;
   applyStatus: (status: SessionStatus) => void;
   setProblem: (problem: PlaybackProblem | null) => void;
-  /** The solver refused the program (`message` says why) and runs none: no run, no active state. */
-  refuse: (message: string) => void;
+  /**
+   * The solver refused the program (`message` says why) or was told to drop it (null: the robot's
+   * error banner says why), and runs none: no run, no active state.
+   */
+  refuse: (message: string | null) => void;
   /** The solver's worker died (`message` says so): no run, no active state; a command starts a new one. */
   lose: (message: string) => void;
   /** Clears the problem if it is of this kind (a refusal, once a program loads). */
@@ -83,7 +86,7 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
     if (Object.keys(patch).length) set(patch);
   },
   setProblem: (problem) => set({ problem }),
-  refuse: (message) => set({ mode: 'refused', activeStateId: null, timers: [], blend: null, problem: { kind: 'refused', message } }),
+  refuse: (message) => set({ mode: 'refused', activeStateId: null, timers: [], blend: null, problem: message === null ? null : { kind: 'refused', message } }),
   lose: (message) => set({ mode: 'preview', activeStateId: null, timers: [], blend: null, problem: { kind: 'stopped', message } }),
   clearProblem: (kind) => get().problem?.kind === kind && set({ problem: null }),
   setController: (controller) => set({ controller }),

@@ -39,7 +39,11 @@ export function PlaybackControls() {
           onClick={() => send({ type: 'play' })}
           disabled={!ready}
           aria-label={mode === 'paused' ? 'Resume' : 'Play'}
-          title={mode === 'refused' ? 'The solver refused this program: the status bar and Problems say why' : 'Play from Power On (Space)'}
+          title={
+            mode === 'refused'
+              ? 'Not playable: the solver refused this program, or its robot did not load (the message beside the robot or in the status bar says why)'
+              : 'Play from Power On (Space)'
+          }
         >
           <PlayIcon />
         </button>
