@@ -240,7 +240,7 @@ export class FoxgloveLink implements RobotLink {
       : this.current.phase === 'lost'
         ? this.current.message
         : `no server answered at ${this.url}`;
-    this.setStatus({ phase: 'lost', url: this.url, message, attempt: this.attempt + 1 });
+    this.setStatus({ phase: 'lost', url: this.url, message, attempt: this.attempt + 1, everConnected: this.everConnected });
     this.retry = setTimeout(() => {
       this.retry = null;
       if (this.topics) this.open();

@@ -41,8 +41,8 @@ export type LinkStatus =
       /** The server's last warning or error status message. */
       serverMessage: string | null;
     }
-  /** The server went away; the link retries until `disconnect`. */
-  | { phase: 'lost'; url: string; message: string; attempt: number }
+  /** The server went away, or none answered yet (`everConnected` false); the link retries until `disconnect`. */
+  | { phase: 'lost'; url: string; message: string; attempt: number; everConnected: boolean }
   /** A problem that retrying will not fix (bad URL). */
   | { phase: 'failed'; url: string; message: string };
 

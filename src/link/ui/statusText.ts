@@ -10,7 +10,7 @@ export function describeLinkStatus(s: LinkStatus): string {
     case 'failed':
       return s.message;
     case 'lost':
-      return `Connection lost: ${s.message}; retrying (attempt ${s.attempt})…`;
+      return `${s.everConnected ? 'Connection lost' : 'Not connected'}: ${s.message}; retrying (attempt ${s.attempt})…`;
     case 'connected': {
       const latency = s.latencyMs === null ? 'latency unknown (the server answers no probe)' : `round trip ${s.latencyMs.toFixed(1)} ms`;
       return `${s.reconnected ? 'Connected again' : 'Connected'} to ${s.serverName} · ${s.topics.length} topics · ${latency}`;
