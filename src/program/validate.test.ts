@@ -148,4 +148,20 @@ describe('validateProgram', () => {
     expect(sameTransition(p.transitions[1], p.transitions[4])).toBe(true);
     expect(sameTransition(p.transitions[0], p.transitions[2])).toBe(false);
   });
+
+  it('warns of two states with one name, pointing at the later one', () => {
+    const p = twoStateProgram();
+    const reach = p.states.find((s) => s.id === 'reach')!;
+    p.states.push({ ...reach, id: 'reach-2', position: { x: 500, y: 500 } });
+    p.transitions.push({ id: 'to-twin', from: 'reach', to: 'reach-2', trigger: { type: 'event', label: 'twin' }, blend: 0 });
+    p.transitions.push({ id: 'from-twin', from: 'reach-2', to: 'off', trigger: { type: 'event', label: 'done' }, blend: 0 });
+    expect(validateProgram(p, panda).filter((i) => i.code === 'sameStateName')).toEqual([
+      {
+        severity: 'warning',
+        code: 'sameStateName',
+        message: 'two states are named Reach: Problems and the event log cannot tell them apart',
+        target: { kind: 'state', stateId: 'reach-2' },
+      },
+    ]);
+  });
 });

@@ -26,6 +26,7 @@ export type ProgramIssue = {
     | 'ambiguousEvent'
     | 'leavesPowerOff'
     | 'selfTransition'
+    | 'sameStateName'
     | 'reservedName'
     | 'obstacleIntersects';
   message: string;
@@ -172,6 +173,7 @@ function graphIssues(program: Program): ProgramIssue[] {
   const powerOn = program.states.find((s) => s.kind === 'powerOn');
   const leaving = outgoingOf(program.transitions);
   const seen = powerOn ? reachable(powerOn.id, leaving) : new Set<string>();
+  const names = new Set<string>();
   for (const s of program.states) {
     const outgoing = leaving.get(s.id) ?? [];
     const target = { kind: 'state', stateId: s.id } as const;
@@ -182,6 +184,14 @@ function graphIssues(program: Program): ProgramIssue[] {
     if (s.kind !== 'powerOff' && outgoing.length === 0)
       out.push({ severity: 'warning', code: 'deadEnd', message: `${s.name} has no way out (no outgoing transition)`, target });
     if (s.kind === 'state' && s.items.length === 0) out.push({ severity: 'warning', code: 'emptyState', message: `${s.name} has no properties`, target });
+    if (names.has(s.name))
+      out.push({
+        severity: 'warning',
+        code: 'sameStateName',
+        message: `two states are named ${s.name}: Problems and the event log cannot tell them apart`,
+        target,
+      });
+    names.add(s.name);
   }
   // the transitions seen so far, by what makes two the same (sameTransition) and by source and event
   const [triggers, events] = [new Set<string>(), new Set<string>()];
