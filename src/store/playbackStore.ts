@@ -18,7 +18,8 @@ export type PlaybackProblem = { kind: ProblemKind; message: string };
 export type PlaybackStore = {
   /**
    * 'loading' until the first program reached the solver; 'refused' while the solver holds none
-   * (it refused the last one it was sent, and stopped solving: nothing plays until one loads).
+   * (it refused the last one it was sent, or dropped it because the program's robot did not load:
+   * nothing plays until a program loads).
    */
   mode: SessionMode | 'loading' | 'refused';
   speed: number;
