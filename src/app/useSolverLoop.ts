@@ -10,7 +10,7 @@ import { useRobotLoader } from './useRobotLoader';
 import { SolverClient } from '../worker/SolverClient';
 import { isWorkerLoss, SolverRequestError, type SolverErrorData } from '../worker/protocol';
 import { liveStore, recordLoopFrame, showRobotJoints } from '../store/liveStore';
-import { usePlaybackStore, type PlaybackController } from '../store/playbackStore';
+import { selectHasRun, usePlaybackStore, type PlaybackController } from '../store/playbackStore';
 import { useProgramStore } from '../store/programStore';
 import { useRobotStore, type RobotStoreState } from '../store/robotStore';
 import { selectSelectedStateId, useSelectionStore } from '../store/selectionStore';
@@ -67,7 +67,7 @@ class SolverLoop {
     const now = performance.now();
     const restart = now - this.lastLoss >= RESTART_PAUSE_MS;
     this.lastLoss = now;
-    const running = ['playing', 'paused', 'ended'].includes(usePlaybackStore.getState().mode);
+    const running = selectHasRun(usePlaybackStore.getState());
     this.playback.lose(`${running ? 'the run ended: ' : ''}${e.message}; ${restart ? 'a new solver took over' : 'Play starts a new solver'}`);
     if (!restart) return;
     this.loadedProgram = null;

@@ -2,7 +2,7 @@
 // redo, and replacing it (New, Open, Import, an example). Like programActions.ts, the one way the UI
 // changes the program store.
 import type { Program, ProgramRobot } from '../program/types';
-import { usePlaybackStore } from './playbackStore';
+import { selectHasRun, usePlaybackStore } from './playbackStore';
 import { useProgramStore } from './programStore';
 
 const store = () => useProgramStore.getState();
@@ -30,7 +30,7 @@ export function setSeed(seed: number): void {
  */
 export function openProgram(program: Program, docName: string | null): void {
   const playback = usePlaybackStore.getState();
-  if (playback.mode === 'playing' || playback.mode === 'paused' || playback.mode === 'ended') playback.send({ type: 'stop' });
+  if (selectHasRun(playback)) playback.send({ type: 'stop' });
   store().replace(program, docName);
 }
 

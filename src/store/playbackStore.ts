@@ -94,6 +94,10 @@ export const usePlaybackStore = create<PlaybackStore>()((set, get) => ({
 }));
 
 export const selectIsRunning = (s: PlaybackStore) => s.mode === 'playing' || s.mode === 'paused';
+/** Whether there is a run to stop: playing, paused, or ended and holding its last pose. */
+export const selectHasRun = (s: PlaybackStore) => selectIsRunning(s) || s.mode === 'ended';
+/** Whether Play and Step can be sent: the solver holds a program (not still loading, none refused or dropped). */
+export const selectCanPlay = (s: PlaybackStore) => s.mode !== 'loading' && s.mode !== 'refused';
 
 /** Seconds left on a timed transition of the active state (null if it is not counting), ~10 updates a second. */
 export function useTimerRemaining(transitionId: string): number | null {

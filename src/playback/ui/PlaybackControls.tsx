@@ -1,6 +1,6 @@
 // Play / Pause / Stop / Step and the speed, for the top bar's play-controls slot.
 import { useEffect } from 'react';
-import { selectIsRunning, usePlaybackStore } from '../../store/playbackStore';
+import { selectCanPlay, selectHasRun, usePlaybackStore } from '../../store/playbackStore';
 import { PauseIcon, PlayIcon, StepIcon, StopIcon } from './icons';
 import './playback.css';
 
@@ -10,8 +10,8 @@ export function PlaybackControls() {
   const mode = usePlaybackStore((s) => s.mode);
   const speed = usePlaybackStore((s) => s.speed);
   const send = usePlaybackStore((s) => s.send);
-  const ready = mode !== 'loading' && mode !== 'refused';
-  const running = usePlaybackStore(selectIsRunning);
+  const ready = usePlaybackStore(selectCanPlay);
+  const hasRun = usePlaybackStore(selectHasRun);
 
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
@@ -20,8 +20,8 @@ export function PlaybackControls() {
       const target = e.target as Element | null;
       if (e.code !== 'Space' || (target !== document.body && !target?.closest?.('.simulator'))) return;
       e.preventDefault();
-      const now = usePlaybackStore.getState().mode;
-      if (now !== 'loading' && now !== 'refused') send({ type: now === 'playing' ? 'pause' : 'play' });
+      const now = usePlaybackStore.getState();
+      if (selectCanPlay(now)) send({ type: now.mode === 'playing' ? 'pause' : 'play' });
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
@@ -48,13 +48,7 @@ export function PlaybackControls() {
           <PlayIcon />
         </button>
       )}
-      <button
-        type="button"
-        onClick={() => send({ type: 'stop' })}
-        disabled={!running && mode !== 'ended'}
-        aria-label="Stop"
-        title="Stop and go back to previewing the selection"
-      >
+      <button type="button" onClick={() => send({ type: 'stop' })} disabled={!hasRun} aria-label="Stop" title="Stop and go back to previewing the selection">
         <StopIcon />
       </button>
       <button type="button" onClick={() => send({ type: 'step' })} disabled={!ready || mode === 'playing'} aria-label="Step" title="One solver step">
